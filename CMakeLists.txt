@@ -1,0 +1,95 @@
+cmake_minimum_required(VERSION 3.18)
+project(quadlayout VERSION 0.1 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(QUADLAYOUT_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(QUADLAYOUT_TSAN "Build with the thread sanitizer" OFF)
+option(QUADLAYOUT_BUILD_TESTS "Build the tests" ON)
+option(QUADLAYOUT_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(QUADLAYOUT_BUILD_VIEWER "Build engine/ and the viewer parts of the app" ON)
+
+add_compile_options(-Wall -Wextra)
+if(QUADLAYOUT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(QUADLAYOUT_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+
+find_package(OpenMesh REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GLPK_PC QUIET glpk)
+find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
+find_library(GLPK_LIBRARY glpk REQUIRED)
+find_path(LEMON_INCLUDE_DIR lemon/matching.h REQUIRED)
+find_library(LEMON_LIBRARY NAMES lemon REQUIRED)
+find_package(Threads REQUIRED)
+
+# Folder of the shared test meshes (read by tests and benchmarks, never copied).
+set(QUADLAYOUT_MESH_DIR "${CMAKE_SOURCE_DIR}/../shared/meshes" CACHE PATH "Folder of the real test meshes")
+
+# ---- algo: the library (no OpenGL, no ImGui) -------------------------------
+file(GLOB QL_ALGO_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/algo/*.cpp)
+add_library(quadlayout_algo STATIC ${QL_ALGO_SOURCES})
+target_include_directories(quadlayout_algo PUBLIC ${CMAKE_SOURCE_DIR} ${GLPK_INCLUDE_DIR} ${LEMON_INCLUDE_DIR})
+target_link_libraries(quadlayout_algo PUBLIC OpenMeshCore Eigen3::Eigen ${GLPK_LIBRARY} ${LEMON_LIBRARY} Threads::Threads)
+target_compile_definitions(quadlayout_algo PUBLIC _USE_MATH_DEFINES)
+target_compile_features(quadlayout_algo PUBLIC cxx_std_17)
+
+if(QUADLAYOUT_BUILD_VIEWER)
+  include(cmake/viewer.cmake OPTIONAL)
+endif()
+
+# ---- app: the quadlayout executable ----------------------------------------
+file(GLOB QL_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
+if(NOT QUADLAYOUT_BUILD_VIEWER OR NOT TARGET quadlayout_engine)
+  file(GLOB QL_APP_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/viewer_*.cpp ${CMAKE_SOURCE_DIR}/app/render_*.cpp)
+  if(QL_APP_VIEWER_SOURCES)
+    list(REMOVE_ITEM QL_APP_SOURCES ${QL_APP_VIEWER_SOURCES})
+  endif()
+  list(APPEND QL_APP_SOURCES ${CMAKE_SOURCE_DIR}/app/no_viewer/no_viewer.cpp)
+endif()
+add_executable(quadlayout ${QL_APP_SOURCES})
+target_link_libraries(quadlayout PRIVATE quadlayout_algo)
+if(TARGET quadlayout_engine)
+  target_link_libraries(quadlayout PRIVATE quadlayout_engine)
+endif()
+
+# ---- tests -----------------------------------------------------------------
+if(QUADLAYOUT_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  file(GLOB QL_TEST_ALGO_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/algo/*.cpp)
+  add_executable(test_algo ${QL_TEST_ALGO_SOURCES})
+  target_link_libraries(test_algo PRIVATE quadlayout_algo GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_algo PRIVATE
+    QL_MESH_DIR="${QUADLAYOUT_MESH_DIR}"
+    QL_BINARY="$<TARGET_FILE:quadlayout>"
+    QL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_dependencies(test_algo quadlayout)
+  gtest_discover_tests(test_algo PROPERTIES LABELS algo DISCOVERY_TIMEOUT 60)
+  include(cmake/tests_viewer.cmake OPTIONAL)
+endif()
+
+# ---- benchmarks ------------------------------------------------------------
+if(QUADLAYOUT_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  file(GLOB QL_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+  foreach(src ${QL_BENCH_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE quadlayout_algo benchmark::benchmark)
+    target_compile_definitions(${name} PRIVATE QL_MESH_DIR="${QUADLAYOUT_MESH_DIR}")
+  endforeach()
+endif()

@@ -1,0 +1,70 @@
+// The exact arrangement of a selection of candidates and the quad-layout test (ALGORITHM.md 6),
+// with the defects that become cuts (7.1). Integers and rationals only.
+#pragma once
+#include <vector>
+
+#include "algo/candidates.h"
+#include "algo/solver.h"
+
+namespace ql {
+
+// Where a layout node sits on the surface.
+struct SurfaceLocation {
+  enum Kind { Vertex, Edge, Face } kind = Vertex;
+  int id = -1;  // vertex index, edge index, or face index
+  Rat t;        // Edge: parameter along halfedge 2*id, from its from-vertex (0) to its to-vertex (1)
+  FacePoint p;  // Face: point in the face frame
+};
+
+struct LayoutNode {
+  bool irregular = false;    // an irregular vertex (else a crossing)
+  int vertex = -1;           // mesh vertex of an irregular node (or of a crossing exactly at a vertex)
+  SurfaceLocation location;
+  OpenMesh::Vec3d position;  // on the surface; an irregular node is exactly its vertex's position
+  int valence = 0;           // arcs at the node
+};
+
+struct LayoutArc {
+  int node0 = -1, node1 = -1; // end nodes
+  int candidate = -1;         // the selected candidate it is a piece of
+  std::vector<OpenMesh::Vec3d> points; // 3D polyline from node0 to node1
+};
+
+struct LayoutPatch {
+  std::vector<int> nodes;     // corner nodes in traced order (counter-clockwise seen from outside)
+  std::vector<int> arcs;      // boundary arcs in traced order
+  bool quad = false;          // 4 darts on 4 distinct arcs and 4 distinct nodes
+};
+
+struct LayoutDefect {
+  enum Kind { Overlap, BadDiskPatch, BadPatch } kind = Overlap;
+  int patch = -1;             // traced face (BadDiskPatch, BadPatch)
+  SelectionCut cut;           // the cut of ALGORITHM.md 7.1 that this defect gives
+};
+
+struct LayoutCheck {
+  bool valid = false;         // a quad layout
+  bool allDisks = false;      // V - E + F == chi
+  int euler = 0;              // V_nodes - E_arcs + F_traced
+  std::vector<LayoutNode> nodes;
+  std::vector<LayoutArc> arcs;
+  std::vector<LayoutPatch> patches; // N2 = patches.size() when valid
+  std::vector<int> patchOfFace;     // per mesh face: the patch holding its centroid (when computed)
+  std::vector<LayoutDefect> defects;
+  int numCrossings() const;
+};
+
+struct ArrangementOptions {
+  bool computeGeometry = true; // node positions and arc polylines
+  bool computeLabels = true;   // patchOfFace
+  bool collectDefects = true;  // defects with their cuts
+};
+
+// Builds the arrangement of `selection` (candidate ids) and tests it.
+LayoutCheck checkLayout(const Mesh& mesh, const QuadTopology& topo, const CandidateSet& candidates,
+                        const std::vector<int>& selection, const ArrangementOptions& options = {});
+
+// All pairs of candidates whose polylines share a piece of positive length (cut 1), each pair (a < b) once.
+std::vector<std::pair<int, int>> findOverlapPairs(const QuadTopology& topo, const CandidateSet& candidates);
+
+} // namespace ql

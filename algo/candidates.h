@@ -1,0 +1,88 @@
+// Safety turning areas (ALGORITHM.md 4) and their candidate separatrices with geodesic pieces (5).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "algo/quad_topology.h"
+#include "algo/rational.h"
+
+namespace ql {
+
+enum class StaSide : int8_t { None = 0, Left = 1, Right = 2 }; // None for Y = 0 (initial separatrices)
+
+// A point of the surface inside or on the boundary of one mesh face, in that face's frame
+// (see QuadTopology: corner 0 at (0,0), 1 at (1,0), 2 at (1,1), 3 at (0,1)).
+struct FacePoint {
+  Rat u, v;
+};
+
+// One straight piece of a candidate's polyline, in order from port0's vertex to port1's vertex.
+// An edge piece runs along the whole mesh halfedge `halfedge` (face = -1). A face piece runs straight
+// through face `face` between two points of its boundary (possibly mesh vertices), never along an edge.
+struct PolylinePiece {
+  int halfedge = -1; // edge piece: the halfedge traversed, from(h) -> to(h)
+  int face = -1;     // face piece: the face crossed
+  FacePoint a, b;    // face piece: start and end in the face frame
+  bool isEdge() const { return halfedge >= 0; }
+};
+
+// One kept STA = one candidate separatrix P_i.
+struct Candidate {
+  int id = -1;
+  int port0 = -1, port1 = -1;         // diagonal ports (port indices); port0 is e0, whose chart (X, Y) is in
+  int halfedge0 = -1, halfedge1 = -1; // the port halfedges e0 = v0 -> (1,0), e1 = v1 -> (X-1, Y)
+  int vertex0 = -1, vertex1 = -1;     // v0 = from(e0), v1 = from(e1)
+  StaSide side = StaSide::None;
+  int X = 0, Y = 0;                   // corner in e0's chart: L_ext = X, L_wid = Y
+  int64_t energy = 0;                 // En = L_ext + alpha L_wid, in thousandths (exact)
+  std::vector<PolylinePiece> pieces;  // the geodesic representative, (0,0)->(1,0)->(X-1,Y)->(X,Y)
+};
+
+struct CandidateOptions {
+  int maxWid = -1;           // largest L_wid swept (-1: unlimited)
+  int64_t alphaMilli = 1000; // alpha in thousandths (alpha >= 1)
+};
+
+struct CandidateStats {
+  int count = 0;         // candidates kept
+  int wid0 = 0;          // candidates with Y = 0 (the initial separatrices)
+  int widPositive = 0;   // candidates with Y >= 1
+  int staLeft = 0;       // left STAs with Y >= 1
+  int staRight = 0;      // right STAs with Y >= 1
+  int droppedSelfPort = 0; // STAs dropped because e1 == e0 (a chart wrapping round onto its own port)
+};
+
+struct CandidateSet {
+  std::vector<Candidate> candidates;     // ordered by id
+  std::vector<std::vector<int>> ofPort;  // port index -> candidate ids touching it
+  CandidateStats stats;
+};
+
+// One STA as the sweep of one port and side found it (before de-duplication).
+struct StaFind {
+  int port0 = -1, port1 = -1;
+  StaSide side = StaSide::None; // the sweep's side (Left or Right, also for Y = 0)
+  int X = 0, Y = 0;
+};
+
+// Runs the STA sweep of port `port` on side `side` (Left or Right) and returns what it finds, in sweep order.
+std::vector<StaFind> sweepPort(const QuadTopology& topo, int port, StaSide side, int maxWid = -1);
+
+// Sweeps every port on both sides, keeps one candidate per STA, computes energies and geodesic pieces.
+CandidateSet findCandidates(const QuadTopology& topo, const CandidateOptions& options = {});
+
+// Recomputes the energies of all candidates for a new alpha (thousandths).
+void setAlpha(CandidateSet& set, int64_t alphaMilli);
+
+// Energy in thousandths of a candidate with the given extents.
+inline int64_t candidateEnergy(int X, int Y, int64_t alphaMilli) { return 1000 * int64_t(X) + alphaMilli * int64_t(Y); }
+
+// The vertex at each chart position of a candidate's polyline pieces' endpoints, for display:
+// the geodesic in 3D, sampled with `samplesPerPiece` points per face piece (bilinear in each face).
+std::vector<OpenMesh::Vec3d> candidatePolyline3d(const Mesh& mesh, const QuadTopology& topo, const Candidate& c,
+                                                 int samplesPerPiece = 1);
+
+// 3D point of a face point (bilinear in the face's four corners).
+OpenMesh::Vec3d facePointPosition(const Mesh& mesh, const QuadTopology& topo, int face, const FacePoint& p);
+
+} // namespace ql

@@ -1,0 +1,25 @@
+// Minimum-weight perfect matching of ports by candidates (the integer program without the quad constraint).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+namespace ql {
+
+struct MatchingEdge {
+  int a = -1, b = -1;  // end nodes, a != b
+  int64_t weight = 0;  // exact integer weight (energy in thousandths)
+};
+
+struct MatchingResult {
+  bool feasible = false;   // a perfect matching exists
+  int64_t weight = 0;      // its total weight
+  std::vector<int> edges;  // ids of the matched edges, ascending
+};
+
+// Minimum-weight perfect matching on numNodes nodes. `allowed` (optional, one flag per edge) removes
+// edges with flag 0; `forced` (optional) lists edges that must be matched. Deterministic.
+MatchingResult minWeightPerfectMatching(int numNodes, const std::vector<MatchingEdge>& edges,
+                                        const std::vector<char>* allowed = nullptr,
+                                        const std::vector<int>* forced = nullptr);
+
+} // namespace ql

@@ -1,0 +1,126 @@
+#include "algo/pipeline.h"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+
+#include "algo/error.h"
+
+namespace ql {
+
+namespace {
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+} // namespace
+
+LayoutPipeline::LayoutPipeline(std::shared_ptr<const Mesh> mesh, const CandidateOptions& options)
+    : mesh_(std::move(mesh)) {
+  QL_ASSERT(mesh_ != nullptr, "pipeline without a mesh");
+  auto t0 = std::chrono::steady_clock::now();
+  topo_ = buildQuadTopology(*mesh_);
+  timings_.topology = msSince(t0);
+  t0 = std::chrono::steady_clock::now();
+  initial_ = traceInitialSeparatrices(topo_);
+  timings_.initial = msSince(t0);
+  t0 = std::chrono::steady_clock::now();
+  candidates_ = findCandidates(topo_, options);
+  timings_.sta = msSince(t0);
+  t0 = std::chrono::steady_clock::now();
+  overlaps_ = findOverlapPairs(topo_, candidates_);
+  timings_.overlaps = msSince(t0);
+  // The Y = 0 candidates are exactly the initial separatrices.
+  for (const Candidate& c : candidates_.candidates)
+    if (c.Y == 0) initialSelection_.push_back(c.id);
+  QL_ASSERT(initialSelection_.size() == initial_.separatrices.size(),
+            "the Y = 0 candidates (" + std::to_string(initialSelection_.size()) + ") are not the " +
+                std::to_string(initial_.separatrices.size()) + " initial separatrices");
+}
+
+LayoutProblem LayoutPipeline::problem(int64_t alphaMilli) const {
+  LayoutProblem p;
+  p.numPorts = int(topo_.ports.size());
+  p.candidates.reserve(candidates_.candidates.size());
+  for (const Candidate& c : candidates_.candidates) {
+    MatchingEdge e;
+    e.a = c.port0;
+    e.b = c.port1;
+    e.weight = candidateEnergy(c.X, c.Y, alphaMilli);
+    p.candidates.push_back(e);
+  }
+  return p;
+}
+
+LayoutSolution LayoutPipeline::solve(int64_t alphaMilli, const SolverOptions& optionsIn) const {
+  LayoutSolution sol;
+  sol.alphaMilli = alphaMilli;
+  SolverOptions options = optionsIn;
+  for (const auto& pr : overlaps_) options.initialCuts.push_back(SelectionCut{{pr.first, pr.second}, {}});
+  if (options.incumbent.empty()) {
+    // The base complex is a valid incumbent unless the user's fixings exclude it.
+    bool usable = true;
+    std::vector<char> inInitial(candidates_.candidates.size(), 0);
+    for (int id : initialSelection_) inInitial[id] = 1;
+    for (int id : options.forceOut)
+      if (id >= 0 && id < int(inInitial.size()) && inInitial[id]) usable = false;
+    for (int id : options.forceIn)
+      if (id >= 0 && id < int(inInitial.size()) && !inInitial[id]) usable = false;
+    if (usable) options.incumbent = initialSelection_;
+  }
+  const ArrangementOptions fast{false, false, true};
+  SelectionOracle oracle = [&](const std::vector<int>& selection) {
+    LayoutCheck check = checkLayout(*mesh_, topo_, candidates_, selection, fast);
+    SelectionCheck out;
+    out.valid = check.valid;
+    for (const LayoutDefect& d : check.defects) out.cuts.push_back(d.cut);
+    return out;
+  };
+  auto t0 = std::chrono::steady_clock::now();
+  sol.solver = solveLayout(problem(alphaMilli), oracle, options);
+  sol.solveMs = msSince(t0);
+  t0 = std::chrono::steady_clock::now();
+  for (const auto& sel : sol.solver.ties) sol.ties.push_back(arrangement(sel, true));
+  if (sol.ties.empty() && !sol.solver.best.empty()) sol.ties.push_back(arrangement(sol.solver.best, true));
+  sol.validateMs = msSince(t0);
+  return sol;
+}
+
+LayoutCheck LayoutPipeline::arrangement(const std::vector<int>& selection, bool withLabels) const {
+  ArrangementOptions o;
+  o.computeGeometry = true;
+  o.computeLabels = withLabels;
+  o.collectDefects = true;
+  return checkLayout(*mesh_, topo_, candidates_, selection, o);
+}
+
+int64_t parseAlphaMilli(const std::string& text) {
+  const std::string bad = "alpha '" + text + "' ";
+  size_t i = 0;
+  int64_t whole = 0, frac = 0;
+  int fracDigits = 0;
+  bool digits = false;
+  while (i < text.size() && std::isdigit((unsigned char)text[i])) {
+    whole = whole * 10 + (text[i] - '0');
+    digits = true;
+    if (whole > 1000000) throw InputError(bad + "is too large (at most 1000000)");
+    ++i;
+  }
+  if (i < text.size() && text[i] == '.') {
+    ++i;
+    while (i < text.size() && std::isdigit((unsigned char)text[i])) {
+      if (++fracDigits > 3) throw InputError(bad + "has more than three decimals");
+      frac = frac * 10 + (text[i] - '0');
+      digits = true;
+      ++i;
+    }
+  }
+  if (!digits || i != text.size()) throw InputError(bad + "is not a decimal number");
+  while (fracDigits < 3) { frac *= 10; ++fracDigits; }
+  int64_t milli = whole * 1000 + frac;
+  if (milli < 1000) throw InputError(bad + "is below 1 (the paper requires alpha >= 1)");
+  return milli;
+}
+
+} // namespace ql

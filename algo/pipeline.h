@@ -1,0 +1,67 @@
+// The whole method as one stateful object: built once per mesh (topology, initial separatrices, candidates),
+// then solve(alpha) redoes only the optimisation. Every stage's result stays readable (for the viewer).
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "algo/arrangement.h"
+#include "algo/candidates.h"
+#include "algo/mesh.h"
+#include "algo/quad_topology.h"
+#include "algo/separatrices.h"
+#include "algo/solver.h"
+
+namespace ql {
+
+struct StageTimings {
+  double topology = 0, initial = 0, sta = 0, overlaps = 0; // ms, measured by the constructor
+};
+
+// Result of one solve: the solver's answer and the arrangement of the best layout and of each tie.
+struct LayoutSolution {
+  int64_t alphaMilli = 1000;
+  SolverResult solver;
+  std::vector<LayoutCheck> ties;  // ties[k] is the arrangement of solver.ties[k]; ties[0] is the best layout
+  double solveMs = 0, validateMs = 0;
+  const LayoutCheck* best() const { return ties.empty() ? nullptr : &ties[0]; }
+};
+
+class LayoutPipeline {
+public:
+  // Runs topology, initial separatrices, the STA sweep and the overlap pairs. Throws InputError on bad options.
+  LayoutPipeline(std::shared_ptr<const Mesh> mesh, const CandidateOptions& options = {});
+
+  const Mesh& mesh() const { return *mesh_; }
+  std::shared_ptr<const Mesh> meshPtr() const { return mesh_; }
+  const QuadTopology& topology() const { return topo_; }
+  const InitialLayout& initial() const { return initial_; }
+  const CandidateSet& candidates() const { return candidates_; }
+  const std::vector<std::pair<int, int>>& overlapPairs() const { return overlaps_; }
+  const StageTimings& timings() const { return timings_; }
+  // The candidate ids of the initial separatrices (the base complex selection, a valid incumbent).
+  const std::vector<int>& initialSelection() const { return initialSelection_; }
+
+  // The integer program for a given alpha (weights = energies in thousandths).
+  LayoutProblem problem(int64_t alphaMilli) const;
+  // Solves for alpha (thousandths) with the given options (incumbent and overlap cuts are added here).
+  // Const and thread-compatible: several solves may run on one pipeline from different threads.
+  LayoutSolution solve(int64_t alphaMilli, const SolverOptions& options) const;
+  // Full arrangement (geometry and labels) of any selection, e.g. a solver step for display.
+  LayoutCheck arrangement(const std::vector<int>& selection, bool withLabels = true) const;
+
+private:
+  std::shared_ptr<const Mesh> mesh_;
+  QuadTopology topo_;
+  InitialLayout initial_;
+  CandidateSet candidates_;
+  std::vector<std::pair<int, int>> overlaps_;
+  std::vector<int> initialSelection_;
+  StageTimings timings_;
+};
+
+// Parses a decimal alpha such as "1", "2.5", "1.125" exactly into thousandths; throws InputError when it has
+// more than three decimals, is not a number, or is below 1.
+int64_t parseAlphaMilli(const std::string& text);
+
+} // namespace ql

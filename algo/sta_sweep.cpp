@@ -1,0 +1,114 @@
+// The STA sweep of one port and side (ALGORITHM.md 4).
+#include <algorithm>
+#include <climits>
+
+#include "algo/candidates.h"
+#include "algo/error.h"
+
+namespace ql {
+
+namespace {
+
+// Per-thread scratch marks: which vertices this sweep met, and at which chart position.
+struct SweepMarks {
+  std::vector<int> stamp, posI;
+  int current = 0;
+  void begin(int numVertices) {
+    if (int(stamp.size()) < numVertices) {
+      stamp.assign(numVertices, 0);
+      posI.assign(numVertices, 0);
+      current = 0;
+    }
+    if (++current == INT_MAX) {
+      std::fill(stamp.begin(), stamp.end(), 0);
+      current = 1;
+    }
+  }
+  // Records v at column i; returns the least column it was met at before, or -1. (A vertex can be met many
+  // times in a chart that winds round the surface; the least earlier column gives the strongest narrowing.)
+  int visit(int v, int i) {
+    if (stamp[v] == current) {
+      int before = posI[v];
+      posI[v] = std::min(before, i);
+      return before;
+    }
+    stamp[v] = current;
+    posI[v] = i;
+    return -1;
+  }
+};
+
+thread_local SweepMarks marks;
+
+bool blocks(const QuadTopology& t, int v) { return t.irregular(v) || t.boundaryVertex[v]; }
+
+} // namespace
+
+std::vector<StaFind> sweepPort(const QuadTopology& topo, int port, StaSide side, int maxWid) {
+  QL_ASSERT(side == StaSide::Left || side == StaSide::Right, "sweep side must be left or right");
+  QL_ASSERT(port >= 0 && port < int(topo.ports.size()), "port index out of range");
+  std::vector<StaFind> finds;
+  marks.begin(topo.numVertices);
+  const bool left = side == StaSide::Left;
+  const int e0 = topo.ports[port];
+  auto emit = [&](int e1, int X, int Y) {
+    int p1 = topo.portOfHalfedge[e1];
+    if (p1 < 0) return; // ends on the boundary: no port (open meshes)
+    StaFind f;
+    f.port0 = port;
+    f.port1 = p1;
+    f.side = side;
+    f.X = X;
+    f.Y = Y;
+    finds.push_back(f);
+  };
+
+  // Row 0: straight from (1,0) to the first irregular vertex, whatever repeats on the way.
+  long ext = LONG_MAX;
+  int h = e0; // halfedge arriving at column i
+  int i = 1;
+  int hx1 = -1; // x-direction at (1, j)
+  for (;;) {
+    int v = topo.to[h];
+    if (blocks(topo, v)) break;
+    int before = marks.visit(v, i);
+    if (before >= 0) ext = std::min<long>(ext, std::max(before, i) - 1);
+    int hn = topo.straight(h);
+    if (i == 1) hx1 = hn;
+    h = hn;
+    ++i;
+    QL_ASSERT(i <= topo.numHalfedges + 1, "row 0 of port " + std::to_string(port) + " does not end");
+  }
+  const int c0 = i;
+  emit(h ^ 1, c0, 0);
+  ext = std::min<long>(ext, c0 - 1);
+
+  for (int j = 1;; ++j) {
+    if (ext < 1 || (maxWid >= 0 && j > maxWid)) break;
+    // Up column 1 from (1, j-1) to (1, j).
+    int up = left ? topo.left(hx1) : topo.right(hx1);
+    if (topo.face[left ? hx1 : (hx1 ^ 1)] < 0) break; // no face on this side (boundary)
+    int v = topo.to[up];
+    if (blocks(topo, v)) break;
+    int before = marks.visit(v, 1);
+    if (before >= 0) ext = std::min<long>(ext, std::max(before, 1) - 1);
+    if (ext < 1) break;
+    hx1 = left ? topo.upLeft(hx1) : topo.upRight(hx1);
+    h = hx1; // arriving at column 2
+    for (i = 2; i <= ext + 1; ++i) {
+      int w = topo.to[h];
+      if (blocks(topo, w)) {
+        if (topo.irregular(w)) emit(h ^ 1, i, j);
+        ext = i - 1;
+        break;
+      }
+      int b = marks.visit(w, i);
+      if (b >= 0) ext = std::min<long>(ext, std::max(b, i) - 1);
+      if (i >= ext + 1) break;
+      h = topo.straight(h);
+    }
+  }
+  return finds;
+}
+
+} // namespace ql

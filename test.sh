@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds Release into build/ and runs every test; then runs the same suite once more
+# in an address+undefined sanitizer build (build-asan/). QL_SKIP_SANITIZE=1 skips the second pass.
+set -euo pipefail
+source "$(dirname "$0")/scripts/common.sh"
+cd "$QL_ROOT"
+ql_ensure_packages
+ql_build build Release
+ql_say "running the tests (Release)"
+(cd build && ctest --output-on-failure -j "$QL_JOBS")
+if [ "${QL_SKIP_SANITIZE:-0}" != "1" ]; then
+  ql_build build-asan RelWithDebInfo -DQUADLAYOUT_SANITIZE=ON -DQUADLAYOUT_BUILD_BENCHMARKS=OFF
+  ql_say "running the tests again under AddressSanitizer + UBSan"
+  export LSAN_OPTIONS="suppressions=$QL_ROOT/tests/lsan.supp:print_suppressions=0"
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+  (cd build-asan && ctest --output-on-failure -j "$QL_JOBS" -LE slow)
+fi
+ql_say "all tests passed"
