@@ -9,8 +9,6 @@ namespace ql {
 
 namespace {
 
-const FacePoint kCorner[4] = {{Rat(0), Rat(0)}, {Rat(1), Rat(0)}, {Rat(1), Rat(1)}, {Rat(0), Rat(1)}};
-
 int cornerIndex(const QuadTopology& t, int f, int h) {
   int g = t.faceHalfedge[f];
   for (int k = 0; k < 4; ++k, g = t.next[g])
@@ -18,36 +16,44 @@ int cornerIndex(const QuadTopology& t, int f, int h) {
   throw InternalError("halfedge " + std::to_string(h) + " is not on face " + std::to_string(f));
 }
 
-// p + a (q - p) + b (r - p), exactly.
-FacePoint affine(const FacePoint& p, const FacePoint& q, const FacePoint& r, const Rat& a, const Rat& b) {
-  return {p.u + a * (q.u - p.u) + b * (r.u - p.u), p.v + a * (q.v - p.v) + b * (r.v - p.v)};
-}
-
 // Chart cell (i, j) of a candidate, given the x-direction hx at (i, j): the mesh face and a map of the cell's
-// local coordinates (a, b) in [0,1]^2 into that face's frame.
+// local coordinates (a, b) in [0,1]^2 into that face's frame. The map is a symmetry of the unit square, so each
+// face coordinate is a, 1 - a, b or 1 - b.
 struct CellMap {
   int face = -1;
-  FacePoint origin, xEnd, yEnd; // images of local (0,0), (1,0), (0,1)
-  FacePoint map(const Rat& a, const Rat& b) const { return affine(origin, xEnd, yEnd, a, b); }
+  int ou = 0, ov = 0;         // image of local (0,0), a corner
+  int au = 0, av = 0;         // image of local (1,0) minus that corner (a unit axis vector)
+  int bu = 0, bv = 0;         // image of local (0,1) minus that corner
+  static Rat coord(int o, int ca, int cb, const Rat& a, const Rat& b) {
+    const Rat& r = ca != 0 ? a : b;
+    const int sgn = ca != 0 ? ca : cb;
+    Rat out = r;
+    if (sgn < 0) out.n = -out.n;
+    if (o != 0) out.n += out.d; // 1 + (+-r)
+    return out;
+  }
+  FacePoint map(const Rat& a, const Rat& b) const { return {coord(ou, au, bu, a, b), coord(ov, av, bv, a, b)}; }
 };
 
 CellMap cellMap(const QuadTopology& t, int hx, bool left) {
+  static const int cu[4] = {0, 1, 1, 0}, cv[4] = {0, 0, 1, 1};
   CellMap m;
+  int o, x, y; // corner indices of local (0,0), (1,0), (0,1)
   if (left) {
     m.face = t.face[hx];
+    QL_ASSERT(m.face >= 0, "chart cell outside the mesh");
     int k = cornerIndex(t, m.face, hx);
-    m.origin = kCorner[k];
-    m.xEnd = kCorner[(k + 1) % 4];
-    m.yEnd = kCorner[(k + 3) % 4];
+    o = k; x = (k + 1) % 4; y = (k + 3) % 4;
   } else {
     int g = hx ^ 1;
     m.face = t.face[g];
+    QL_ASSERT(m.face >= 0, "chart cell outside the mesh");
     int k = cornerIndex(t, m.face, g);
-    m.origin = kCorner[(k + 1) % 4];
-    m.xEnd = kCorner[k];
-    m.yEnd = kCorner[(k + 2) % 4];
+    o = (k + 1) % 4; x = k; y = (k + 2) % 4;
   }
-  QL_ASSERT(m.face >= 0, "chart cell outside the mesh");
+  m.ou = cu[o]; m.ov = cv[o];
+  m.au = cu[x] - cu[o]; m.av = cv[x] - cv[o];
+  m.bu = cu[y] - cu[o]; m.bv = cv[y] - cv[o];
   return m;
 }
 
@@ -60,6 +66,12 @@ PolylinePiece edgePiece(int h) {
 // Builds the pieces of the geodesic representative (0,0)->(1,0)->(X-1,Y)->(X,Y).
 std::vector<PolylinePiece> buildPieces(const QuadTopology& t, const Candidate& c) {
   std::vector<PolylinePiece> pieces;
+  {
+    // Exact count: edges for Y = 0 or X = 2; otherwise the two port edges plus one piece per cell the segment
+    // crosses, (X-2) + Y - gcd(X-2, Y).
+    int64_t n = c.Y == 0 ? c.X : (c.X == 2 ? c.Y + 2 : (c.X - 2) + c.Y - int64_t(Rat::gcd64(c.X - 2, c.Y)) + 2);
+    pieces.reserve(size_t(n));
+  }
   const int e0 = c.halfedge0;
   if (c.Y == 0) {
     int h = e0;
@@ -79,28 +91,25 @@ std::vector<PolylinePiece> buildPieces(const QuadTopology& t, const Candidate& c
       hx = left ? t.upLeft(hx) : t.upRight(hx);
     }
   } else {
-    // Straight segment from (1,0) to (X-1,Y): breakpoints where x or y is an integer.
-    const int64_t dx = c.X - 2, dy = c.Y;
-    std::vector<Rat> ts;
-    for (int64_t k = 0; k <= dx; ++k) ts.push_back(Rat(k, dx));
-    for (int64_t l = 1; l < dy; ++l) ts.push_back(Rat(l, dy));
-    std::sort(ts.begin(), ts.end());
-    ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+    // Straight segment from (1,0) to (X-1,Y), with the integer parameter s in [0, dx*dy]:
+    // x = 1 + s/dy, y = s/dx. Breakpoints (x or y an integer) are the multiples of dy and of dx, merged.
+    const int64_t dx = c.X - 2, dy = c.Y, D = dx * dy;
     int ci = 1, cj = 0; // current cell, hx is its x-direction
-    for (size_t s = 0; s + 1 < ts.size(); ++s) {
-      Rat mid = (ts[s] + ts[s + 1]) * Rat(1, 2);
-      Rat xm = Rat(1) + mid * Rat(dx), ym = mid * Rat(dy);
-      int wantI = int(xm.n / xm.d), wantJ = int(ym.n / ym.d); // floors (positive values)
+    int64_t sa = 0;
+    while (sa < D) {
+      int64_t nextX = (sa / dy + 1) * dy, nextY = (sa / dx + 1) * dx;
+      int64_t sb = std::min(nextX, nextY);
+      // The cell holding the open piece (sa, sb): floors at its midpoint.
+      int wantI = int(1 + (sa + sb) / (2 * dy)), wantJ = int((sa + sb) / (2 * dx));
       while (ci < wantI) { hx = t.straight(hx); ++ci; }
       while (cj < wantJ) { hx = left ? t.upLeft(hx) : t.upRight(hx); ++cj; }
       CellMap m = cellMap(t, hx, left);
-      Rat x0 = Rat(1) + ts[s] * Rat(dx), y0 = ts[s] * Rat(dy);
-      Rat x1 = Rat(1) + ts[s + 1] * Rat(dx), y1 = ts[s + 1] * Rat(dy);
       PolylinePiece p;
       p.face = m.face;
-      p.a = m.map(x0 - Rat(ci), y0 - Rat(cj));
-      p.b = m.map(x1 - Rat(ci), y1 - Rat(cj));
+      p.a = m.map(Rat(sa + dy * (1 - ci), dy), Rat(sa - dx * cj, dx));
+      p.b = m.map(Rat(sb + dy * (1 - ci), dy), Rat(sb - dx * cj, dx));
       pieces.push_back(p);
+      sa = sb;
     }
     // Walk hx on to (X-1, Y).
     while (ci < c.X - 1) { hx = t.straight(hx); ++ci; }
@@ -122,6 +131,7 @@ CandidateSet findCandidates(const QuadTopology& topo, const CandidateOptions& op
     auto key() const { return std::make_tuple(a, b, side, X, Y); }
   };
   std::vector<Keyed> all;
+  all.reserve(topo.ports.size() * 8);
   CandidateSet set;
   const int P = int(topo.ports.size());
   for (int p = 0; p < P; ++p) {

@@ -64,6 +64,8 @@ QuadTopology buildQuadTopology(const Mesh& mesh) {
     t.irregularVertex[v] = irregular ? 1 : 0;
     if (irregular) t.irregularVertices.push_back(v);
   }
+  t.blockingVertex.resize(t.numVertices);
+  for (int v = 0; v < t.numVertices; ++v) t.blockingVertex[v] = t.irregularVertex[v] | t.boundaryVertex[v];
   t.portOfHalfedge.assign(t.numHalfedges, -1);
   for (int v : t.irregularVertices) {
     if (t.boundaryVertex[v]) {

@@ -18,6 +18,7 @@ struct QuadTopology {
   std::vector<int> valence;                // per vertex
   std::vector<char> boundaryVertex;        // per vertex: 1 when on the boundary
   std::vector<char> irregularVertex;       // per vertex: 1 when irregular (interior: valence != 4)
+  std::vector<char> blockingVertex;        // per vertex: 1 when irregular or on the boundary (walks stop there)
   std::vector<int> ports;                  // port index -> outgoing halfedge of an irregular vertex
   std::vector<int> portOfHalfedge;         // halfedge -> port index, or -1
   std::vector<int> irregularVertices;      // ascending vertex indices

@@ -19,8 +19,22 @@ struct Rat {
   void normalize() {
     QL_ASSERT(d != 0, "rational with zero denominator");
     if (d < 0) { n = -n; d = -d; }
-    int64_t g = std::gcd(n < 0 ? -n : n, d);
-    if (g > 1) { n /= g; d /= g; }
+    if (d == 1) return;
+    uint64_t g = gcd64(uint64_t(n < 0 ? -n : n), uint64_t(d));
+    if (g > 1) { n /= int64_t(g); d /= int64_t(g); }
+  }
+  // Binary gcd (Stein): no divisions, fast for the small values of chart coordinates.
+  static uint64_t gcd64(uint64_t a, uint64_t b) {
+    if (a == 0) return b;
+    if (b == 0) return a;
+    int shift = __builtin_ctzll(a | b);
+    a >>= __builtin_ctzll(a);
+    do {
+      b >>= __builtin_ctzll(b);
+      if (a > b) { uint64_t t = a; a = b; b = t; }
+      b -= a;
+    } while (b != 0);
+    return a << shift;
   }
   static Rat fromWide(__int128 num, __int128 den) {
     if (den < 0) { num = -num; den = -den; }

@@ -11,36 +11,40 @@ namespace {
 
 // Per-thread scratch marks: which vertices this sweep met, and at which chart position.
 struct SweepMarks {
-  std::vector<int> stamp, posI;
+  struct Mark {
+    int stamp = 0;  // sweep number of the last sweep that met the vertex
+    int column = 0; // least column it was met at in that sweep
+  };
+  std::vector<Mark> marks;
   int current = 0;
   void begin(int numVertices) {
-    if (int(stamp.size()) < numVertices) {
-      stamp.assign(numVertices, 0);
-      posI.assign(numVertices, 0);
+    if (int(marks.size()) < numVertices) {
+      marks.assign(numVertices, Mark{});
       current = 0;
     }
     if (++current == INT_MAX) {
-      std::fill(stamp.begin(), stamp.end(), 0);
+      std::fill(marks.begin(), marks.end(), Mark{});
       current = 1;
     }
   }
   // Records v at column i; returns the least column it was met at before, or -1. (A vertex can be met many
   // times in a chart that winds round the surface; the least earlier column gives the strongest narrowing.)
   int visit(int v, int i) {
-    if (stamp[v] == current) {
-      int before = posI[v];
-      posI[v] = std::min(before, i);
+    Mark& m = marks[v];
+    if (m.stamp == current) {
+      int before = m.column;
+      if (i < before) m.column = i;
       return before;
     }
-    stamp[v] = current;
-    posI[v] = i;
+    m.stamp = current;
+    m.column = i;
     return -1;
   }
 };
 
 thread_local SweepMarks marks;
 
-bool blocks(const QuadTopology& t, int v) { return t.irregular(v) || t.boundaryVertex[v]; }
+bool blocks(const QuadTopology& t, int v) { return t.blockingVertex[v] != 0; }
 
 } // namespace
 
