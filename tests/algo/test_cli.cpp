@@ -1,0 +1,167 @@
+// The quadlayout command line, run as a user would: exit codes, one-line errors, reports and output files.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+#include "test_helpers.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct RunResult {
+  int exitCode = -1;
+  std::string out, err;
+};
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A fresh temporary folder, removed at the end of the test.
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    path = fs::temp_directory_path() / ("ql_cli_" + std::to_string(::getpid()) + "_" +
+                                        std::to_string(reinterpret_cast<uintptr_t>(this)));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+RunResult run(const std::string& args, const TempDir& tmp) {
+  RunResult r;
+  const fs::path out = tmp.path / "stdout.txt", err = tmp.path / "stderr.txt";
+  std::string cmd = std::string(QL_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
+  int status = std::system(cmd.c_str());
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = readFile(out);
+  r.err = readFile(err);
+  return r;
+}
+
+int countLines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+// An m x n torus grid: every vertex has valence 4.
+void writeTorusGrid(const fs::path& p, int m, int n) {
+  std::ofstream o(p);
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < n; ++j) {
+      double a = 2 * M_PI * i / m, b = 2 * M_PI * j / n;
+      o << "v " << (2 + std::cos(b)) * std::cos(a) << " " << (2 + std::cos(b)) * std::sin(a) << " " << std::sin(b)
+        << "\n";
+    }
+  auto id = [&](int i, int j) { return (i % m) * n + (j % n) + 1; };
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < n; ++j)
+      o << "f " << id(i, j) << " " << id(i + 1, j) << " " << id(i + 1, j + 1) << " " << id(i, j + 1) << "\n";
+}
+
+} // namespace
+
+TEST(Cli, HelpListsEveryCommandAndOption) {
+  TempDir tmp;
+  RunResult r = run("--help", tmp);
+  EXPECT_EQ(r.exitCode, 0);
+  for (const char* word : {"solve", "table", "view", "render"}) EXPECT_NE(r.out.find(word), std::string::npos) << word;
+  r = run("solve --help", tmp);
+  EXPECT_EQ(r.exitCode, 0);
+  for (const char* opt : {"--alpha", "--max-wid", "--out", "--solver", "--time-limit", "--node-limit", "--ties",
+                          "--force-in", "--force-out"})
+    EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
+}
+
+TEST(Cli, UsageErrorsExitTwoWithOneLine) {
+  TempDir tmp;
+  const char* bad[] = {"solve",                        "solve default --bogus",   "solve default --alpha",
+                       "solve default --alpha 0.5",    "solve default --alpha x", "solve default --alpha 1.0001",
+                       "solve default --max-wid -1",   "solve default --ties 0",  "solve default --solver cplex",
+                       "solve default --time-limit -3", "solve a b",              "frobnicate",
+                       "solve default --force-in 1,x", "solve default --force-in 999999"};
+  for (const char* args : bad) {
+    RunResult r = run(args, tmp);
+    EXPECT_EQ(r.exitCode, 2) << args;
+    EXPECT_EQ(countLines(r.err), 1) << args << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << args;
+  }
+}
+
+TEST(Cli, MissingAndBadMeshFilesExitTwo) {
+  TempDir tmp;
+  RunResult r = run("solve " + (tmp.path / "nope.obj").string(), tmp);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(countLines(r.err), 1) << r.err;
+  std::ofstream(tmp.path / "tri.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  r = run("solve " + (tmp.path / "tri.obj").string() + " --out " + (tmp.path / "o").string(), tmp);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(countLines(r.err), 1) << r.err;
+  EXPECT_FALSE(fs::exists(tmp.path / "o")) << "no output folder for a rejected mesh";
+}
+
+TEST(Cli, MeshWithoutIrregularVertexHasNothingToLayOut) {
+  TempDir tmp;
+  writeTorusGrid(tmp.path / "torus.obj", 12, 8);
+  RunResult r = run("solve " + (tmp.path / "torus.obj").string(), tmp);
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_NE(r.err.find("nothing to lay out"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("\"irregular_vertices\": 0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"euler\": 0"), std::string::npos);
+}
+
+TEST(Cli, SolveReportHasTheDocumentedFields) {
+  TempDir tmp;
+  RunResult r = run("solve default", tmp);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  for (const char* key : {"\"mesh\"", "\"file\"", "\"vertices\"", "\"faces\"", "\"euler\"", "\"genus\"",
+                          "\"irregular_vertices\"", "\"valence_histogram\"", "\"ports\"", "\"initial\"",
+                          "\"separatrices\"", "\"patches\"", "\"energy\"", "\"candidates\"", "\"count\"", "\"wid0\"",
+                          "\"wid_pos\"", "\"sta_left\"", "\"sta_right\"", "\"timings_ms\"", "\"load\"", "\"topology\"",
+                          "\"sta\"", "\"total\"", "\"solver\"", "\"method\"", "\"alpha\"", "\"relaxations\"",
+                          "\"nodes\"", "\"validity_checks\"", "\"M\"", "\"optimal\"", "\"gap\"", "\"ties\"",
+                          "\"status\"", "\"layout\"", "\"crossings\"", "\"valid\"", "\"solve\"", "\"validate\""})
+    EXPECT_NE(r.out.find(key), std::string::npos) << key;
+  EXPECT_EQ(r.out.front(), '{');
+  EXPECT_EQ(r.out.substr(r.out.size() - 2), "}\n");
+}
+
+TEST(Cli, OutputFilesAreWrittenAndByteIdenticalBetweenRuns) {
+  TempDir tmp;
+  const fs::path a = tmp.path / "a", b = tmp.path / "b";
+  RunResult r1 = run("solve default --no-timings --out " + a.string(), tmp);
+  ASSERT_EQ(r1.exitCode, 0) << r1.err;
+  RunResult r2 = run("solve default --no-timings --out " + b.string(), tmp);
+  ASSERT_EQ(r2.exitCode, 0) << r2.err;
+  EXPECT_EQ(r1.out, r2.out);
+  const char* files[] = {"report.json", "candidates.json", "initial_separatrices.obj", "base_complex.obj",
+                         "patches.txt", "separatrices.obj", "bip.lp"};
+  for (const char* f : files) {
+    ASSERT_TRUE(fs::exists(a / f)) << f;
+    EXPECT_GT(fs::file_size(a / f), 0u) << f;
+    EXPECT_EQ(readFile(a / f), readFile(b / f)) << f;
+  }
+  EXPECT_TRUE(fs::exists(a / "tie_1" / "base_complex.obj"));
+  for (const auto& e : fs::recursive_directory_iterator(a))
+    EXPECT_EQ(e.path().string().find(".partial"), std::string::npos) << "leftover " << e.path();
+  // initial_separatrices.obj holds one `l` line per initial separatrix.
+  std::string obj = readFile(a / "initial_separatrices.obj");
+  int lines = 0;
+  std::istringstream in(obj);
+  for (std::string line; std::getline(in, line);) lines += line.rfind("l ", 0) == 0;
+  std::string report = readFile(a / "report.json");
+  size_t pos = report.find("\"separatrices\": ");
+  ASSERT_NE(pos, std::string::npos);
+  EXPECT_EQ(lines, std::stoi(report.substr(pos + 16)));
+}
