@@ -49,7 +49,8 @@ struct LayoutCheck {
   std::vector<LayoutNode> nodes;
   std::vector<LayoutArc> arcs;
   std::vector<LayoutPatch> patches; // N2 = patches.size() when valid
-  std::vector<int> patchOfFace;     // per mesh face: the patch holding its centroid (when computed)
+  std::vector<int> patchOfFace;     // per mesh face: the patch holding its centroid (when computed); a centroid on a
+                                    // polyline goes to the side of (1/2 + eps, 1/2 + eps^2) in the face's frame
   std::vector<LayoutDefect> defects;
   int numCrossings() const;
 };
@@ -60,7 +61,8 @@ struct ArrangementOptions {
   bool collectDefects = true;  // defects with their cuts
 };
 
-// Builds the arrangement of `selection` (candidate ids) and tests it.
+// Builds the arrangement of `selection` (candidate ids) and tests it. With an overlap the selection is invalid and
+// only the Overlap defects are reported (arcs = whole polylines, no crossings, no patches). Closed meshes only.
 LayoutCheck checkLayout(const Mesh& mesh, const QuadTopology& topo, const CandidateSet& candidates,
                         const std::vector<int>& selection, const ArrangementOptions& options = {});
 

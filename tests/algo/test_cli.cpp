@@ -1,6 +1,7 @@
 // The quadlayout command line, run as a user would: exit codes, one-line errors, reports and output files.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -60,7 +61,8 @@ void writeTorusGrid(const fs::path& p, int m, int n) {
   std::ofstream o(p);
   for (int i = 0; i < m; ++i)
     for (int j = 0; j < n; ++j) {
-      double a = 2 * M_PI * i / m, b = 2 * M_PI * j / n;
+      const double twoPi = 6.283185307179586;
+      double a = twoPi * i / m, b = twoPi * j / n;
       o << "v " << (2 + std::cos(b)) * std::cos(a) << " " << (2 + std::cos(b)) * std::sin(a) << " " << std::sin(b)
         << "\n";
     }

@@ -1,0 +1,678 @@
+// The exact arrangement of a selection and the quad-layout test (ALGORITHM.md 6), with the defect cuts of 7.1.
+// Steps: read the polylines (joints, face chords, edge runs); overlaps; crossings in faces; group every pass of a
+// polyline through a surface point, a point where two passes interleave is a node; arcs between nodes; the
+// rotation system (port order at irregular nodes, exact ray angles at crossings); trace its faces; test them.
+#include "algo/arrangement.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "algo/arrangement_geometry.h"
+#include "algo/arrangement_internal.h"
+#include "algo/arrangement_overlaps.h"
+#include "algo/arrangement_regions.h"
+#include "algo/error.h"
+
+namespace ql {
+
+using namespace arrangement_detail;
+
+int LayoutCheck::numCrossings() const {
+  int n = 0;
+  for (const LayoutNode& v : nodes)
+    if (!v.irregular) ++n;
+  return n;
+}
+
+int arrangement_detail::Built::arcAt(int poly, const PolyPos& pos) const {
+  const std::vector<NodeHit>& hs = hits[poly];
+  auto it = std::upper_bound(hs.begin(), hs.end(), pos,
+                             [](const PolyPos& p, const NodeHit& h) { return comparePos(p, h.pos) < 0; });
+  const int k = int(it - hs.begin()) - 1;
+  QL_ASSERT(k >= 0 && k + 1 < int(hs.size()) && comparePos(hs[k].pos, pos) < 0,
+            "position on polyline " + std::to_string(poly) + " is not inside an arc");
+  return firstArc[poly] + k;
+}
+
+namespace {
+
+// One pass of a polyline through a surface point.
+struct Occurrence {
+  SurfaceLocation loc;
+  int poly = -1;
+  PolyPos pos;
+  RayDir back, fwd;
+};
+
+bool occurrenceLess(const Occurrence& a, const Occurrence& b) {
+  int c = compareLocation(a.loc, b.loc);
+  if (c != 0) return c < 0;
+  if (a.poly != b.poly) return a.poly < b.poly;
+  return comparePos(a.pos, b.pos) < 0;
+}
+
+SurfaceLocation vertexLocation(int v) {
+  SurfaceLocation l;
+  l.kind = SurfaceLocation::Vertex;
+  l.id = v;
+  return l;
+}
+
+std::string candidateText(int id) {
+  return "candidate " + std::to_string(id);
+}
+
+// A joint between two pieces of a polyline, keyed by its point's kind and id (edge joints are refined by t later).
+struct JointKey {
+  uint64_t key = 0; // kind << 32 | id
+  int poly = -1, piece = -1;
+  bool operator<(const JointKey& o) const {
+    if (key != o.key) return key < o.key;
+    return poly != o.poly ? poly < o.poly : piece < o.piece;
+  }
+};
+
+uint64_t locationKey(const SurfaceLocation& l) {
+  return (uint64_t(l.kind) << 32) | uint64_t(uint32_t(l.id));
+}
+
+// Reads the selected polylines into b (joints, chords, runs) and lists every interior joint.
+void readPolylines(Built& b, std::vector<JointKey>& jointKeys) {
+  const QuadTopology& t = *b.topo;
+  const int P = int(b.selection.size());
+  b.joints.resize(P);
+  b.pieceRec.resize(P);
+  for (int j = 0; j < P; ++j) {
+    const int id = b.selection[j];
+    const Candidate& c = b.set->candidates[id];
+    const int n = int(c.pieces.size());
+    if (n == 0) throw InputError(candidateText(id) + " has no polyline pieces");
+    std::vector<SurfaceLocation>& js = b.joints[j];
+    js.resize(n + 1);
+    b.pieceRec[j].assign(n, -1);
+    for (int i = 0; i < n; ++i) {
+      const PolylinePiece& p = c.pieces[i];
+      SurfaceLocation start, end;
+      if (p.isEdge()) {
+        if (p.halfedge >= t.numHalfedges)
+          throw InputError(candidateText(id) + " piece " + std::to_string(i) + ": halfedge " +
+                           std::to_string(p.halfedge) + " does not exist");
+        start = vertexLocation(t.from(p.halfedge));
+        end = vertexLocation(t.to[p.halfedge]);
+        b.runs.push_back(RunRec{p.halfedge / 2, j, i, p.halfedge});
+      } else {
+        if (p.face < 0 || p.face >= t.numFaces)
+          throw InputError(candidateText(id) + " piece " + std::to_string(i) + ": face " + std::to_string(p.face) +
+                           " does not exist");
+        start = locateBoundaryPoint(t, p.face, p.a, "candidate", id, i).loc;
+        end = locateBoundaryPoint(t, p.face, p.b, "candidate", id, i).loc;
+        const Rat zero(0), one(1);
+        bool alongEdge =
+            (p.a.u == p.b.u && (p.a.u == zero || p.a.u == one)) || (p.a.v == p.b.v && (p.a.v == zero || p.a.v == one));
+        if (alongEdge)
+          throw InputError(candidateText(id) + " piece " + std::to_string(i) + ": face piece of face " +
+                           std::to_string(p.face) + " runs along an edge or is empty");
+        b.chords.push_back(ChordRec{p.face, j, i, p.a, p.b});
+      }
+      if (i == 0)
+        js[0] = start;
+      else if (!sameLocation(js[i], start))
+        throw InputError(candidateText(id) + " piece " + std::to_string(i) + " does not start where piece " +
+                         std::to_string(i - 1) + " ends");
+      js[i + 1] = end;
+    }
+    for (int e : {0, n}) {
+      if (js[e].kind != SurfaceLocation::Vertex || !t.irregular(js[e].id))
+        throw InputError(candidateText(id) + ": its polyline does not " + (e == 0 ? "start" : "end") +
+                         " at an irregular vertex");
+    }
+    if (!c.pieces[0].isEdge() || !c.pieces[n - 1].isEdge())
+      throw InputError(candidateText(id) + ": its polyline must leave and enter its irregular vertices along edges");
+    if (c.vertex0 >= 0 && c.vertex0 != js[0].id)
+      throw InputError(candidateText(id) + ": its polyline does not start at its vertex0 " + std::to_string(c.vertex0));
+    if (c.vertex1 >= 0 && c.vertex1 != js[n].id)
+      throw InputError(candidateText(id) + ": its polyline does not end at its vertex1 " + std::to_string(c.vertex1));
+    for (int i = 1; i < n; ++i) {
+      if (js[i].kind == SurfaceLocation::Vertex && t.irregular(js[i].id))
+        throw InputError(candidateText(id) + " passes through irregular vertex " + std::to_string(js[i].id) +
+                         " between its pieces " + std::to_string(i - 1) + " and " + std::to_string(i));
+      jointKeys.push_back(JointKey{locationKey(js[i]), j, i});
+    }
+  }
+  std::sort(b.runs.begin(), b.runs.end(), [](const RunRec& x, const RunRec& y) {
+    if (x.edge != y.edge) return x.edge < y.edge;
+    return x.poly != y.poly ? x.poly < y.poly : x.piece < y.piece;
+  });
+  // Keep the (stable) order by face; remember where each piece went.
+  std::vector<int> order(b.chords.size());
+  for (size_t i = 0; i < order.size(); ++i)
+    order[i] = int(i);
+  std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return b.chords[x].face < b.chords[y].face; });
+  std::vector<ChordRec> sorted(b.chords.size());
+  for (size_t i = 0; i < order.size(); ++i)
+    sorted[i] = b.chords[order[i]];
+  b.chords.swap(sorted);
+  for (size_t i = 0; i < b.chords.size(); ++i)
+    b.pieceRec[b.chords[i].poly][b.chords[i].piece] = int(i);
+  for (size_t i = 0; i < b.runs.size(); ++i)
+    b.pieceRec[b.runs[i].poly][b.runs[i].piece] = int(i);
+}
+
+// The pass of poly j through its joint i (between pieces i-1 and i), with its rays in the point's local frame.
+Occurrence jointOccurrence(const Built& b, int j, int i) {
+  const QuadTopology& t = *b.topo;
+  const Candidate& c = b.set->candidates[b.selection[j]];
+  const PolylinePiece& in = c.pieces[i - 1];
+  const PolylinePiece& out = c.pieces[i];
+  Occurrence o;
+  o.loc = b.joints[j][i];
+  o.poly = j;
+  o.pos = PolyPos{i, Rat(0)};
+  if (in.isEdge()) {
+    o.back = halfedgeDirAtVertex(t, in.halfedge ^ 1);
+  } else {
+    BoundaryPoint bp = locateBoundaryPoint(t, in.face, in.b, "candidate", c.id, i - 1);
+    o.back = faceDirAtPoint(t, in.face, bp, rayDir(in.a.u - in.b.u, in.a.v - in.b.v));
+  }
+  if (out.isEdge()) {
+    o.fwd = halfedgeDirAtVertex(t, out.halfedge);
+  } else {
+    BoundaryPoint bp = locateBoundaryPoint(t, out.face, out.a, "candidate", c.id, i);
+    o.fwd = faceDirAtPoint(t, out.face, bp, rayDir(out.b.u - out.a.u, out.b.v - out.a.v));
+  }
+  return o;
+}
+
+// The joints that may meet another pass: several joints at one vertex or edge, or a joint on an edge that a
+// polyline runs along. Returns their occurrences (rays computed only for these).
+std::vector<Occurrence> sharedJoints(const Built& b, std::vector<JointKey>& keys) {
+  std::sort(keys.begin(), keys.end());
+  std::vector<Occurrence> occ;
+  size_t shared = 0;
+  for (size_t i = 0; i + 1 < keys.size(); ++i)
+    shared += keys[i].key == keys[i + 1].key ? 2 : 0;
+  occ.reserve(shared + 16);
+  auto edgeHasRun = [&](int e) {
+    auto it = std::lower_bound(b.runs.begin(), b.runs.end(), e, [](const RunRec& r, int x) { return r.edge < x; });
+    return it != b.runs.end() && it->edge == e;
+  };
+  for (size_t i = 0; i < keys.size();) {
+    size_t k = i + 1;
+    while (k < keys.size() && keys[k].key == keys[i].key)
+      ++k;
+    const bool onEdge = (keys[i].key >> 32) == uint64_t(SurfaceLocation::Edge);
+    if (k - i >= 2 || (onEdge && edgeHasRun(int(keys[i].key & 0xffffffffu))))
+      for (size_t x = i; x < k; ++x)
+        occ.push_back(jointOccurrence(b, keys[x].poly, keys[x].piece));
+    i = k;
+  }
+  return occ;
+}
+
+// Collinear overlaps of positive length among the selected polylines, as candidate id pairs (a <= b).
+std::vector<std::pair<int, int>> selectionOverlaps(const Built& b) {
+  std::vector<std::pair<int, int>> out;
+  auto add = [&](int pa, int pb) {
+    int a = b.selection[pa], c = b.selection[pb];
+    out.emplace_back(std::min(a, c), std::max(a, c));
+  };
+  for (size_t i = 0; i < b.runs.size();) {
+    size_t k = i;
+    while (k < b.runs.size() && b.runs[k].edge == b.runs[i].edge)
+      ++k;
+    for (size_t x = i; x < k; ++x)
+      for (size_t y = x + 1; y < k; ++y)
+        add(b.runs[x].poly, b.runs[y].poly);
+    i = k;
+  }
+  for (size_t i = 0; i < b.chords.size();) {
+    size_t k = i;
+    while (k < b.chords.size() && b.chords[k].face == b.chords[i].face)
+      ++k;
+    for (size_t x = i; x < k; ++x)
+      for (size_t y = x + 1; y < k; ++y)
+        if (sameChord(b.chords[x].a, b.chords[x].b, b.chords[y].a, b.chords[y].b))
+          add(b.chords[x].poly, b.chords[y].poly);
+    i = k;
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+Rat cross(const Rat& ax, const Rat& ay, const Rat& bx, const Rat& by) {
+  return ax * by - ay * bx;
+}
+
+// Proper crossings of chords inside each face: one pass per chord at the crossing point.
+void faceCrossings(const Built& b, std::vector<Occurrence>& occ) {
+  for (size_t i = 0; i < b.chords.size();) {
+    size_t k = i;
+    while (k < b.chords.size() && b.chords[k].face == b.chords[i].face)
+      ++k;
+    for (size_t x = i; x < k; ++x) {
+      const ChordRec& p = b.chords[x];
+      const Rat pu = p.b.u - p.a.u, pv = p.b.v - p.a.v;
+      for (size_t y = x + 1; y < k; ++y) {
+        const ChordRec& q = b.chords[y];
+        const Rat qu = q.b.u - q.a.u, qv = q.b.v - q.a.v;
+        Rat oqa = cross(pu, pv, q.a.u - p.a.u, q.a.v - p.a.v), oqb = cross(pu, pv, q.b.u - p.a.u, q.b.v - p.a.v);
+        if (sign(oqa) * sign(oqb) >= 0) continue;
+        Rat opa = cross(qu, qv, p.a.u - q.a.u, p.a.v - q.a.v), opb = cross(qu, qv, p.b.u - q.a.u, p.b.v - q.a.v);
+        if (sign(opa) * sign(opb) >= 0) continue;
+        Rat sp = opa / (opa - opb), sq = oqa / (oqa - oqb);
+        Occurrence o;
+        o.loc.kind = SurfaceLocation::Face;
+        o.loc.id = p.face;
+        o.loc.p = FacePoint{p.a.u + sp * pu, p.a.v + sp * pv};
+        o.poly = p.poly;
+        o.pos = PolyPos{p.piece, sp};
+        o.fwd = rayDir(pu, pv);
+        o.back = turn(o.fwd, 2);
+        occ.push_back(o);
+        o.poly = q.poly;
+        o.pos = PolyPos{q.piece, sq};
+        o.fwd = rayDir(qu, qv);
+        o.back = turn(o.fwd, 2);
+        occ.push_back(o);
+      }
+    }
+    i = k;
+  }
+}
+
+bool interleave(const Occurrence& p, const Occurrence& q) {
+  return ccwBetween(p.back, q.back, p.fwd) != ccwBetween(p.back, q.fwd, p.fwd);
+}
+
+// Groups the passes by surface point; makes a node wherever two passes interleave and records the hits.
+void makeCrossings(Built& b, std::vector<Occurrence>& occ, std::vector<SurfaceLocation>& nodeLoc) {
+  std::sort(occ.begin(), occ.end(), occurrenceLess);
+  std::vector<Occurrence> passes;
+  for (size_t i = 0; i < occ.size();) {
+    size_t k = i + 1;
+    while (k < occ.size() && sameLocation(occ[k].loc, occ[i].loc))
+      ++k;
+    passes.clear();
+    for (size_t x = i; x < k; ++x)
+      if (passes.empty() || passes.back().poly != occ[x].poly || comparePos(passes.back().pos, occ[x].pos) != 0)
+        passes.push_back(occ[x]);
+    const SurfaceLocation loc = occ[i].loc;
+    i = k;
+    if (loc.kind == SurfaceLocation::Edge) {
+      auto range = std::equal_range(b.runs.begin(), b.runs.end(), RunRec{loc.id, -1, -1, -1},
+                                    [](const RunRec& x, const RunRec& y) { return x.edge < y.edge; });
+      for (auto r = range.first; r != range.second; ++r) {
+        Occurrence o;
+        o.loc = loc;
+        o.poly = r->poly;
+        o.pos = PolyPos{r->piece, (r->halfedge & 1) == 0 ? loc.t : Rat(1) - loc.t};
+        o.fwd = halfedgeDirAtEdge(r->halfedge);
+        o.back = turn(o.fwd, 2);
+        passes.push_back(o);
+      }
+    }
+    if (passes.size() < 2) continue;
+    bool crossing = false;
+    for (size_t x = 0; x < passes.size() && !crossing; ++x)
+      for (size_t y = x + 1; y < passes.size() && !crossing; ++y)
+        crossing = interleave(passes[x], passes[y]);
+    QL_ASSERT(crossing || loc.kind != SurfaceLocation::Face,
+              "chords of face " + std::to_string(loc.id) + " meet inside it without crossing");
+    if (!crossing) { // touching only: no node
+      Touch t;
+      t.loc = loc;
+      for (const Occurrence& o : passes)
+        t.passes.emplace_back(o.back, o.fwd);
+      b.touches.push_back(std::move(t));
+      continue;
+    }
+    const int node = b.numIrregular + int(nodeLoc.size());
+    nodeLoc.push_back(loc);
+    for (const Occurrence& o : passes) {
+      NodeHit h;
+      h.pos = o.pos;
+      h.node = node;
+      h.back = o.back;
+      h.fwd = o.fwd;
+      b.hits[o.poly].push_back(h);
+    }
+  }
+}
+
+// Adds the end hits of every polyline, sorts the hits and numbers the arcs.
+void makeArcs(Built& b) {
+  const QuadTopology& t = *b.topo;
+  auto irregularNode = [&](int v) {
+    auto it = std::lower_bound(t.irregularVertices.begin(), t.irregularVertices.end(), v);
+    QL_ASSERT(it != t.irregularVertices.end() && *it == v, "vertex " + std::to_string(v) + " is not irregular");
+    return int(it - t.irregularVertices.begin());
+  };
+  const int P = int(b.selection.size());
+  b.firstArc.assign(P + 1, 0);
+  b.arcPoly.clear();
+  for (int j = 0; j < P; ++j) {
+    const Candidate& c = b.set->candidates[b.selection[j]];
+    const int n = int(c.pieces.size());
+    NodeHit start, end;
+    start.pos = PolyPos{0, Rat(0)};
+    start.node = irregularNode(b.joints[j][0].id);
+    start.slot = fanSlot(t, c.pieces[0].halfedge);
+    end.pos = PolyPos{n, Rat(0)};
+    end.node = irregularNode(b.joints[j][n].id);
+    end.slot = fanSlot(t, c.pieces[n - 1].halfedge ^ 1);
+    std::vector<NodeHit>& hs = b.hits[j];
+    hs.push_back(start);
+    hs.push_back(end);
+    std::sort(hs.begin(), hs.end(), [](const NodeHit& x, const NodeHit& y) { return comparePos(x.pos, y.pos) < 0; });
+    for (size_t k = 1; k < hs.size(); ++k)
+      QL_ASSERT(comparePos(hs[k - 1].pos, hs[k].pos) < 0, "two nodes at one position of " + candidateText(c.id));
+    b.firstArc[j] = int(b.arcPoly.size());
+    for (size_t k = 0; k + 1 < hs.size(); ++k)
+      b.arcPoly.push_back(j);
+  }
+  b.firstArc[P] = int(b.arcPoly.size());
+}
+
+// The rotation system and its faces: next dart = the clockwise successor of the twin at the head node, which keeps
+// the face on the left (faces traced counter-clockwise seen from outside).
+void traceFaces(Built& b, int numNodes, std::vector<int>& dartNode) {
+  const int A = b.numArcs(), D = 2 * A;
+  dartNode.assign(D, -1);
+  std::vector<const NodeHit*> dartHit(D, nullptr);
+  std::vector<char> dartBack(D, 0);
+  for (int j = 0; j < int(b.selection.size()); ++j)
+    for (int a = b.firstArc[j]; a < b.firstArc[j + 1]; ++a) {
+      const int k = a - b.firstArc[j];
+      dartHit[2 * a] = &b.hits[j][k];
+      dartHit[2 * a + 1] = &b.hits[j][k + 1];
+      dartBack[2 * a + 1] = 1;
+      dartNode[2 * a] = b.hits[j][k].node;
+      dartNode[2 * a + 1] = b.hits[j][k + 1].node;
+    }
+  std::vector<int> start(numNodes + 1, 0);
+  for (int d = 0; d < D; ++d)
+    ++start[dartNode[d] + 1];
+  for (int v = 0; v < numNodes; ++v)
+    start[v + 1] += start[v];
+  std::vector<int> list(D), fill(start.begin(), start.end() - 1);
+  for (int d = 0; d < D; ++d)
+    list[fill[dartNode[d]]++] = d;
+  std::vector<int> posInNode(D);
+  b.nodeValence.assign(numNodes, 0);
+  for (int v = 0; v < numNodes; ++v) {
+    auto first = list.begin() + start[v], last = list.begin() + start[v + 1];
+    b.nodeValence[v] = int(last - first);
+    if (v < b.numIrregular) {
+      std::sort(first, last, [&](int x, int y) { return dartHit[x]->slot < dartHit[y]->slot; });
+      for (auto it = first; it + 1 < last; ++it)
+        QL_ASSERT(dartHit[*it]->slot != dartHit[*(it + 1)]->slot,
+                  "two arcs in one port slot at node " + std::to_string(v));
+    } else {
+      auto dir = [&](int d) { return dartBack[d] ? dartHit[d]->back : dartHit[d]->fwd; };
+      std::sort(first, last, [&](int x, int y) { return angleLess(dir(x), dir(y)); });
+      for (auto it = first; it + 1 < last; ++it)
+        QL_ASSERT(!(dir(*it) == dir(*(it + 1))), "two arcs leave node " + std::to_string(v) + " in one direction");
+    }
+    for (int i = start[v]; i < start[v + 1]; ++i)
+      posInNode[list[i]] = i - start[v];
+  }
+  b.cycleOfDart.assign(D, -1);
+  b.cycles.clear();
+  for (int d0 = 0; d0 < D; ++d0) {
+    if (b.cycleOfDart[d0] >= 0) continue;
+    const int c = int(b.cycles.size());
+    b.cycles.emplace_back();
+    int d = d0;
+    do {
+      b.cycleOfDart[d] = c;
+      b.cycles[c].push_back(d);
+      const int tw = d ^ 1, v = dartNode[tw], m = start[v + 1] - start[v];
+      d = list[start[v] + (posInNode[tw] + m - 1) % m];
+    } while (d != d0);
+  }
+}
+
+std::vector<int> cutCandidates(const Built& b, const std::vector<int>& cycles) {
+  std::vector<int> s;
+  for (int c : cycles)
+    for (int d : b.cycles[c])
+      s.push_back(b.selection[b.arcPoly[d / 2]]);
+  std::sort(s.begin(), s.end());
+  s.erase(std::unique(s.begin(), s.end()), s.end());
+  return s;
+}
+
+// Candidates of the whole set whose polylines pass through (or along the boundary of) given mesh faces.
+class FaceCandidateIndex {
+public:
+  FaceCandidateIndex(const QuadTopology& t, const CandidateSet& set) : stamp_(set.candidates.size(), 0) {
+    start_.assign(t.numFaces + 1, 0);
+    auto each = [&](auto&& fn) {
+      for (const Candidate& c : set.candidates)
+        for (const PolylinePiece& p : c.pieces) {
+          if (p.isEdge()) {
+            for (int h : {p.halfedge, p.halfedge ^ 1})
+              if (t.face[h] >= 0) fn(t.face[h], c.id);
+          } else {
+            fn(p.face, c.id);
+          }
+        }
+    };
+    each([&](int f, int) { ++start_[f + 1]; });
+    for (int f = 0; f < t.numFaces; ++f)
+      start_[f + 1] += start_[f];
+    ids_.resize(start_[t.numFaces]);
+    std::vector<int> fill(start_.begin(), start_.end() - 1);
+    each([&](int f, int id) { ids_[fill[f]++] = id; });
+  }
+  std::vector<int> collect(const std::vector<int>& faces, const std::vector<int>& exclude) {
+    ++round_;
+    for (int id : exclude)
+      stamp_[id] = round_;
+    std::vector<int> out;
+    for (int f : faces)
+      for (int i = start_[f]; i < start_[f + 1]; ++i)
+        if (stamp_[ids_[i]] != round_) {
+          stamp_[ids_[i]] = round_;
+          out.push_back(ids_[i]);
+        }
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+private:
+  std::vector<int> start_, ids_, stamp_;
+  int round_ = 0;
+};
+
+} // namespace
+
+LayoutCheck checkLayout(const Mesh& mesh, const QuadTopology& topo, const CandidateSet& candidates,
+                        const std::vector<int>& selectionIn, const ArrangementOptions& options) {
+  if (topo.boundaryLoops > 0)
+    throw InputError("the arrangement handles closed meshes only (the mesh has " + std::to_string(topo.boundaryLoops) +
+                     " boundary loops)");
+  Built b;
+  b.mesh = &mesh;
+  b.topo = &topo;
+  b.set = &candidates;
+  b.selection = selectionIn;
+  std::sort(b.selection.begin(), b.selection.end());
+  for (size_t i = 0; i < b.selection.size(); ++i) {
+    const int id = b.selection[i];
+    if (id < 0 || id >= int(candidates.candidates.size()))
+      throw InputError("selection names candidate " + std::to_string(id) + ", which does not exist");
+    if (i > 0 && b.selection[i - 1] == id) throw InputError("selection holds " + candidateText(id) + " twice");
+  }
+  b.numIrregular = int(topo.irregularVertices.size());
+  const int P = int(b.selection.size());
+  std::vector<JointKey> jointKeys;
+  readPolylines(b, jointKeys);
+  b.hits.assign(P, {});
+
+  LayoutCheck out;
+  auto irregularNodes = [&]() {
+    for (int v : topo.irregularVertices) {
+      LayoutNode n;
+      n.irregular = true;
+      n.vertex = v;
+      n.location = vertexLocation(v);
+      if (options.computeGeometry) n.position = mesh.point(Mesh::VertexHandle(v));
+      out.nodes.push_back(n);
+    }
+  };
+  auto jointPosition = [&](int j, int i) { return locationPosition(mesh, topo, b.joints[j][i]); };
+
+  const std::vector<std::pair<int, int>> overlaps = selectionOverlaps(b);
+  if (!overlaps.empty()) {
+    // Invalid: report the overlaps; arcs are the whole polylines (for display), no crossings, no patches.
+    irregularNodes();
+    makeArcs(b);
+    for (int j = 0; j < P; ++j) {
+      LayoutArc a;
+      a.node0 = b.hits[j].front().node;
+      a.node1 = b.hits[j].back().node;
+      a.candidate = b.selection[j];
+      if (options.computeGeometry)
+        for (int i = 0; i < int(b.joints[j].size()); ++i)
+          a.points.push_back(jointPosition(j, i));
+      out.arcs.push_back(std::move(a));
+    }
+    for (size_t v = 0; v < out.nodes.size(); ++v)
+      for (int j = 0; j < P; ++j)
+        out.nodes[v].valence += (b.hits[j].front().node == int(v)) + (b.hits[j].back().node == int(v));
+    if (options.collectDefects)
+      for (const auto& pr : overlaps) {
+        LayoutDefect d;
+        d.kind = LayoutDefect::Overlap;
+        d.cut.S = pr.first == pr.second ? std::vector<int>{pr.first} : std::vector<int>{pr.first, pr.second};
+        out.defects.push_back(d);
+      }
+    if (options.computeLabels) out.patchOfFace.assign(topo.numFaces, -1);
+    return out;
+  }
+
+  std::vector<Occurrence> occ = sharedJoints(b, jointKeys);
+  faceCrossings(b, occ);
+  std::vector<SurfaceLocation> crossLoc;
+  makeCrossings(b, occ, crossLoc);
+  makeArcs(b);
+  const int numNodes = b.numIrregular + int(crossLoc.size());
+  std::vector<int> dartNode;
+  traceFaces(b, numNodes, dartNode);
+
+  // Nodes, arcs, patches.
+  out.nodes.reserve(numNodes);
+  irregularNodes();
+  for (const SurfaceLocation& l : crossLoc) {
+    LayoutNode n;
+    n.location = l;
+    n.vertex = l.kind == SurfaceLocation::Vertex ? l.id : -1;
+    if (options.computeGeometry) n.position = locationPosition(mesh, topo, l);
+    out.nodes.push_back(n);
+  }
+  for (int v = 0; v < numNodes; ++v)
+    out.nodes[v].valence = b.nodeValence[v];
+  out.arcs.resize(b.numArcs());
+  for (int j = 0; j < P; ++j)
+    for (int a = b.firstArc[j]; a < b.firstArc[j + 1]; ++a) {
+      const NodeHit& h0 = b.hits[j][a - b.firstArc[j]];
+      const NodeHit& h1 = b.hits[j][a - b.firstArc[j] + 1];
+      LayoutArc& arc = out.arcs[a];
+      arc.node0 = h0.node;
+      arc.node1 = h1.node;
+      arc.candidate = b.selection[j];
+      if (!options.computeGeometry) continue;
+      arc.points.push_back(out.nodes[h0.node].position);
+      int i = h0.pos.piece + 1;
+      for (; i < h1.pos.piece || (i == h1.pos.piece && sign(h1.pos.s) > 0); ++i)
+        arc.points.push_back(jointPosition(j, i));
+      arc.points.push_back(out.nodes[h1.node].position);
+    }
+  const int F = int(b.cycles.size());
+  out.patches.resize(F);
+  bool allQuads = true;
+  std::vector<char> repeated(F, 0);
+  for (int c = 0; c < F; ++c) {
+    LayoutPatch& p = out.patches[c];
+    for (int d : b.cycles[c]) {
+      p.nodes.push_back(dartNode[d]);
+      p.arcs.push_back(d / 2);
+    }
+    std::vector<int> ns = p.nodes, as = p.arcs;
+    std::sort(ns.begin(), ns.end());
+    std::sort(as.begin(), as.end());
+    repeated[c] =
+        std::adjacent_find(ns.begin(), ns.end()) != ns.end() || std::adjacent_find(as.begin(), as.end()) != as.end();
+    p.quad = p.nodes.size() == 4 && !repeated[c];
+    allQuads = allQuads && p.quad;
+  }
+  out.euler = numNodes - b.numArcs() + F;
+  out.allDisks = b.numArcs() > 0 && out.euler == topo.euler;
+  out.valid = out.allDisks && allQuads;
+
+  // Regions: needed for labels, and for the cuts of bad faces that are not (known) simple disks.
+  const bool needRegions =
+      options.computeLabels || (options.collectDefects && !out.valid && b.numArcs() > 0 &&
+                                (!out.allDisks || std::find(repeated.begin(), repeated.end(), 1) != repeated.end()));
+  if (!needRegions) {
+    if (options.collectDefects && !out.valid)
+      for (int c = 0; c < F; ++c)
+        if (b.cycles[c].size() != 4) {
+          LayoutDefect d;
+          d.kind = LayoutDefect::BadDiskPatch;
+          d.patch = c;
+          d.cut.S = cutCandidates(b, {c});
+          out.defects.push_back(std::move(d));
+        }
+    return out;
+  }
+  RegionFinder regions(b);
+  if (options.computeLabels) {
+    out.patchOfFace.resize(topo.numFaces);
+    for (int f = 0; f < topo.numFaces; ++f) {
+      const RegionInfo& r = regions.region(regions.regionOfFaceCentroid(f));
+      out.patchOfFace[f] = r.cycles.empty() ? -1 : r.cycles.front();
+    }
+  }
+  if (!options.collectDefects || out.valid) return out;
+  std::unique_ptr<FaceCandidateIndex> index;
+  std::vector<char> regionDone;
+  auto badPatch = [&](int ri) {
+    if (int(regionDone.size()) <= ri) regionDone.resize(ri + 1, 0);
+    if (regionDone[ri]) return;
+    regionDone[ri] = 1;
+    const RegionInfo& r = regions.region(ri);
+    if (!index) index = std::make_unique<FaceCandidateIndex>(topo, candidates);
+    LayoutDefect d;
+    d.kind = LayoutDefect::BadPatch;
+    d.patch = r.cycles.front();
+    d.cut.S = cutCandidates(b, r.cycles);
+    d.cut.C = index->collect(r.faces, d.cut.S);
+    out.defects.push_back(std::move(d));
+  };
+  for (int c = 0; c < F; ++c) {
+    bool disk = out.allDisks;
+    int ri = -1;
+    if (!out.allDisks) {
+      ri = regions.regionOfCycle(c);
+      disk = regions.region(ri).disk();
+    }
+    if (disk && out.patches[c].quad) continue;
+    if (disk && !repeated[c]) {
+      LayoutDefect d;
+      d.kind = LayoutDefect::BadDiskPatch;
+      d.patch = c;
+      d.cut.S = cutCandidates(b, {c});
+      out.defects.push_back(std::move(d));
+      continue;
+    }
+    badPatch(ri >= 0 ? ri : regions.regionOfCycle(c));
+  }
+  return out;
+}
+
+} // namespace ql

@@ -1,0 +1,74 @@
+// Internal data of one arrangement build, shared by the graph part (arrangement.cpp) and the patch regions
+// (arrangement_regions.cpp). Not part of the library's interface.
+#pragma once
+#include <vector>
+
+#include "algo/arrangement_geometry.h"
+
+namespace ql {
+namespace arrangement_detail {
+
+// A position along a polyline: piece index and exact parameter s in [0, 1) along that piece
+// (the polyline's end is {numPieces, 0}).
+struct PolyPos {
+  int piece = 0;
+  Rat s;
+};
+inline int comparePos(const PolyPos& a, const PolyPos& b) {
+  if (a.piece != b.piece) return a.piece < b.piece ? -1 : 1;
+  return cmp(a.s, b.s);
+}
+
+// A face piece of a selected polyline.
+struct ChordRec {
+  int face = -1, poly = -1, piece = -1;
+  FacePoint a, b;
+};
+
+// An edge piece of a selected polyline.
+struct RunRec {
+  int edge = -1, poly = -1, piece = -1, halfedge = -1;
+};
+
+// A node met along a polyline.
+struct NodeHit {
+  PolyPos pos;
+  int node = -1;
+  int slot = -1;    // at an irregular node: fan slot of the arc's halfedge
+  RayDir back, fwd; // at a crossing: directions back along and forward along the polyline
+};
+
+// A point where passes of polylines meet without any two of them interleaving: no node (ALGORITHM.md 6). Read as
+// the polylines pulled apart, it joins the regions on either side of the gap (see arrangement_regions.h).
+struct Touch {
+  SurfaceLocation loc;
+  std::vector<std::pair<RayDir, RayDir>> passes; // (back, fwd) of each pass, in the point's local frame
+};
+
+// Everything the regions need about one arrangement.
+struct Built {
+  const Mesh* mesh = nullptr;
+  const QuadTopology* topo = nullptr;
+  const CandidateSet* set = nullptr;
+  std::vector<int> selection;                       // candidate ids, ascending; poly j = selection[j]
+  std::vector<ChordRec> chords;                     // sorted by (face, poly, piece)
+  std::vector<RunRec> runs;                         // sorted by (edge, poly, piece)
+  std::vector<std::vector<SurfaceLocation>> joints; // per poly: start of piece i (i < n) and the end (i = n)
+  std::vector<std::vector<int>> pieceRec;           // per poly, per piece: index into chords or runs
+  std::vector<std::vector<NodeHit>> hits;           // per poly: nodes along it, sorted by position (ends included)
+  std::vector<int> firstArc;                        // per poly: its first arc; arcs of poly j end at firstArc[j+1]
+  std::vector<int> arcPoly;                         // per arc: its poly
+  std::vector<int> nodeVertex;                      // per node: mesh vertex (irregular node or crossing at a vertex)
+  std::vector<int> nodeValence;                     // per node: number of darts
+  int numIrregular = 0;                             // nodes 0..numIrregular-1 are topo.irregularVertices
+  std::vector<int> cycleOfDart;                     // per dart (2 * arc + 1 for the reverse): traced face
+  std::vector<std::vector<int>> cycles;             // per traced face: its darts in order
+  std::vector<Touch> touches;                       // touching points (no node)
+
+  // The arc of poly j holding position pos, which must lie strictly between two nodes.
+  int arcAt(int poly, const PolyPos& pos) const;
+  int numArcs() const { return int(arcPoly.size()); }
+};
+
+} // namespace arrangement_detail
+} // namespace ql

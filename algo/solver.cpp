@@ -1,0 +1,180 @@
+// solveLayout: input checks, dispatch to the two solvers, and the helpers they share.
+#include "algo/solver.h"
+
+#include <algorithm>
+
+#include "algo/error.h"
+#include "algo/solver_internal.h"
+
+namespace ql {
+
+const char* toString(SolverMethod m) {
+  switch (m) {
+  case SolverMethod::BranchAndBound: return "bnb";
+  case SolverMethod::GlpkNoGood: return "glpk-nogood";
+  }
+  return "?";
+}
+
+const char* toString(SolverStatus s) {
+  switch (s) {
+  case SolverStatus::Optimal: return "optimal";
+  case SolverStatus::LimitReached: return "limit";
+  case SolverStatus::Cancelled: return "cancelled";
+  case SolverStatus::Infeasible: return "infeasible";
+  }
+  return "?";
+}
+
+namespace detail {
+namespace {
+
+// Throws InputError when an id list names a candidate outside [0, n).
+void checkIds(const std::vector<int>& ids, int n, const std::string& what) {
+  for (int id : ids)
+    if (id < 0 || id >= n)
+      throw InputError(what + ": candidate " + std::to_string(id) + " out of range [0, " + std::to_string(n) + ")");
+}
+
+} // namespace
+
+void validateInput(const LayoutProblem& problem, const SolverOptions& options) {
+  const int n = int(problem.candidates.size());
+  if (problem.numPorts < 0) throw InputError("problem: negative port count " + std::to_string(problem.numPorts));
+  for (int i = 0; i < n; ++i) {
+    const MatchingEdge& c = problem.candidates[i];
+    for (int p : {c.a, c.b})
+      if (p < 0 || p >= problem.numPorts)
+        throw InputError("candidate " + std::to_string(i) + ": port " + std::to_string(p) + " out of range [0, " +
+                         std::to_string(problem.numPorts) + ")");
+    if (c.a == c.b) throw InputError("candidate " + std::to_string(i) + ": both ends are port " + std::to_string(c.a));
+  }
+  checkIds(options.forceIn, n, "forceIn");
+  checkIds(options.forceOut, n, "forceOut");
+  for (size_t k = 0; k < options.initialCuts.size(); ++k) {
+    checkIds(options.initialCuts[k].S, n, "initial cut " + std::to_string(k));
+    checkIds(options.initialCuts[k].C, n, "initial cut " + std::to_string(k));
+  }
+  checkIds(options.incumbent, n, "incumbent");
+  if (!options.incumbent.empty() && !isPerfect(problem, options.incumbent))
+    throw InputError("incumbent: not a perfect matching of the " + std::to_string(problem.numPorts) + " ports");
+  if (options.maxTies < 1) throw InputError("maxTies: " + std::to_string(options.maxTies) + " is below 1");
+}
+
+bool normalizeCut(SelectionCut& cut) {
+  for (auto* v : {&cut.S, &cut.C}) {
+    std::sort(v->begin(), v->end());
+    v->erase(std::unique(v->begin(), v->end()), v->end());
+  }
+  for (int s : cut.S)
+    if (std::binary_search(cut.C.begin(), cut.C.end(), s)) return false;
+  return true;
+}
+
+std::string idList(const std::vector<int>& ids) {
+  std::string s = "{";
+  for (size_t i = 0; i < ids.size(); ++i) s += (i ? ", " : "") + std::to_string(ids[i]);
+  return s + "}";
+}
+
+std::string fixingsText(const SolverOptions& options) {
+  return "forceIn " + idList(options.forceIn) + " and forceOut " + idList(options.forceOut);
+}
+
+int64_t selectionEnergy(const LayoutProblem& problem, const std::vector<int>& selection) {
+  int64_t e = 0;
+  for (int id : selection) e += problem.candidates[id].weight;
+  return e;
+}
+
+bool isPerfect(const LayoutProblem& problem, const std::vector<int>& selection) {
+  std::vector<int> cover(problem.numPorts, 0);
+  for (int id : selection) {
+    ++cover[problem.candidates[id].a];
+    ++cover[problem.candidates[id].b];
+  }
+  return std::all_of(cover.begin(), cover.end(), [](int c) { return c == 1; });
+}
+
+bool respectsFixings(const std::vector<int>& selection, const SolverOptions& options) {
+  std::vector<int> sorted = selection;
+  std::sort(sorted.begin(), sorted.end());
+  for (int id : options.forceIn)
+    if (!std::binary_search(sorted.begin(), sorted.end(), id)) return false;
+  for (int id : options.forceOut)
+    if (std::binary_search(sorted.begin(), sorted.end(), id)) return false;
+  return true;
+}
+
+int CutPool::add(SelectionCut cut) {
+  if (!normalizeCut(cut)) return -1;
+  auto key = std::make_pair(cut.S, cut.C);
+  if (index_.count(key)) return -1;
+  const int k = int(cuts_.size());
+  index_.emplace(std::move(key), k);
+  if (cut.S.empty())
+    emptyS_.push_back(k);
+  else
+    bySFirst_[cut.S.front()].push_back(k);
+  cuts_.push_back(std::move(cut));
+  return k;
+}
+
+bool violates(const SelectionCut& cut, const std::vector<char>& member) {
+  for (int s : cut.S)
+    if (!member[s]) return false;
+  for (int c : cut.C)
+    if (member[c]) return false;
+  return true;
+}
+
+std::vector<int> CutPool::violated(const std::vector<int>& selection, const std::vector<char>& member) const {
+  std::vector<int> out;
+  for (int k : emptyS_)
+    if (violates(cuts_[k], member)) out.push_back(k);
+  for (int id : selection)
+    for (int k : bySFirst_[id])
+      if (violates(cuts_[k], member)) out.push_back(k);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+SolveControl::SolveControl(const SolverOptions& options) : options_(options), start_(Clock::now()) {}
+
+bool SolveControl::cancelled() const { return options_.cancel && options_.cancel->load(std::memory_order_relaxed); }
+
+bool SolveControl::timeUp() const { return options_.timeLimitSeconds >= 0 && remainingMs() <= 0; }
+
+double SolveControl::remainingMs() const {
+  if (options_.timeLimitSeconds < 0) return 1e18;
+  double used = std::chrono::duration<double, std::milli>(Clock::now() - start_).count();
+  return options_.timeLimitSeconds * 1000.0 - used;
+}
+
+void SolveControl::progress(const SolverProgress& p, bool force) {
+  if (!options_.progress) return;
+  auto now = Clock::now();
+  if (!force && progressed_ && now - lastProgress_ < std::chrono::milliseconds(20)) return;
+  progressed_ = true;
+  lastProgress_ = now;
+  options_.progress(p);
+}
+
+void recordStep(const SolverOptions& options, SolverResult& result, SolverStep step) {
+  if (!options.recordSteps || int64_t(result.steps.size()) >= options.maxRecordedSteps) return;
+  result.steps.push_back(std::move(step));
+}
+
+} // namespace detail
+
+SolverResult solveLayout(const LayoutProblem& problem, const SelectionOracle& oracle, const SolverOptions& options) {
+  detail::validateInput(problem, options);
+  if (!oracle) throw InputError("solveLayout: no selection oracle given");
+  switch (options.method) {
+  case SolverMethod::BranchAndBound: return detail::solveBranchAndBound(problem, oracle, options);
+  case SolverMethod::GlpkNoGood: return detail::solveGlpkNoGood(problem, oracle, options);
+  }
+  throw InputError("solveLayout: unknown solver method");
+}
+
+} // namespace ql

@@ -1,0 +1,505 @@
+// Best-first branch-and-bound over perfect matchings (ALGORITHM.md 7 and 7.1).
+//
+// A node is a set of fixings (candidates in / out); its bound is the minimum-weight perfect matching under them.
+// Branching on a cut (S, C) or on a whole selection (Lawler-Murty) partitions the node's matchings into children
+// that together hold every matching except those violating the cut. Children are produced lazily: one heap entry
+// (a "generator") stands for the not yet evaluated children of one branching and yields them one at a time, in
+// the order of a cheap lower bound from the parent's dual solution (the reduced costs: a child that drops s = uv
+// must cover u and v by other edges, a child that forces c in pays c's reduced cost). The heap order is
+// (bound, creation order): deterministic.
+#include <algorithm>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "algo/error.h"
+#include "algo/matching.h"
+#include "algo/solver.h"
+#include "algo/solver_internal.h"
+#include "algo/solver_relaxation.h"
+
+namespace ql {
+namespace detail {
+namespace {
+
+constexpr int64_t kInf = INT64_MAX / 4;
+
+// Fixings added by one node on top of its parent's: inList[0..inCount) in, outList[0..outCount) out, and `extra`.
+struct FixLink {
+  std::shared_ptr<const FixLink> parent;
+  std::shared_ptr<const std::vector<int>> inList;
+  int inCount = 0;
+  std::shared_ptr<const std::vector<int>> outList;
+  int outCount = 0;
+  int extra = -1;
+  bool extraIn = false;
+};
+
+// The children of one branching on (S, C) (C empty for Lawler-Murty): child t < |S| fixes S[0..t) in and S[t]
+// out; child |S| + j fixes all of S in, C[0..j) out and C[j] in. S and C hold only members not yet fixed.
+struct Branching {
+  std::shared_ptr<const FixLink> parent;
+  std::shared_ptr<const std::vector<int>> S, C;
+  std::vector<std::pair<int64_t, int>> queue; // (lower bound, child index) of the feasible children, ascending
+  // The fixings of child t.
+  std::shared_ptr<const FixLink> child(int t) const {
+    auto link = std::make_shared<FixLink>();
+    link->parent = parent;
+    link->inList = S;
+    const int s = int(S->size());
+    if (t < s) {
+      link->inCount = t;
+      link->extra = (*S)[t];
+      link->extraIn = false;
+    } else {
+      link->inCount = s;
+      link->outList = C;
+      link->outCount = t - s;
+      link->extra = (*C)[t - s];
+      link->extraIn = true;
+    }
+    return link;
+  }
+};
+
+// A heap entry: either an evaluated node (fix + matching) or a generator of a branching's children from `next`.
+struct Node {
+  int64_t bound = 0;
+  int64_t order = 0;
+  std::shared_ptr<const FixLink> fix;    // evaluated node
+  std::vector<int> matching;             // evaluated node: its relaxation solution
+  std::vector<int64_t> alt;              // evaluated node: per matching[i], 4 x the cheapest way to avoid it
+  std::shared_ptr<const Branching> gen;  // generator
+  int next = 0;                          // generator: index into gen->queue of the next child to yield
+};
+
+// Heap comparator: true when x comes after y (min-heap on (bound, order)).
+struct ComesAfter {
+  bool operator()(const Node& x, const Node& y) const {
+    return x.bound != y.bound ? x.bound > y.bound : x.order > y.order;
+  }
+};
+
+enum class Stop { None, Cancel, Time, Nodes };
+
+class BranchAndBound {
+public:
+  BranchAndBound(const LayoutProblem& problem, const SelectionOracle& oracle, const SolverOptions& options)
+      : problem_(problem), oracle_(oracle), options_(options), control_(options), n_(int(problem.candidates.size())),
+        pool_(n_), fixState_(n_, 0), member_(n_, 0), allowed_(n_, 1), altOf_(n_, kInf),
+        ofPort_(problem.numPorts) {
+    for (int id = 0; id < n_; ++id) {
+      ofPort_[problem.candidates[id].a].push_back(id);
+      ofPort_[problem.candidates[id].b].push_back(id);
+    }
+  }
+
+  SolverResult run();
+
+private:
+  const LayoutProblem& problem_;
+  const SelectionOracle& oracle_;
+  const SolverOptions& options_;
+  SolveControl control_;
+  const int n_;
+  CutPool pool_;
+  SolverResult result_;
+  std::vector<Node> heap_;
+  int64_t nextOrder_ = 0;
+  std::vector<char> fixState_; // per candidate: 0 free, 1 in, 2 out (for the node being handled)
+  std::vector<int> touched_;   // candidates with fixState_ != 0
+  std::vector<char> member_;   // per candidate: in the selection being examined
+  std::vector<char> allowed_;  // scratch for the matching
+  std::vector<int64_t> rc4_;   // reduced costs x 4 of the last relaxation
+  int64_t rcOwner_ = -1;       // order of the node whose relaxation rc4_ holds
+  std::vector<int64_t> altOf_; // per candidate: its `alt` in the node being examined (kInf elsewhere)
+  std::vector<std::vector<int>> ofPort_; // port -> candidate ids
+  bool haveIncumbent_ = false;
+  std::vector<int> incumbent_;
+  int64_t incumbentEnergy_ = 0;
+  bool optimal_ = false; // an optimum is proven; now collecting ties
+  int64_t optimum_ = 0;
+  bool tiesFull_ = false;
+
+  void push(Node node) {
+    heap_.push_back(std::move(node));
+    std::push_heap(heap_.begin(), heap_.end(), ComesAfter());
+  }
+  Node pop() {
+    std::pop_heap(heap_.begin(), heap_.end(), ComesAfter());
+    Node node = std::move(heap_.back());
+    heap_.pop_back();
+    return node;
+  }
+  // Sets fixState_ from a chain of fixings.
+  void loadFixings(const FixLink* link);
+  // Minimum-weight perfect matching under fixState_ (its reduced costs in rc4_).
+  MatchingResult relax();
+  // Makes an evaluated node from a relaxation result (rc4_ must belong to it).
+  Node evaluated(MatchingResult r, std::shared_ptr<const FixLink> fix);
+  // Examines an evaluated node's matching: pool, oracle, then ties or branching.
+  void examine(const Node& node);
+  // Children counted by a cut's members not yet fixed (its cost as a branching rule).
+  int branchCost(const SelectionCut& cut) const;
+  // Pushes the generator of the children of a branching on (S, C) below `node`.
+  void branch(const Node& node, const std::vector<int>& S, const std::vector<int>& C);
+  // Lawler-Murty on the whole selection, with the members named by `cuts` first.
+  void branchOnSelection(const Node& node, const std::vector<int>& selection, const std::vector<SelectionCut>& cuts);
+  void reportProgress(bool force);
+  void finish(Stop stop);
+};
+
+void BranchAndBound::loadFixings(const FixLink* link) {
+  for (int id : touched_) fixState_[id] = 0;
+  touched_.clear();
+  auto set = [&](int id, char v) {
+    if (fixState_[id] == 0) touched_.push_back(id);
+    QL_ASSERT(fixState_[id] == 0 || fixState_[id] == v, "contradicting fixings of candidate " + std::to_string(id));
+    fixState_[id] = v;
+  };
+  for (; link; link = link->parent.get()) {
+    for (int i = 0; i < link->inCount; ++i) set((*link->inList)[i], 1);
+    for (int i = 0; i < link->outCount; ++i) set((*link->outList)[i], 2);
+    if (link->extra >= 0) set(link->extra, link->extraIn ? 1 : 2);
+  }
+}
+
+MatchingResult BranchAndBound::relax() {
+  std::vector<int> forced;
+  for (int id : touched_) {
+    if (fixState_[id] == 1) forced.push_back(id);
+    if (fixState_[id] == 2) allowed_[id] = 0;
+  }
+  std::sort(forced.begin(), forced.end());
+  MatchingResult r =
+      minWeightPerfectMatchingWithDuals(problem_.numPorts, problem_.candidates, &allowed_, &forced, &rc4_);
+  for (int id : touched_) allowed_[id] = 1;
+  ++result_.relaxations;
+  rcOwner_ = -1;
+  return r;
+}
+
+Node BranchAndBound::evaluated(MatchingResult r, std::shared_ptr<const FixLink> fix) {
+  Node node;
+  node.bound = r.weight;
+  node.order = nextOrder_++;
+  node.fix = std::move(fix);
+  node.matching = std::move(r.edges);
+  node.alt.resize(node.matching.size());
+  // To drop s = uv, a matching must cover u and v by other usable edges: one u-v edge, or one at each end.
+  for (size_t i = 0; i < node.matching.size(); ++i) {
+    const int s = node.matching[i];
+    const int u = problem_.candidates[s].a, v = problem_.candidates[s].b;
+    int64_t both = kInf, atU = kInf, atV = kInf;
+    for (int e : ofPort_[u]) {
+      if (e == s || rc4_[e] < 0) continue;
+      const MatchingEdge& c = problem_.candidates[e];
+      if ((c.a == u ? c.b : c.a) == v)
+        both = std::min(both, rc4_[e]);
+      else
+        atU = std::min(atU, rc4_[e]);
+    }
+    for (int e : ofPort_[v]) {
+      if (e == s || rc4_[e] < 0) continue;
+      const MatchingEdge& c = problem_.candidates[e];
+      if ((c.a == v ? c.b : c.a) != u) atV = std::min(atV, rc4_[e]);
+    }
+    node.alt[i] = std::min(both, atU >= kInf || atV >= kInf ? kInf : atU + atV);
+  }
+  rcOwner_ = node.order;
+  return node;
+}
+
+int BranchAndBound::branchCost(const SelectionCut& cut) const {
+  int cost = 0;
+  for (int s : cut.S) cost += fixState_[s] != 1;
+  for (int c : cut.C) cost += fixState_[c] != 2;
+  return cost;
+}
+
+void BranchAndBound::branch(const Node& node, const std::vector<int>& S, const std::vector<int>& C) {
+  auto b = std::make_shared<Branching>();
+  b->parent = node.fix;
+  auto freeS = std::make_shared<std::vector<int>>();
+  auto freeC = std::make_shared<std::vector<int>>();
+  for (int s : S)
+    if (fixState_[s] != 1) freeS->push_back(s);
+  for (int c : C)
+    if (fixState_[c] != 2) freeC->push_back(c);
+  // Lower bounds of the children: dropping S[t] costs its `alt`, forcing C[j] in its reduced cost (known only
+  // while rc4_ belongs to this node). Children that cannot be completed are not made.
+  const bool fresh = rcOwner_ == node.order;
+  for (int t = 0; t < int(freeS->size()); ++t) {
+    const int64_t alt = altOf_[(*freeS)[t]];
+    if (alt >= kInf) continue;
+    b->queue.emplace_back(node.bound + (alt + 3) / 4, t);
+  }
+  for (int j = 0; j < int(freeC->size()); ++j) {
+    const int64_t rc = fresh ? rc4_[(*freeC)[j]] : 0;
+    if (rc < 0) continue;
+    b->queue.emplace_back(node.bound + (rc + 3) / 4, int(freeS->size()) + j);
+  }
+  std::sort(b->queue.begin(), b->queue.end());
+  b->S = std::move(freeS);
+  b->C = std::move(freeC);
+  if (b->queue.empty()) return; // every matching of this node violates the cut: nothing is left
+  Node gen;
+  gen.bound = b->queue.front().first;
+  gen.order = nextOrder_++;
+  gen.gen = std::move(b);
+  push(std::move(gen));
+}
+
+void BranchAndBound::branchOnSelection(const Node& node, const std::vector<int>& selection,
+                                       const std::vector<SelectionCut>& cuts) {
+  std::vector<int> ordered;
+  std::vector<char> taken(n_, 0);
+  for (const SelectionCut& cut : cuts)
+    for (int s : cut.S)
+      if (s >= 0 && s < n_ && member_[s] && !taken[s]) {
+        taken[s] = 1;
+        ordered.push_back(s);
+      }
+  for (int s : selection)
+    if (!taken[s]) ordered.push_back(s);
+  branch(node, ordered, {});
+}
+
+void BranchAndBound::examine(const Node& node) {
+  const std::vector<int>& sel = node.matching;
+  for (size_t i = 0; i < sel.size(); ++i) {
+    member_[sel[i]] = 1;
+    altOf_[sel[i]] = node.alt[i];
+  }
+  struct Clear {
+    std::vector<char>& m;
+    std::vector<int64_t>& alt;
+    const std::vector<int>& s;
+    ~Clear() {
+      for (int id : s) m[id] = 0, alt[id] = kInf;
+    }
+  } clear{member_, altOf_, sel};
+
+  SolverStep step;
+  step.bound = node.bound;
+  if (options_.recordSteps) step.selection = sel;
+
+  // A pooled cut rejects the matching without asking the oracle.
+  std::vector<int> violated = pool_.violated(sel, member_);
+  if (!violated.empty()) {
+    int best = violated[0];
+    for (int k : violated)
+      if (branchCost(pool_.cuts()[k]) < branchCost(pool_.cuts()[best])) best = k;
+    step.fromPool = true;
+    step.cuts = {pool_.cuts()[best]};
+    recordStep(options_, result_, std::move(step));
+    branch(node, pool_.cuts()[best].S, pool_.cuts()[best].C);
+    return;
+  }
+
+  SelectionCheck check = oracle_(sel);
+  ++result_.validityChecks;
+  if (!optimal_) ++result_.M;
+  step.valid = check.valid;
+  step.cuts = check.cuts;
+  recordStep(options_, result_, std::move(step));
+
+  if (check.valid) {
+    if (!optimal_) {
+      optimal_ = true;
+      optimum_ = node.bound;
+    }
+    QL_ASSERT(node.bound == optimum_, "a tie with a different energy");
+    result_.ties.push_back(sel);
+    if (int(result_.ties.size()) >= options_.maxTies) {
+      tiesFull_ = true;
+      return;
+    }
+    branchOnSelection(node, sel, {});
+    return;
+  }
+
+  // Pool the oracle's cuts; branch on the violated one with the fewest children.
+  const SelectionCut* best = nullptr;
+  int bestCost = 0;
+  std::vector<SelectionCut> normalized;
+  normalized.reserve(check.cuts.size());
+  for (const SelectionCut& raw : check.cuts) {
+    SelectionCut cut = raw;
+    for (int id : cut.S) QL_ASSERT(id >= 0 && id < n_, "oracle cut names candidate " + std::to_string(id));
+    for (int id : cut.C) QL_ASSERT(id >= 0 && id < n_, "oracle cut names candidate " + std::to_string(id));
+    if (!normalizeCut(cut)) continue;
+    pool_.add(cut);
+    normalized.push_back(std::move(cut));
+  }
+  for (const SelectionCut& cut : normalized) {
+    if (!violates(cut, member_)) continue;
+    int cost = branchCost(cut);
+    if (!best || cost < bestCost) {
+      best = &cut;
+      bestCost = cost;
+    }
+  }
+  if (best)
+    branch(node, best->S, best->C);
+  else
+    branchOnSelection(node, sel, normalized);
+}
+
+void BranchAndBound::reportProgress(bool force) {
+  if (!options_.progress) return;
+  SolverProgress p;
+  p.nodes = result_.nodes;
+  p.leastOpenBound = heap_.empty() ? (optimal_ ? optimum_ : 0) : heap_.front().bound;
+  p.hasIncumbent = optimal_ || haveIncumbent_;
+  p.incumbent = optimal_ ? optimum_ : incumbentEnergy_;
+  control_.progress(p, force);
+}
+
+SolverResult BranchAndBound::run() {
+  for (const SelectionCut& cut : options_.initialCuts) pool_.add(cut);
+
+  // Root fixings.
+  std::vector<int> in = options_.forceIn, out = options_.forceOut;
+  for (auto* v : {&in, &out}) {
+    std::sort(v->begin(), v->end());
+    v->erase(std::unique(v->begin(), v->end()), v->end());
+  }
+  for (int id : in)
+    if (std::binary_search(out.begin(), out.end(), id)) {
+      result_.status = SolverStatus::Infeasible;
+      result_.failure = "candidate " + std::to_string(id) + " is in both forceIn and forceOut";
+      result_.cutPool = pool_.cuts();
+      return std::move(result_);
+    }
+  auto root = std::make_shared<FixLink>();
+  root->inList = std::make_shared<const std::vector<int>>(in);
+  root->inCount = int(in.size());
+  root->outList = std::make_shared<const std::vector<int>>(out);
+  root->outCount = int(out.size());
+
+  if (!options_.incumbent.empty() && respectsFixings(options_.incumbent, options_)) {
+    haveIncumbent_ = true;
+    incumbent_ = options_.incumbent;
+    std::sort(incumbent_.begin(), incumbent_.end());
+    incumbentEnergy_ = selectionEnergy(problem_, incumbent_);
+  }
+
+  loadFixings(root.get());
+  MatchingResult r = relax();
+  if (!r.feasible) {
+    result_.status = SolverStatus::Infeasible;
+    result_.failure = "no perfect matching of the " + std::to_string(problem_.numPorts) + " ports by the " +
+                      std::to_string(n_) + " candidates with " + fixingsText(options_);
+    result_.cutPool = pool_.cuts();
+    return std::move(result_);
+  }
+  push(evaluated(std::move(r), root));
+  reportProgress(true);
+
+  Stop stop = Stop::None;
+  while (!heap_.empty() && !tiesFull_) {
+    const Node& top = heap_.front();
+    if (optimal_ && top.bound > optimum_) break;
+    if (!optimal_ && haveIncumbent_ && top.bound > incumbentEnergy_) break;
+    if (control_.cancelled()) {
+      stop = Stop::Cancel;
+      break;
+    }
+    if (control_.timeUp()) {
+      stop = Stop::Time;
+      break;
+    }
+    if (options_.nodeLimit >= 0 && result_.nodes >= options_.nodeLimit) {
+      stop = Stop::Nodes;
+      break;
+    }
+    Node node = pop();
+    if (node.gen) {
+      // Yield the generator's next child and evaluate it.
+      auto gen = node.gen;
+      const int64_t lowerBound = gen->queue[node.next].first;
+      auto link = gen->child(gen->queue[node.next].second);
+      if (node.next + 1 < int(gen->queue.size())) {
+        ++node.next;
+        node.bound = gen->queue[node.next].first;
+        push(std::move(node));
+      }
+      loadFixings(link.get());
+      MatchingResult cr = relax();
+      if (!cr.feasible) {
+        ++result_.nodes;
+        continue;
+      }
+      QL_ASSERT(cr.weight >= lowerBound, "a child's matching is below its dual lower bound");
+      Node child = evaluated(std::move(cr), std::move(link));
+      const bool later = (!heap_.empty() && ComesAfter()(child, heap_.front())) ||
+                         (optimal_ && child.bound > optimum_) ||
+                         (!optimal_ && haveIncumbent_ && child.bound > incumbentEnergy_);
+      if (later) {
+        push(std::move(child));
+        continue;
+      }
+      ++result_.nodes;
+      examine(child);
+    } else {
+      loadFixings(node.fix.get());
+      ++result_.nodes;
+      examine(node);
+    }
+    reportProgress(false);
+  }
+  finish(stop);
+  return std::move(result_);
+}
+
+void BranchAndBound::finish(Stop stop) {
+  result_.cutPool = pool_.cuts();
+  if (optimal_) {
+    result_.status = SolverStatus::Optimal;
+    result_.best = result_.ties.front();
+    result_.energy = optimum_;
+    result_.gap = 0;
+  } else if (stop != Stop::None) {
+    result_.status = stop == Stop::Cancel ? SolverStatus::Cancelled : SolverStatus::LimitReached;
+    const int64_t least = heap_.front().bound;
+    std::string why = stop == Stop::Cancel ? "cancelled"
+                      : stop == Stop::Time ? "time limit of " + std::to_string(options_.timeLimitSeconds) + " s reached"
+                                           : "node limit of " + std::to_string(options_.nodeLimit) + " reached";
+    why += " after " + std::to_string(result_.nodes) + " nodes, least open bound " + std::to_string(least);
+    if (haveIncumbent_) {
+      result_.best = incumbent_;
+      result_.energy = incumbentEnergy_;
+      result_.ties = {incumbent_};
+      result_.gap = incumbentEnergy_ - least;
+      why += ", incumbent " + std::to_string(incumbentEnergy_);
+    } else {
+      why += ", no valid selection found";
+    }
+    result_.failure = why;
+  } else if (haveIncumbent_) {
+    // Every open node's bound exceeds the incumbent (or none is left): the incumbent is optimal.
+    result_.status = SolverStatus::Optimal;
+    result_.best = incumbent_;
+    result_.energy = incumbentEnergy_;
+    result_.ties = {incumbent_};
+    result_.gap = 0;
+  } else {
+    result_.status = SolverStatus::Infeasible;
+    result_.failure = "no selection with " + fixingsText(options_) + " is valid (" + std::to_string(result_.nodes) +
+                      " nodes, " + std::to_string(result_.validityChecks) + " validity checks)";
+  }
+  reportProgress(true);
+}
+
+} // namespace
+
+SolverResult solveBranchAndBound(const LayoutProblem& problem, const SelectionOracle& oracle,
+                                 const SolverOptions& options) {
+  BranchAndBound bnb(problem, oracle, options);
+  return bnb.run();
+}
+
+} // namespace detail
+} // namespace ql

@@ -1,0 +1,85 @@
+// Pieces shared by the two solvers of solver.h: input checks, the cut pool, limits and progress.
+#pragma once
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "algo/solver.h"
+
+namespace ql {
+namespace detail {
+
+// Throws InputError when a candidate names an unknown port, or an option names an unknown candidate.
+void validateInput(const LayoutProblem& problem, const SolverOptions& options);
+
+// Sorted, duplicate-free copy of a cut; returns false when S and C share a candidate (never violated).
+bool normalizeCut(SelectionCut& cut);
+
+// "{1, 4, 7}" for messages.
+std::string idList(const std::vector<int>& ids);
+
+// The fixings as text, e.g. "forceIn {3} and forceOut {}".
+std::string fixingsText(const SolverOptions& options);
+
+// Sum of the candidate weights of a selection.
+int64_t selectionEnergy(const LayoutProblem& problem, const std::vector<int>& selection);
+
+// True when every port lies in exactly one candidate of the selection.
+bool isPerfect(const LayoutProblem& problem, const std::vector<int>& selection);
+
+// True when the selection holds every forceIn candidate and no forceOut one.
+bool respectsFixings(const std::vector<int>& selection, const SolverOptions& options);
+
+// A set of cuts, kept in insertion order, with a fast test of which pooled cuts a selection violates.
+class CutPool {
+public:
+  explicit CutPool(int numCandidates) : bySFirst_(numCandidates) {}
+  // Adds a cut (normalized first); returns its index, or -1 when it is a duplicate or never violated.
+  int add(SelectionCut cut);
+  const std::vector<SelectionCut>& cuts() const { return cuts_; }
+  // Indices of the pooled cuts violated by a selection given as a membership flag per candidate, ascending.
+  std::vector<int> violated(const std::vector<int>& selection, const std::vector<char>& member) const;
+
+private:
+  std::vector<SelectionCut> cuts_;
+  std::map<std::pair<std::vector<int>, std::vector<int>>, int> index_;
+  std::vector<std::vector<int>> bySFirst_; // candidate -> cuts whose smallest S member it is
+  std::vector<int> emptyS_;                // cuts with an empty S (violated when no C member is selected)
+};
+
+// True when the selection (membership flags) holds all of S and none of C.
+bool violates(const SelectionCut& cut, const std::vector<char>& member);
+
+// Wall clock, time limit, cancel flag and throttled progress of one solve.
+class SolveControl {
+public:
+  explicit SolveControl(const SolverOptions& options);
+  // True when the cancel flag is set.
+  bool cancelled() const;
+  // True when the time limit has passed.
+  bool timeUp() const;
+  // Milliseconds left before the time limit (a large number without one).
+  double remainingMs() const;
+  // Calls the progress callback when ~20 ms have passed since the last call (or `force`).
+  void progress(const SolverProgress& p, bool force = false);
+
+private:
+  using Clock = std::chrono::steady_clock;
+  const SolverOptions& options_;
+  Clock::time_point start_, lastProgress_;
+  bool progressed_ = false;
+};
+
+// Appends a step when steps are recorded and the cap is not reached.
+void recordStep(const SolverOptions& options, SolverResult& result, SolverStep step);
+
+SolverResult solveBranchAndBound(const LayoutProblem& problem, const SelectionOracle& oracle,
+                                 const SolverOptions& options);
+SolverResult solveGlpkNoGood(const LayoutProblem& problem, const SelectionOracle& oracle,
+                             const SolverOptions& options);
+
+} // namespace detail
+} // namespace ql

@@ -1,0 +1,286 @@
+// The layout files: an independent reader of base_complex.obj (it parses the text and checks the quad mesh it
+// describes without the arrangement code), patches.txt and separatrices.obj; determinism.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "algo/arrangement.h"
+#include "algo/candidates.h"
+#include "algo/generators.h"
+#include "algo/layout_export.h"
+#include "algo/mesh_io.h"
+#include "algo/pipeline.h"
+#include "algo/quad_topology.h"
+#include "test_helpers.h"
+
+using namespace ql;
+
+namespace {
+
+struct ObjData {
+  std::vector<std::array<double, 3>> v;
+  std::vector<std::vector<int>> f; // 0-based
+  std::vector<std::vector<int>> l; // 0-based
+  std::string error;
+};
+
+ObjData parseObj(const std::string& text) {
+  ObjData d;
+  std::istringstream in(text);
+  std::string line;
+  int lineNo = 0;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    std::string tag;
+    ls >> tag;
+    if (tag == "v") {
+      std::array<double, 3> p;
+      std::string s[3];
+      ls >> s[0] >> s[1] >> s[2];
+      for (int k = 0; k < 3; ++k) {
+        char* end = nullptr;
+        p[k] = std::strtod(s[k].c_str(), &end);
+        if (s[k].empty() || *end != 0) d.error = "line " + std::to_string(lineNo) + ": bad number";
+      }
+      d.v.push_back(p);
+    } else if (tag == "f" || tag == "l") {
+      std::vector<int> idx;
+      int i;
+      while (ls >> i)
+        idx.push_back(i - 1);
+      (tag == "f" ? d.f : d.l).push_back(idx);
+    } else {
+      d.error = "line " + std::to_string(lineNo) + ": unknown tag " + tag;
+    }
+  }
+  return d;
+}
+
+// Checks the base complex text as a quad mesh, against the input mesh; returns "" when everything holds.
+std::string checkBaseComplexText(const std::string& text, const Mesh& mesh) {
+  ObjData d = parseObj(text);
+  if (!d.error.empty()) return d.error;
+  const int V = int(d.v.size());
+  // Two nodes may be joined by several arcs (e.g. around different handles), which the OBJ cannot tell apart: edges
+  // are counted with multiplicity. Closed and consistently oriented: a->b as often as b->a.
+  std::map<std::pair<int, int>, int> directed; // directed edge -> times used
+  for (size_t fi = 0; fi < d.f.size(); ++fi) {
+    const auto& f = d.f[fi];
+    if (f.size() != 4) return "face " + std::to_string(fi) + " is not a quad";
+    if (std::set<int>(f.begin(), f.end()).size() != 4) return "face " + std::to_string(fi) + " repeats a corner";
+    for (int k = 0; k < 4; ++k) {
+      int a = f[k], b = f[(k + 1) % 4];
+      if (a < 0 || a >= V || b < 0 || b >= V) return "face " + std::to_string(fi) + " has a bad index";
+      ++directed[{a, b}];
+    }
+  }
+  int directedCount = 0;
+  for (const auto& kv : directed) {
+    directedCount += kv.second;
+    auto back = directed.find({kv.first.second, kv.first.first});
+    if (back == directed.end() || back->second != kv.second)
+      return "edge " + std::to_string(kv.first.first) + "-" + std::to_string(kv.first.second) +
+             " is not matched by its reverse";
+  }
+  // Vertex manifoldness: around v each face gives a link edge from its out-neighbour to its in-neighbour; the faces
+  // form one fan iff the link graph is one closed walk (balanced and connected).
+  std::vector<std::vector<std::pair<int, int>>> link(V);
+  for (const auto& f : d.f)
+    for (int k = 0; k < 4; ++k)
+      link[f[k]].emplace_back(f[(k + 1) % 4], f[(k + 3) % 4]);
+  std::vector<int> valence(V, 0);
+  for (int v = 0; v < V; ++v) {
+    if (link[v].empty()) return "node " + std::to_string(v) + " is in no face";
+    std::map<int, int> balance;
+    std::map<int, std::vector<int>> adj;
+    for (const auto& [a, p] : link[v]) {
+      ++balance[a];
+      --balance[p];
+      adj[a].push_back(p);
+      adj[p].push_back(a);
+    }
+    for (const auto& kv : balance)
+      if (kv.second != 0) return "fan of node " + std::to_string(v) + " is open";
+    std::set<int> seen{adj.begin()->first};
+    std::vector<int> stack{adj.begin()->first};
+    while (!stack.empty()) {
+      int x = stack.back();
+      stack.pop_back();
+      for (int y : adj[x])
+        if (seen.insert(y).second) stack.push_back(y);
+    }
+    if (seen.size() != adj.size()) return "node " + std::to_string(v) + " is not manifold";
+    valence[v] = int(link[v].size());
+  }
+  const int E = directedCount / 2, F = int(d.f.size());
+  const int chi = int(mesh.n_vertices()) - int(mesh.n_edges()) + int(mesh.n_faces());
+  if (V - E + F != chi) return "Euler characteristic " + std::to_string(V - E + F) + " != " + std::to_string(chi);
+  // Irregular vertices are nodes at their exact positions with their valence; every other node has valence 4.
+  std::map<std::array<double, 3>, int> nodeAt;
+  for (int v = 0; v < V; ++v)
+    nodeAt[d.v[v]] = v;
+  std::set<int> irregularNodes;
+  for (auto vh : mesh.vertices()) {
+    if (mesh.valence(vh) == 4) continue;
+    auto p = mesh.point(vh);
+    auto it = nodeAt.find({p[0], p[1], p[2]});
+    if (it == nodeAt.end()) return "irregular vertex " + std::to_string(vh.idx()) + " is no node";
+    if (valence[it->second] != int(mesh.valence(vh)))
+      return "irregular vertex " + std::to_string(vh.idx()) + " has valence " + std::to_string(valence[it->second]);
+    irregularNodes.insert(it->second);
+  }
+  for (int v = 0; v < V; ++v)
+    if (!irregularNodes.count(v) && valence[v] != 4)
+      return "crossing node " + std::to_string(v) + " has valence " + std::to_string(valence[v]);
+  return "";
+}
+
+struct Layout {
+  QuadTopology topo;
+  CandidateSet set;
+  std::vector<int> selection;
+  LayoutCheck check;
+};
+
+Layout baseComplex(const Mesh& mesh) {
+  Layout L;
+  L.topo = buildQuadTopology(mesh);
+  CandidateOptions co;
+  co.maxWid = 0;
+  L.set = findCandidates(L.topo, co);
+  for (const Candidate& c : L.set.candidates)
+    if (c.Y == 0) L.selection.push_back(c.id);
+  L.check = checkLayout(mesh, L.topo, L.set, L.selection);
+  return L;
+}
+
+std::string baseComplexText(const LayoutCheck& lc) {
+  std::ostringstream s;
+  writeBaseComplexObj(s, lc);
+  return s.str();
+}
+
+TEST(LayoutExport, BaseComplexObjOfGeneratedMeshesIsAClosedQuadMesh) {
+  for (const Mesh& mesh : {makeSubdividedCube(3), makeTorusWithDefects(), makeSpiralBlob()}) {
+    Layout L = baseComplex(mesh);
+    ASSERT_TRUE(L.check.valid);
+    EXPECT_EQ(checkBaseComplexText(baseComplexText(L.check), mesh), "");
+  }
+}
+
+TEST(LayoutExport, BaseComplexObjOfRealMeshesIsAClosedQuadMesh) {
+  QL_SKIP_WITHOUT_MESHES();
+  // Meshes up to ~1.2 MB (about 20k faces) keep this test within seconds.
+  for (const std::string& path : qltest::realMeshes(1200u << 10)) {
+    Mesh mesh = loadQuadMesh(path);
+    Layout L = baseComplex(mesh);
+    ASSERT_TRUE(L.check.valid) << path;
+    EXPECT_EQ(checkBaseComplexText(baseComplexText(L.check), mesh), "") << path;
+  }
+}
+
+// Optimal layouts use candidates with Y >= 1 (face pieces, crossings inside faces and on edges).
+TEST(LayoutExport, SolvedLayoutsAreClosedQuadMeshes) {
+  std::vector<std::pair<std::string, Mesh>> meshes;
+  meshes.emplace_back("torus with defects", makeTorusWithDefects());
+  if (!qltest::meshDir().empty()) {
+    std::string p = qltest::meshDir() + "/fandisk_qf_1k.obj";
+    if (std::filesystem::exists(p)) meshes.emplace_back(p, loadQuadMesh(p));
+  }
+  for (auto& [name, mesh] : meshes) {
+    LayoutPipeline pl(std::make_shared<Mesh>(mesh));
+    SolverOptions so;
+    so.timeLimitSeconds = 30;
+    LayoutSolution sol = pl.solve(1000, so);
+    ASSERT_NE(sol.best(), nullptr) << name;
+    const LayoutCheck& lc = *sol.best();
+    ASSERT_TRUE(lc.valid) << name;
+    int wide = 0;
+    for (int id : sol.solver.best)
+      wide += pl.candidates().candidates[id].Y > 0;
+    EXPECT_GT(wide, 0) << name << ": the optimum should use wide candidates";
+    EXPECT_EQ(checkBaseComplexText(baseComplexText(lc), mesh), "") << name;
+  }
+}
+
+TEST(LayoutExport, CheckerRejectsBrokenBaseComplexes) {
+  Mesh cube = makeSubdividedCube(2);
+  Layout L = baseComplex(cube);
+  std::string good = baseComplexText(L.check);
+  ASSERT_EQ(checkBaseComplexText(good, cube), "");
+  // Drop the last face: open. Flip one face: inconsistent orientation. Move a corner node: not at its vertex.
+  std::string open = good.substr(0, good.rfind("\nf ") + 1);
+  EXPECT_NE(checkBaseComplexText(open, cube), "");
+  LayoutCheck flipped = L.check;
+  std::reverse(flipped.patches[0].nodes.begin(), flipped.patches[0].nodes.end());
+  EXPECT_NE(checkBaseComplexText(baseComplexText(flipped), cube), "");
+  LayoutCheck moved = L.check;
+  moved.nodes[0].position[0] += 1e-9;
+  EXPECT_NE(checkBaseComplexText(baseComplexText(moved), cube), "");
+}
+
+TEST(LayoutExport, PatchesTxtHasOneLabelPerFaceInOrder) {
+  Mesh mesh = makeSpiralBlob();
+  Layout L = baseComplex(mesh);
+  std::ostringstream s;
+  writePatchesTxt(s, L.check);
+  std::istringstream in(s.str());
+  std::vector<int> labels;
+  int x;
+  while (in >> x)
+    labels.push_back(x);
+  ASSERT_EQ(labels.size(), mesh.n_faces());
+  EXPECT_EQ(labels, L.check.patchOfFace);
+  std::set<int> used(labels.begin(), labels.end());
+  EXPECT_EQ(used.size(), L.check.patches.size());
+  EXPECT_GE(*used.begin(), 0);
+  EXPECT_LT(*used.rbegin(), int(L.check.patches.size()));
+}
+
+TEST(LayoutExport, SeparatricesObjHasOnePolylinePerCandidate) {
+  Mesh mesh = makeTorusWithDefects();
+  Layout L = baseComplex(mesh);
+  std::ostringstream s;
+  writeSeparatricesObj(s, L.check);
+  ObjData d = parseObj(s.str());
+  ASSERT_EQ(d.error, "");
+  ASSERT_EQ(d.l.size(), L.selection.size());
+  for (size_t i = 0; i < d.l.size(); ++i) {
+    const Candidate& c = L.set.candidates[L.selection[i]];
+    ASSERT_EQ(d.l[i].size(), c.pieces.size() + 1); // edge pieces only: one point per vertex passed
+    auto p0 = mesh.point(Mesh::VertexHandle(c.vertex0)), p1 = mesh.point(Mesh::VertexHandle(c.vertex1));
+    EXPECT_EQ(d.v[d.l[i].front()], (std::array<double, 3>{p0[0], p0[1], p0[2]}));
+    EXPECT_EQ(d.v[d.l[i].back()], (std::array<double, 3>{p1[0], p1[1], p1[2]}));
+  }
+}
+
+TEST(LayoutExport, OutputIsDeterministic) {
+  Mesh mesh = makeSpiralBlob();
+  Layout a = baseComplex(mesh), b = baseComplex(mesh);
+  std::ostringstream s1, s2;
+  writeBaseComplexObj(s1, a.check);
+  writeSeparatricesObj(s1, a.check);
+  writePatchesTxt(s1, a.check);
+  writeBaseComplexObj(s2, b.check);
+  writeSeparatricesObj(s2, b.check);
+  writePatchesTxt(s2, b.check);
+  EXPECT_EQ(s1.str(), s2.str());
+}
+
+TEST(LayoutExport, NumbersRoundTripWithSeventeenDigits) {
+  LayoutCheck lc;
+  LayoutNode n;
+  n.position = OpenMesh::Vec3d(0.1, 1.0 / 3.0, -123456.789012345678);
+  lc.nodes.push_back(n);
+  std::ostringstream s;
+  writeBaseComplexObj(s, lc);
+  ObjData d = parseObj(s.str());
+  ASSERT_EQ(d.v.size(), 1u);
+  EXPECT_EQ(d.v[0], (std::array<double, 3>{0.1, 1.0 / 3.0, -123456.789012345678}));
+}
+
+} // namespace

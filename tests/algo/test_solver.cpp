@@ -1,0 +1,711 @@
+// The solvers of solver.h on synthetic problems: random port graphs with random validity rules as the oracle,
+// checked against brute-force enumeration of all perfect matchings.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "algo/error.h"
+#include "algo/matching.h"
+#include "algo/solver.h"
+
+namespace {
+
+using ql::LayoutProblem;
+using ql::SelectionCheck;
+using ql::SelectionCut;
+using ql::SolverMethod;
+using ql::SolverOptions;
+using ql::SolverResult;
+using ql::SolverStatus;
+using Selection = std::vector<int>;
+
+// Every perfect matching of the problem (candidate ids ascending), by recursion on the lowest free port.
+std::vector<Selection> allPerfectMatchings(const LayoutProblem& p) {
+  std::vector<Selection> out;
+  std::vector<char> used(p.numPorts, 0);
+  Selection cur;
+  struct Rec {
+    const LayoutProblem& p;
+    std::vector<char>& used;
+    Selection& cur;
+    std::vector<Selection>& out;
+    void go() {
+      int v = 0;
+      while (v < p.numPorts && used[v]) ++v;
+      if (v == p.numPorts) {
+        Selection s = cur;
+        std::sort(s.begin(), s.end());
+        out.push_back(s);
+        return;
+      }
+      for (int id = 0; id < int(p.candidates.size()); ++id) {
+        const auto& c = p.candidates[id];
+        int u = c.a == v ? c.b : c.b == v ? c.a : -1;
+        if (u < 0 || used[u]) continue;
+        used[v] = used[u] = 1;
+        cur.push_back(id);
+        go();
+        cur.pop_back();
+        used[v] = used[u] = 0;
+      }
+    }
+  } rec{p, used, cur, out};
+  rec.go();
+  return out;
+}
+
+int64_t energyOf(const LayoutProblem& p, const Selection& s) {
+  int64_t e = 0;
+  for (int id : s) e += p.candidates[id].weight;
+  return e;
+}
+
+bool contains(const Selection& sel, int id) { return std::binary_search(sel.begin(), sel.end(), id); }
+
+// A random problem: a planted perfect matching (sometimes) plus random candidates, small weights (many ties).
+LayoutProblem randomProblem(std::mt19937& rng, int ports, int extra, bool planted, int maxWeight) {
+  LayoutProblem p;
+  p.numPorts = ports;
+  std::uniform_int_distribution<int64_t> w(1, maxWeight);
+  if (planted) {
+    std::vector<int> perm(ports);
+    for (int i = 0; i < ports; ++i) perm[i] = i;
+    std::shuffle(perm.begin(), perm.end(), rng);
+    for (int i = 0; i + 1 < ports; i += 2) p.candidates.push_back({perm[i], perm[i + 1], w(rng)});
+  }
+  std::uniform_int_distribution<int> port(0, ports - 1);
+  while (int(p.candidates.size()) < (planted ? ports / 2 : 0) + extra) {
+    int a = port(rng), b = port(rng);
+    if (a != b) p.candidates.push_back({a, b, w(rng)});
+  }
+  // Shuffle the candidate order so that the planted matching is not candidates 0..k-1.
+  std::shuffle(p.candidates.begin(), p.candidates.end(), rng);
+  return p;
+}
+
+// A validity rule: a selection is invalid when it holds a forbidden subset; the oracle reports the subsets it
+// holds as cuts (cutMode 0), only the first (1), or none at all (2: the solver must fall back to a no-good).
+struct ForbiddenSubsets {
+  std::vector<Selection> forbidden;
+  int cutMode = 0;
+  bool valid(const Selection& sel) const {
+    for (const auto& f : forbidden)
+      if (std::all_of(f.begin(), f.end(), [&](int id) { return contains(sel, id); })) return false;
+    return true;
+  }
+  SelectionCheck check(const Selection& sel) const {
+    SelectionCheck c;
+    c.valid = true;
+    for (const auto& f : forbidden)
+      if (std::all_of(f.begin(), f.end(), [&](int id) { return contains(sel, id); })) {
+        c.valid = false;
+        if (cutMode == 0 || (cutMode == 1 && c.cuts.empty())) c.cuts.push_back({f, {}});
+      }
+    return c;
+  }
+};
+
+// Forbidden subsets drawn from the problem's perfect matchings (so that they do hit), 1 to 3 members each.
+ForbiddenSubsets randomForbidden(std::mt19937& rng, const std::vector<Selection>& matchings, int count) {
+  ForbiddenSubsets f;
+  if (matchings.empty()) return f;
+  for (int k = 0; k < count; ++k) {
+    Selection m = matchings[rng() % matchings.size()];
+    std::shuffle(m.begin(), m.end(), rng);
+    int size = 1 + int(rng() % std::min<size_t>(3, m.size()));
+    Selection s(m.begin(), m.begin() + size);
+    std::sort(s.begin(), s.end());
+    f.forbidden.push_back(s);
+  }
+  return f;
+}
+
+// Brute-force reference: the optimal energy and all valid optimal selections (ascending), given a validity rule
+// and fixings.
+struct Reference {
+  bool feasible = false;
+  int64_t energy = 0;
+  std::set<Selection> optima;
+};
+template <class Valid>
+Reference reference(const LayoutProblem& p, const std::vector<Selection>& matchings, const Valid& valid,
+                    const Selection& forceIn = {}, const Selection& forceOut = {}) {
+  Reference r;
+  for (const auto& m : matchings) {
+    if (!std::all_of(forceIn.begin(), forceIn.end(), [&](int id) { return contains(m, id); })) continue;
+    if (std::any_of(forceOut.begin(), forceOut.end(), [&](int id) { return contains(m, id); })) continue;
+    if (!valid(m)) continue;
+    int64_t e = energyOf(p, m);
+    if (!r.feasible || e < r.energy) {
+      r.feasible = true;
+      r.energy = e;
+      r.optima.clear();
+    }
+    if (e == r.energy) r.optima.insert(m);
+  }
+  return r;
+}
+
+// Checks a result against the reference: status, energy, and the ties (all of them when fewer than maxTies).
+void expectMatchesReference(const SolverResult& res, const Reference& ref, int maxTies, const std::string& what) {
+  if (!ref.feasible) {
+    EXPECT_EQ(res.status, SolverStatus::Infeasible) << what;
+    EXPECT_FALSE(res.failure.empty()) << what;
+    return;
+  }
+  ASSERT_EQ(res.status, SolverStatus::Optimal) << what << ": " << res.failure;
+  EXPECT_EQ(res.energy, ref.energy) << what;
+  ASSERT_FALSE(res.ties.empty()) << what;
+  EXPECT_EQ(res.ties.front(), res.best) << what;
+  EXPECT_TRUE(ref.optima.count(res.best)) << what;
+  std::set<Selection> ties(res.ties.begin(), res.ties.end());
+  EXPECT_EQ(ties.size(), res.ties.size()) << what << ": a tie is reported twice";
+  for (const auto& t : res.ties) EXPECT_TRUE(ref.optima.count(t)) << what << ": a tie that is not a valid optimum";
+  EXPECT_EQ(int(res.ties.size()), std::min<int>(maxTies, int(ref.optima.size()))) << what;
+  EXPECT_EQ(res.gap, 0) << what;
+  EXPECT_GE(res.validityChecks, res.M) << what;
+  EXPECT_GE(res.M, 1) << what;
+}
+
+SolverResult solve(const LayoutProblem& p, const ql::SelectionOracle& oracle, SolverOptions o, SolverMethod m) {
+  o.method = m;
+  return ql::solveLayout(p, oracle, o);
+}
+
+TEST(Solver, BranchAndBoundFindsTheBruteForceOptimumAndAllTies) {
+  std::mt19937 rng(2024);
+  int optimal = 0, infeasible = 0, withTies = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int ports = 2 * int(1 + rng() % 5);
+    auto p = randomProblem(rng, ports, int(rng() % (2 * ports + 1)), trial % 5 != 0, trial % 2 ? 3 : 20);
+    auto matchings = allPerfectMatchings(p);
+    auto rule = randomForbidden(rng, matchings, int(rng() % 6));
+    rule.cutMode = trial % 3;
+    auto ref = reference(p, matchings, [&](const Selection& s) { return rule.valid(s); });
+    SolverOptions o;
+    o.maxTies = 1000;
+    auto res = solve(p, [&](const Selection& s) { return rule.check(s); }, o, SolverMethod::BranchAndBound);
+    expectMatchesReference(res, ref, o.maxTies, "trial " + std::to_string(trial));
+    if (ref.feasible) ++optimal, withTies += ref.optima.size() > 1;
+    else ++infeasible;
+  }
+  EXPECT_GT(optimal, 100);
+  EXPECT_GT(infeasible, 20);
+  EXPECT_GT(withTies, 30);
+}
+
+TEST(Solver, MaxTiesCapsTheTiesAndKeepsTheOptimum) {
+  std::mt19937 rng(77);
+  int capped = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    auto p = randomProblem(rng, 8, 14, true, 2);
+    auto matchings = allPerfectMatchings(p);
+    auto rule = randomForbidden(rng, matchings, 2);
+    auto ref = reference(p, matchings, [&](const Selection& s) { return rule.valid(s); });
+    for (int maxTies : {1, 2, 3}) {
+      SolverOptions o;
+      o.maxTies = maxTies;
+      for (auto m : {SolverMethod::BranchAndBound, SolverMethod::GlpkNoGood}) {
+        auto res = solve(p, [&](const Selection& s) { return rule.check(s); }, o, m);
+        expectMatchesReference(res, ref, maxTies, "trial " + std::to_string(trial) + " " + ql::toString(m));
+      }
+      capped += int(ref.optima.size()) > maxTies;
+    }
+  }
+  EXPECT_GT(capped, 30);
+}
+
+TEST(Solver, GlpkNoGoodMatchesBruteForceWithAndWithoutDefectCuts) {
+  std::mt19937 rng(31337);
+  int optimal = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    const int ports = 2 * int(1 + rng() % 5);
+    auto p = randomProblem(rng, ports, int(rng() % (2 * ports + 1)), trial % 6 != 0, trial % 2 ? 3 : 50);
+    auto matchings = allPerfectMatchings(p);
+    auto rule = randomForbidden(rng, matchings, int(rng() % 5));
+    rule.cutMode = trial % 3;
+    auto ref = reference(p, matchings, [&](const Selection& s) { return rule.valid(s); });
+    for (bool defect : {true, false}) {
+      SolverOptions o;
+      o.maxTies = 1000;
+      o.useDefectCuts = defect;
+      auto res = solve(p, [&](const Selection& s) { return rule.check(s); }, o, SolverMethod::GlpkNoGood);
+      expectMatchesReference(res, ref, o.maxTies, "trial " + std::to_string(trial) + (defect ? " cuts" : " plain"));
+      auto bnb = solve(p, [&](const Selection& s) { return rule.check(s); }, o, SolverMethod::BranchAndBound);
+      EXPECT_EQ(bnb.status, res.status);
+      EXPECT_EQ(bnb.energy, res.energy);
+    }
+    optimal += ref.feasible;
+  }
+  EXPECT_GT(optimal, 50);
+}
+
+// A validity rule with no structure (a selection is valid when a hash of it is divisible by 3) and an oracle
+// that returns cut-3 forms (S, C): S a few members of the selection, C one candidate outside the selection from
+// every valid matching holding all of S. Each cut is checked valid by brute force before it is returned.
+struct HashRuleWithCCuts {
+  const std::vector<Selection>* matchings = nullptr;
+  unsigned salt = 0;
+  mutable int cutsWithC = 0;
+  bool valid(const Selection& sel) const {
+    unsigned h = salt;
+    for (int id : sel) h = h * 2654435761u + unsigned(id) + 1;
+    return (h >> 7) % 3 == 0;
+  }
+  SelectionCheck check(const Selection& sel) const {
+    SelectionCheck c;
+    c.valid = valid(sel);
+    if (c.valid) return c;
+    // S: the first one or two members of the selection (by a salted order).
+    Selection S(sel.begin(), sel.begin() + std::min<size_t>(sel.size(), 1 + salt % 2));
+    Selection C;
+    for (const auto& m : *matchings) {
+      if (!valid(m)) continue;
+      if (!std::all_of(S.begin(), S.end(), [&](int id) { return contains(m, id); })) continue;
+      for (int id : m)
+        if (!contains(sel, id)) {
+          C.push_back(id);
+          break;
+        }
+    }
+    std::sort(C.begin(), C.end());
+    C.erase(std::unique(C.begin(), C.end()), C.end());
+    // The cut must hold for every valid selection: none holds all of S and none of C.
+    for (const auto& m : *matchings) {
+      bool allS = std::all_of(S.begin(), S.end(), [&](int id) { return contains(m, id); });
+      bool noC = std::none_of(C.begin(), C.end(), [&](int id) { return contains(m, id); });
+      EXPECT_FALSE(valid(m) && allS && noC) << "the test built an invalid cut";
+    }
+    cutsWithC += !C.empty();
+    c.cuts.push_back({S, C});
+    return c;
+  }
+};
+
+TEST(Solver, CutsWithCTermsKeepEveryValidSelection) {
+  std::mt19937 rng(8080);
+  int withC = 0, optimal = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    const int ports = 2 * int(2 + rng() % 4);
+    auto p = randomProblem(rng, ports, int(ports + rng() % (2 * ports)), true, trial % 2 ? 2 : 30);
+    auto matchings = allPerfectMatchings(p);
+    HashRuleWithCCuts rule;
+    rule.matchings = &matchings;
+    rule.salt = unsigned(trial);
+    auto ref = reference(p, matchings, [&](const Selection& s) { return rule.valid(s); });
+    for (auto m : {SolverMethod::BranchAndBound, SolverMethod::GlpkNoGood}) {
+      SolverOptions o;
+      o.maxTies = 1000;
+      auto res = solve(p, [&](const Selection& s) { return rule.check(s); }, o, m);
+      expectMatchesReference(res, ref, o.maxTies, "trial " + std::to_string(trial) + " " + ql::toString(m));
+    }
+    withC += rule.cutsWithC;
+    optimal += ref.feasible;
+  }
+  EXPECT_GT(withC, 100);
+  EXPECT_GT(optimal, 50);
+}
+
+TEST(Solver, FixingsRestrictTheSearch) {
+  std::mt19937 rng(4711);
+  int feasible = 0, infeasible = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    auto p = randomProblem(rng, 8, 12, true, 10);
+    auto matchings = allPerfectMatchings(p);
+    auto rule = randomForbidden(rng, matchings, 2);
+    SolverOptions o;
+    o.maxTies = 1000;
+    const int n = int(p.candidates.size());
+    for (int k = 0, c = int(rng() % 3); k < c; ++k) o.forceIn.push_back(int(rng() % n));
+    for (int k = 0, c = int(rng() % 4); k < c; ++k) o.forceOut.push_back(int(rng() % n));
+    auto ref = reference(p, matchings, [&](const Selection& s) { return rule.valid(s); }, o.forceIn, o.forceOut);
+    for (auto m : {SolverMethod::BranchAndBound, SolverMethod::GlpkNoGood}) {
+      auto res = solve(p, [&](const Selection& s) { return rule.check(s); }, o, m);
+      expectMatchesReference(res, ref, o.maxTies, "trial " + std::to_string(trial) + " " + ql::toString(m));
+      for (const auto& t : res.ties) {
+        for (int id : o.forceIn) EXPECT_TRUE(contains(t, id));
+        for (int id : o.forceOut) EXPECT_FALSE(contains(t, id));
+      }
+    }
+    ref.feasible ? ++feasible : ++infeasible;
+  }
+  EXPECT_GT(feasible, 30);
+  EXPECT_GT(infeasible, 30);
+}
+
+// A square of four ports with the two perfect matchings {0, 2} and {1, 3}, plus a diagonal pair {4, 5}.
+LayoutProblem square() {
+  LayoutProblem p;
+  p.numPorts = 4;
+  p.candidates = {{0, 1, 10}, {1, 2, 20}, {2, 3, 10}, {3, 0, 20}, {0, 2, 5}, {1, 3, 5}};
+  return p;
+}
+
+SelectionCheck alwaysValid(const Selection&) { return {true, {}}; }
+
+TEST(Solver, InfeasibleFixingsNameTheFixings) {
+  auto p = square();
+  for (auto m : {SolverMethod::BranchAndBound, SolverMethod::GlpkNoGood}) {
+    SolverOptions o;
+    o.forceIn = {0, 1}; // share port 1
+    auto res = solve(p, alwaysValid, o, m);
+    EXPECT_EQ(res.status, SolverStatus::Infeasible) << ql::toString(m);
+    EXPECT_NE(res.failure.find("forceIn {0, 1}"), std::string::npos) << res.failure;
+    o.forceIn = {2};
+    o.forceOut = {2};
+    res = solve(p, alwaysValid, o, m);
+    EXPECT_EQ(res.status, SolverStatus::Infeasible);
+    EXPECT_NE(res.failure.find("candidate 2"), std::string::npos) << res.failure;
+    // Forbidding every candidate at port 0 leaves no perfect matching.
+    o.forceIn.clear();
+    o.forceOut = {0, 3, 4};
+    res = solve(p, alwaysValid, o, m);
+    EXPECT_EQ(res.status, SolverStatus::Infeasible);
+    EXPECT_NE(res.failure.find("forceOut {0, 3, 4}"), std::string::npos) << res.failure;
+  }
+}
+
+TEST(Solver, UnknownCandidatesInOptionsThrowInputError) {
+  auto p = square();
+  SolverOptions o;
+  o.forceIn = {6};
+  EXPECT_THROW(ql::solveLayout(p, alwaysValid, o), ql::InputError);
+  o.forceIn.clear();
+  o.forceOut = {-1};
+  EXPECT_THROW(ql::solveLayout(p, alwaysValid, o), ql::InputError);
+  o.forceOut.clear();
+  o.initialCuts = {{{1, 9}, {}}};
+  EXPECT_THROW(ql::solveLayout(p, alwaysValid, o), ql::InputError);
+  o.initialCuts.clear();
+  o.maxTies = 0;
+  EXPECT_THROW(ql::solveLayout(p, alwaysValid, o), ql::InputError);
+  LayoutProblem bad = p;
+  bad.candidates.push_back({2, 7, 1});
+  EXPECT_THROW(ql::solveLayout(bad, alwaysValid, {}), ql::InputError);
+}
+
+// The complete graph on `ports` ports with weights depending on the pair (many matchings).
+LayoutProblem completeGraph(int ports) {
+  LayoutProblem p;
+  p.numPorts = ports;
+  for (int a = 0; a < ports; ++a)
+    for (int b = a + 1; b < ports; ++b) p.candidates.push_back({a, b, 1 + (a * 7 + b * 3) % 5});
+  return p;
+}
+
+TEST(Solver, NodeLimitReturnsTheIncumbentAndTheGap) {
+  auto p = completeGraph(6);
+  auto matchings = allPerfectMatchings(p);
+  int64_t least = energyOf(p, matchings[0]), most = least;
+  Selection heaviest = matchings[0];
+  for (const auto& m : matchings) {
+    least = std::min(least, energyOf(p, m));
+    if (energyOf(p, m) > most) most = energyOf(p, m), heaviest = m;
+  }
+  ASSERT_LT(least, most);
+  // Only the heaviest matching is valid; it is also the incumbent.
+  auto oracle = [&](const Selection& s) { return SelectionCheck{s == heaviest, {}}; };
+  SolverOptions o;
+  o.incumbent = heaviest;
+  o.nodeLimit = 1;
+  auto res = solve(p, oracle, o, SolverMethod::BranchAndBound);
+  EXPECT_EQ(res.status, SolverStatus::LimitReached);
+  EXPECT_EQ(res.best, heaviest);
+  EXPECT_EQ(res.energy, most);
+  EXPECT_EQ(res.nodes, 1);
+  // After the root, the least open bound lies between the least matching weight and the least weight of the
+  // other matchings (every one of them is still open).
+  const Selection root = ql::minWeightPerfectMatching(p.numPorts, p.candidates).edges;
+  int64_t second = most;
+  for (const auto& m : matchings)
+    if (m != root) second = std::min(second, energyOf(p, m));
+  EXPECT_LE(res.gap, most - least);
+  EXPECT_GE(res.gap, most - second);
+  EXPECT_FALSE(res.failure.empty());
+  // The same limit in the GLPK loop: one BIP solve whose optimum is the least matching weight.
+  res = solve(p, oracle, o, SolverMethod::GlpkNoGood);
+  EXPECT_EQ(res.status, SolverStatus::LimitReached);
+  EXPECT_EQ(res.best, heaviest);
+  EXPECT_EQ(res.gap, most - least);
+  // Without a node limit, the incumbent is proven optimal.
+  o.nodeLimit = -1;
+  for (auto m : {SolverMethod::BranchAndBound, SolverMethod::GlpkNoGood}) {
+    res = solve(p, oracle, o, m);
+    EXPECT_EQ(res.status, SolverStatus::Optimal) << ql::toString(m);
+    EXPECT_EQ(res.best, heaviest);
+    EXPECT_EQ(res.energy, most);
+  }
+  // Without an incumbent a node limit gives no selection.
+  o.incumbent.clear();
+  o.nodeLimit = 3;
+  res = solve(p, oracle, o, SolverMethod::BranchAndBound);
+  EXPECT_EQ(res.status, SolverStatus::LimitReached);
+  EXPECT_TRUE(res.best.empty());
+  EXPECT_EQ(res.nodes, 3);
+}
+
+TEST(Solver, IncumbentPrunesButTheOptimumIsStillFound) {
+  std::mt19937 rng(99);
+  for (int trial = 0; trial < 60; ++trial) {
+    auto p = randomProblem(rng, 8, 14, true, 20);
+    auto matchings = allPerfectMatchings(p);
+    auto rule = randomForbidden(rng, matchings, 3);
+    auto ref = reference(p, matchings, [&](const Selection& s) { return rule.valid(s); });
+    if (!ref.feasible) continue;
+    // The heaviest valid selection as the incumbent.
+    Selection inc;
+    for (const auto& m : matchings)
+      if (rule.valid(m) && (inc.empty() || energyOf(p, m) > energyOf(p, inc))) inc = m;
+    SolverOptions o;
+    o.maxTies = 1000;
+    o.incumbent = inc;
+    for (auto m : {SolverMethod::BranchAndBound, SolverMethod::GlpkNoGood}) {
+      auto res = solve(p, [&](const Selection& s) { return rule.check(s); }, o, m);
+      ASSERT_EQ(res.status, SolverStatus::Optimal);
+      EXPECT_EQ(res.energy, ref.energy) << "trial " << trial;
+      EXPECT_TRUE(ref.optima.count(res.best));
+    }
+  }
+}
+
+TEST(Solver, PooledCutsRejectSelectionsWithoutTheOracle) {
+  // An initial cut forbids the two diagonals together: the cheapest matching {4, 5} is rejected by the pool and
+  // never shown to the oracle.
+  auto p = square();
+  SolverOptions o;
+  o.initialCuts = {{{4, 5}, {}}};
+  o.recordSteps = true;
+  for (auto m : {SolverMethod::BranchAndBound, SolverMethod::GlpkNoGood}) {
+    std::vector<Selection> asked;
+    auto oracle = [&](const Selection& s) {
+      asked.push_back(s);
+      return SelectionCheck{true, {}};
+    };
+    auto res = solve(p, oracle, o, m);
+    ASSERT_EQ(res.status, SolverStatus::Optimal);
+    EXPECT_EQ(res.energy, 20); // {0, 2}
+    EXPECT_EQ(res.best, (Selection{0, 2}));
+    for (const auto& s : asked) EXPECT_NE(s, (Selection{4, 5})) << ql::toString(m);
+    EXPECT_EQ(res.cutPool.size(), 1u);
+    if (m == SolverMethod::BranchAndBound) {
+      ASSERT_FALSE(res.steps.empty());
+      EXPECT_TRUE(res.steps[0].fromPool);
+      EXPECT_EQ(res.steps[0].selection, (Selection{4, 5}));
+      EXPECT_EQ(res.steps[0].bound, 10);
+    }
+  }
+}
+
+TEST(Solver, OracleCutsAreReusedFromThePool) {
+  // Forbidding candidate x alone: once the oracle reported {x}, every later matching with x is rejected by the pool.
+  auto p = completeGraph(8);
+  const int x = ql::minWeightPerfectMatching(p.numPorts, p.candidates).edges.front(); // in the root matching
+  int withX = 0;
+  auto oracle = [&](const Selection& s) {
+    if (contains(s, x)) {
+      ++withX;
+      return SelectionCheck{false, {{{x}, {}}}};
+    }
+    return SelectionCheck{true, {}};
+  };
+  SolverOptions o;
+  o.maxTies = 1000;
+  auto res = solve(p, oracle, o, SolverMethod::BranchAndBound);
+  ASSERT_EQ(res.status, SolverStatus::Optimal);
+  EXPECT_LE(withX, 1);
+  EXPECT_FALSE(contains(res.best, x));
+  ASSERT_EQ(res.cutPool.size(), 1u);
+  EXPECT_EQ(res.cutPool[0], (SelectionCut{{x}, {}}));
+}
+
+TEST(Solver, CancelStopsWithin50Milliseconds) {
+  auto p = completeGraph(12); // 10395 perfect matchings
+  auto never = [](const Selection&) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    return SelectionCheck{false, {}};
+  };
+  for (auto m : {SolverMethod::BranchAndBound, SolverMethod::GlpkNoGood}) {
+    std::atomic<bool> cancel{false};
+    SolverOptions o;
+    o.method = m;
+    o.cancel = &cancel;
+    SolverResult res;
+    std::atomic<bool> done{false};
+    std::thread worker([&] {
+      res = ql::solveLayout(p, never, o);
+      done = true;
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(40));
+    EXPECT_FALSE(done.load()) << "the solve ended before the cancel";
+    auto t0 = std::chrono::steady_clock::now();
+    cancel = true;
+    while (!done.load() && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5))
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    worker.join();
+    EXPECT_LT(ms, 50.0) << ql::toString(m);
+    EXPECT_EQ(res.status, SolverStatus::Cancelled) << ql::toString(m);
+    EXPECT_GT(res.validityChecks, 0);
+  }
+}
+
+TEST(Solver, TimeLimitStopsTheSearch) {
+  auto p = completeGraph(12);
+  auto never = [](const Selection&) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    return SelectionCheck{false, {}};
+  };
+  for (auto m : {SolverMethod::BranchAndBound, SolverMethod::GlpkNoGood}) {
+    SolverOptions o;
+    o.timeLimitSeconds = 0.05;
+    auto t0 = std::chrono::steady_clock::now();
+    auto res = solve(p, never, o, m);
+    double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(res.status, SolverStatus::LimitReached) << ql::toString(m);
+    EXPECT_LT(ms, 100.0);
+    EXPECT_NE(res.failure.find("time limit"), std::string::npos) << res.failure;
+  }
+}
+
+TEST(Solver, SameInputGivesSameResult) {
+  std::mt19937 rng(5150);
+  auto p = randomProblem(rng, 10, 25, true, 3);
+  auto matchings = allPerfectMatchings(p);
+  auto rule = randomForbidden(rng, matchings, 8);
+  for (auto m : {SolverMethod::BranchAndBound, SolverMethod::GlpkNoGood}) {
+    SolverOptions o;
+    o.recordSteps = true;
+    o.maxTies = 5;
+    auto r1 = solve(p, [&](const Selection& s) { return rule.check(s); }, o, m);
+    auto r2 = solve(p, [&](const Selection& s) { return rule.check(s); }, o, m);
+    EXPECT_EQ(r1.status, r2.status);
+    EXPECT_EQ(r1.best, r2.best);
+    EXPECT_EQ(r1.ties, r2.ties);
+    EXPECT_EQ(r1.nodes, r2.nodes);
+    EXPECT_EQ(r1.relaxations, r2.relaxations);
+    EXPECT_EQ(r1.validityChecks, r2.validityChecks);
+    EXPECT_EQ(r1.M, r2.M);
+    EXPECT_EQ(r1.cutPool, r2.cutPool);
+    ASSERT_EQ(r1.steps.size(), r2.steps.size());
+    for (size_t i = 0; i < r1.steps.size(); ++i) EXPECT_EQ(r1.steps[i].selection, r2.steps[i].selection);
+    EXPECT_GT(r1.steps.size(), 1u);
+  }
+}
+
+TEST(Solver, ProgressIsReportedAndStepsAreCapped) {
+  auto p = completeGraph(10);
+  auto matchings = allPerfectMatchings(p);
+  int64_t most = 0;
+  for (const auto& m : matchings) most = std::max(most, energyOf(p, m));
+  std::set<Selection> validSet;
+  for (const auto& m : matchings)
+    if (energyOf(p, m) == most) validSet.insert(m);
+  auto oracle = [&](const Selection& s) { return SelectionCheck{validSet.count(s) > 0, {}}; };
+  SolverOptions o;
+  int calls = 0;
+  ql::SolverProgress last;
+  o.progress = [&](const ql::SolverProgress& pr) {
+    ++calls;
+    last = pr;
+  };
+  o.recordSteps = true;
+  o.maxRecordedSteps = 7;
+  auto res = solve(p, oracle, o, SolverMethod::BranchAndBound);
+  ASSERT_EQ(res.status, SolverStatus::Optimal);
+  EXPECT_GE(calls, 1);
+  EXPECT_TRUE(last.hasIncumbent);
+  EXPECT_EQ(last.incumbent, res.energy);
+  EXPECT_EQ(res.steps.size(), 7u);
+  EXPECT_GT(res.validityChecks, 7);
+}
+
+TEST(Solver, MethodAndStatusNames) {
+  EXPECT_STREQ(ql::toString(SolverMethod::BranchAndBound), "bnb");
+  EXPECT_STREQ(ql::toString(SolverMethod::GlpkNoGood), "glpk-nogood");
+  EXPECT_STREQ(ql::toString(SolverStatus::Optimal), "optimal");
+  EXPECT_STREQ(ql::toString(SolverStatus::LimitReached), "limit");
+  EXPECT_STREQ(ql::toString(SolverStatus::Cancelled), "cancelled");
+  EXPECT_STREQ(ql::toString(SolverStatus::Infeasible), "infeasible");
+}
+
+// Runs glpsol on an LP file and returns the optimal objective it reports ("Objective:  obj = N (MINimum)" after
+// "Status: INTEGER OPTIMAL"), or "" when it finds no optimum.
+std::string glpsolObjective(const std::string& lpPath) {
+  std::string outPath = lpPath + ".sol";
+  std::remove(outPath.c_str());
+  std::string cmd = "glpsol --lp '" + lpPath + "' -o '" + outPath + "' > /dev/null 2>&1";
+  if (std::system(cmd.c_str()) != 0) return "";
+  std::ifstream in(outPath);
+  std::string line;
+  bool optimal = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("Status:", 0) == 0) optimal = line.find("INTEGER OPTIMAL") != std::string::npos;
+    auto k = line.find("obj = ");
+    if (optimal && line.rfind("Objective:", 0) == 0 && k != std::string::npos) {
+      std::string v = line.substr(k + 6);
+      return v.substr(0, v.find(' '));
+    }
+  }
+  return "";
+}
+
+TEST(Solver, WriteLpIsReadByGlpsolWithTheKnownOptimum) {
+  if (std::system("glpsol --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "glpsol (glpk-utils) is not installed";
+  auto p = square();
+  const std::string dir = testing::TempDir();
+  auto write = [&](const std::string& name, const std::vector<SelectionCut>& cuts, const Selection& in,
+                   const Selection& out) {
+    std::string path = dir + "/ql_solver_" + name + ".lp";
+    std::ofstream f(path);
+    ql::writeLp(f, p, cuts, in, out);
+    return path;
+  };
+  // Unconstrained: {4, 5} with energy 10.
+  EXPECT_EQ(glpsolObjective(write("plain", {}, {}, {})), "10");
+  // A cut forbids {4, 5}: {0, 2} with 20.
+  EXPECT_EQ(glpsolObjective(write("cut", {{{4, 5}, {}}}, {}, {})), "20");
+  // A C-cut "4 needs 1": x4 - x1 <= 0 excludes {4, 5}, so {0, 2}.
+  EXPECT_EQ(glpsolObjective(write("ccut", {{{4}, {1}}}, {}, {})), "20");
+  // Fixing candidate 1 in: {1, 3} with 40.
+  EXPECT_EQ(glpsolObjective(write("fixed", {}, {1}, {})), "40");
+  // Contradicting fixings: no solution.
+  EXPECT_EQ(glpsolObjective(write("contradiction", {}, {1}, {1})), "");
+  // The file's structure.
+  std::ostringstream text;
+  ql::writeLp(text, p, {{{4, 5}, {}}}, {1}, {2});
+  const std::string lp = text.str();
+  EXPECT_NE(lp.find("Minimize"), std::string::npos);
+  EXPECT_NE(lp.find("p0: x0 + x3 + x4 = 1"), std::string::npos) << lp;
+  EXPECT_NE(lp.find("c0: x4 + x5 <= 1"), std::string::npos) << lp;
+  EXPECT_NE(lp.find(" x1 = 1\n"), std::string::npos) << lp;
+  EXPECT_NE(lp.find(" x2 = 0\n"), std::string::npos) << lp;
+  EXPECT_NE(lp.find("End"), std::string::npos);
+}
+
+TEST(Solver, WriteLpOfARandomProblemHasTheMatchingOptimum) {
+  if (std::system("glpsol --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "glpsol (glpk-utils) is not installed";
+  std::mt19937 rng(3);
+  auto p = randomProblem(rng, 30, 120, true, 1000);
+  auto res = solve(p, alwaysValid, {}, SolverMethod::BranchAndBound);
+  ASSERT_EQ(res.status, SolverStatus::Optimal);
+  std::string path = testing::TempDir() + "/ql_solver_random.lp";
+  {
+    std::ofstream f(path);
+    ql::writeLp(f, p, {}, {}, {});
+  }
+  EXPECT_EQ(glpsolObjective(path), std::to_string(res.energy));
+}
+
+} // namespace
