@@ -541,9 +541,10 @@ LayoutCheck checkLayout(const Mesh& mesh, const QuadTopology& topo, const Candid
           a.points.push_back(jointPosition(j, i));
       out.arcs.push_back(std::move(a));
     }
-    for (size_t v = 0; v < out.nodes.size(); ++v)
-      for (int j = 0; j < P; ++j)
-        out.nodes[v].valence += (b.hits[j].front().node == int(v)) + (b.hits[j].back().node == int(v));
+    for (int j = 0; j < P; ++j) {
+      ++out.nodes[b.hits[j].front().node].valence;
+      ++out.nodes[b.hits[j].back().node].valence;
+    }
     if (options.collectDefects)
       for (const auto& pr : overlaps) {
         LayoutDefect d;

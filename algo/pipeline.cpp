@@ -57,7 +57,13 @@ LayoutSolution LayoutPipeline::solve(int64_t alphaMilli, const SolverOptions& op
   LayoutSolution sol;
   sol.alphaMilli = alphaMilli;
   SolverOptions options = optionsIn;
-  for (const auto& pr : overlaps_) options.initialCuts.push_back(SelectionCut{{pr.first, pr.second}, {}});
+  // Overlap pairs as cuts (7.1, cut 1); pairs sharing a port are already excluded by the matching itself.
+  for (const auto& pr : overlaps_) {
+    const Candidate& a = candidates_.candidates[pr.first];
+    const Candidate& b = candidates_.candidates[pr.second];
+    if (a.port0 == b.port0 || a.port0 == b.port1 || a.port1 == b.port0 || a.port1 == b.port1) continue;
+    options.initialCuts.push_back(SelectionCut{{pr.first, pr.second}, {}});
+  }
   if (options.incumbent.empty()) {
     // The base complex is a valid incumbent unless the user's fixings exclude it.
     bool usable = true;

@@ -422,6 +422,26 @@ TEST(Arrangement, PolylinesSharingEdgesOverlap) {
   EXPECT_EQ(lc.defects[0].cut.S, (std::vector<int>{P, Q}));
   EXPECT_TRUE(lc.defects[0].cut.C.empty());
   EXPECT_EQ(findOverlapPairs(box.topo, set), (std::vector<std::pair<int, int>>{{P, Q}}));
+  EXPECT_EQ(lc.arcs.size(), 2u); // for display: the whole polylines
+  EXPECT_TRUE(lc.patches.empty());
+}
+
+TEST(Arrangement, PolylineCrossingItselfMakesOneNodeAndALoopArc) {
+  Box box = makeBox(6, 6, 1);
+  CandidateSet set;
+  // Up, right through (1,1,1), up, left, down through (1,1,1) again, then over the front to the bottom corner.
+  int P = addCandidate(
+      set, box, {L(0, 0, 1), L(0, 1, 1), L(3, 1, 1), L(3, 3, 1), L(1, 3, 1), L(1, 0, 1), L(1, 0, 0), L(0, 0, 0)});
+  LayoutCheck lc = checkLayout(box.mesh, box.topo, set, {P});
+  auto xs = crossingNodes(lc);
+  ASSERT_EQ(xs.size(), 1u);
+  EXPECT_EQ(lc.nodes[xs[0]].vertex, box.vertex(1, 1, 1));
+  EXPECT_EQ(lc.nodes[xs[0]].valence, 4);
+  ASSERT_EQ(lc.arcs.size(), 3u);
+  EXPECT_EQ(lc.arcs[1].node0, xs[0]);
+  EXPECT_EQ(lc.arcs[1].node1, xs[0]);
+  for (const LayoutArc& a : lc.arcs)
+    EXPECT_EQ(a.candidate, P);
 }
 
 TEST(Arrangement, PolylinesSharingAChordOverlap) {

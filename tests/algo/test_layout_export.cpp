@@ -174,8 +174,8 @@ TEST(LayoutExport, BaseComplexObjOfGeneratedMeshesIsAClosedQuadMesh) {
 
 TEST(LayoutExport, BaseComplexObjOfRealMeshesIsAClosedQuadMesh) {
   QL_SKIP_WITHOUT_MESHES();
-  // Meshes up to ~1.2 MB (about 20k faces) keep this test within seconds.
-  for (const std::string& path : qltest::realMeshes(1200u << 10)) {
+  // Meshes up to ~600 kB (about 10k faces) keep this test within seconds (the arrangement tests take larger ones).
+  for (const std::string& path : qltest::realMeshes(600u << 10)) {
     Mesh mesh = loadQuadMesh(path);
     Layout L = baseComplex(mesh);
     ASSERT_TRUE(L.check.valid) << path;
