@@ -167,3 +167,40 @@ TEST(Cli, OutputFilesAreWrittenAndByteIdenticalBetweenRuns) {
   ASSERT_NE(pos, std::string::npos);
   EXPECT_EQ(lines, std::stoi(report.substr(pos + 16)));
 }
+
+// The written integer program, with every cut of the solve, has the same optimum when GLPK's own glpsol solves it.
+TEST(Cli, GlpsolReadsBipLpAndFindsTheSameEnergy) {
+  if (std::system("command -v glpsol >/dev/null 2>&1") != 0) GTEST_SKIP() << "glpsol (glpk-utils) is not installed";
+  TempDir tmp;
+  const fs::path out = tmp.path / "run";
+  RunResult r = run("solve default --no-timings --out " + out.string(), tmp);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  size_t pos = r.out.find("\"layout\"");
+  ASSERT_NE(pos, std::string::npos);
+  pos = r.out.find("\"energy\": ", pos);
+  ASSERT_NE(pos, std::string::npos);
+  const double energy = std::stod(r.out.substr(pos + 10));
+  const fs::path sol = tmp.path / "glpsol.txt";
+  std::string cmd = "glpsol --lp " + (out / "bip.lp").string() + " -o " + sol.string() + " >/dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::string text = readFile(sol);
+  pos = text.find("Objective:");
+  ASSERT_NE(pos, std::string::npos) << text.substr(0, 400);
+  pos = text.find('=', pos);
+  const double objective = std::stod(text.substr(pos + 1));
+  // bip.lp states energies in thousandths (exact integers).
+  EXPECT_DOUBLE_EQ(objective, energy * 1000) << text.substr(0, 400);
+}
+
+TEST(Cli, TableHasThePaperColumnsAndOneRowPerMesh) {
+  TempDir tmp;
+  RunResult r = run("table default default --time-limit 20", tmp);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("| model |"), std::string::npos);
+  for (const char* col : {"N1", "N2", "M", "T (s)", "irregular", "ports", "candidates", "energy", "optimal"})
+    EXPECT_NE(r.out.find(col), std::string::npos) << col;
+  int rows = 0;
+  std::istringstream in(r.out);
+  for (std::string line; std::getline(in, line);) rows += line.rfind("| default", 0) == 0;
+  EXPECT_EQ(rows, 2);
+}
