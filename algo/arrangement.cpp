@@ -78,6 +78,41 @@ uint64_t locationKey(const SurfaceLocation& l) {
   return (uint64_t(l.kind) << 32) | uint64_t(uint32_t(l.id));
 }
 
+// Per-thread piece storage reused by successive checks (several checks may run at once on different threads); lent
+// to Built::pieces during a check.
+thread_local std::vector<PolylinePiece> pieceScratch;
+
+// Lends the thread's piece storage to b for the duration of one check.
+class PieceLease {
+public:
+  explicit PieceLease(Built& b) : b_(b) { b_.pieces.swap(pieceScratch); }
+  ~PieceLease() {
+    b_.pieces.clear();
+    b_.pieces.swap(pieceScratch);
+  }
+  PieceLease(const PieceLease&) = delete;
+  PieceLease& operator=(const PieceLease&) = delete;
+
+private:
+  Built& b_;
+};
+
+// Materializes the pieces of the selected candidates into b.pieces, poly after poly.
+void gatherPieces(Built& b) {
+  const int P = int(b.selection.size());
+  b.pieces.clear();
+  b.pieceStart.assign(P + 1, 0);
+  for (int j = 0; j < P; ++j) {
+    appendCandidatePieces(*b.topo, b.set->candidates[b.selection[j]], b.pieces);
+    b.pieceStart[j + 1] = int(b.pieces.size());
+  }
+  size_t edgePieces = 0;
+  for (const PolylinePiece& p : b.pieces)
+    edgePieces += p.isEdge() ? 1 : 0;
+  b.runs.reserve(edgePieces);
+  b.chords.reserve(b.pieces.size() - edgePieces);
+}
+
 // Reads the selected polylines into b (joints, chords, runs) and lists every interior joint.
 void readPolylines(Built& b, std::vector<JointKey>& jointKeys) {
   const QuadTopology& t = *b.topo;
@@ -87,13 +122,14 @@ void readPolylines(Built& b, std::vector<JointKey>& jointKeys) {
   for (int j = 0; j < P; ++j) {
     const int id = b.selection[j];
     const Candidate& c = b.set->candidates[id];
-    const int n = int(c.pieces.size());
+    const int n = b.numPieces(j);
     if (n == 0) throw InputError(candidateText(id) + " has no polyline pieces");
+    const bool generated = c.explicitPieces.empty();
     std::vector<SurfaceLocation>& js = b.joints[j];
     js.resize(n + 1);
     b.pieceRec[j].assign(n, -1);
     for (int i = 0; i < n; ++i) {
-      const PolylinePiece& p = c.pieces[i];
+      const PolylinePiece& p = b.piece(j, i);
       SurfaceLocation start, end;
       if (p.isEdge()) {
         if (p.halfedge >= t.numHalfedges)
@@ -106,7 +142,9 @@ void readPolylines(Built& b, std::vector<JointKey>& jointKeys) {
         if (p.face < 0 || p.face >= t.numFaces)
           throw InputError(candidateText(id) + " piece " + std::to_string(i) + ": face " + std::to_string(p.face) +
                            " does not exist");
-        start = locateBoundaryPoint(t, p.face, p.a, "candidate", id, i).loc;
+        // Pieces generated from a chart are joined by construction (the tests check it): their starts are not
+        // located again. Explicit pieces are checked joint by joint.
+        start = generated && i > 0 ? js[i] : locateBoundaryPoint(t, p.face, p.a, "candidate", id, i).loc;
         end = locateBoundaryPoint(t, p.face, p.b, "candidate", id, i).loc;
         const Rat zero(0), one(1);
         bool alongEdge =
@@ -128,7 +166,7 @@ void readPolylines(Built& b, std::vector<JointKey>& jointKeys) {
         throw InputError(candidateText(id) + ": its polyline does not " + (e == 0 ? "start" : "end") +
                          " at an irregular vertex");
     }
-    if (!c.pieces[0].isEdge() || !c.pieces[n - 1].isEdge())
+    if (!b.piece(j, 0).isEdge() || !b.piece(j, n - 1).isEdge())
       throw InputError(candidateText(id) + ": its polyline must leave and enter its irregular vertices along edges");
     if (c.vertex0 >= 0 && c.vertex0 != js[0].id)
       throw InputError(candidateText(id) + ": its polyline does not start at its vertex0 " + std::to_string(c.vertex0));
@@ -164,8 +202,8 @@ void readPolylines(Built& b, std::vector<JointKey>& jointKeys) {
 Occurrence jointOccurrence(const Built& b, int j, int i) {
   const QuadTopology& t = *b.topo;
   const Candidate& c = b.set->candidates[b.selection[j]];
-  const PolylinePiece& in = c.pieces[i - 1];
-  const PolylinePiece& out = c.pieces[i];
+  const PolylinePiece& in = b.piece(j, i - 1);
+  const PolylinePiece& out = b.piece(j, i);
   Occurrence o;
   o.loc = b.joints[j][i];
   o.poly = j;
@@ -355,14 +393,14 @@ void makeArcs(Built& b) {
   b.arcPoly.clear();
   for (int j = 0; j < P; ++j) {
     const Candidate& c = b.set->candidates[b.selection[j]];
-    const int n = int(c.pieces.size());
+    const int n = b.numPieces(j);
     NodeHit start, end;
     start.pos = PolyPos{0, Rat(0)};
     start.node = irregularNode(b.joints[j][0].id);
-    start.slot = fanSlot(t, c.pieces[0].halfedge);
+    start.slot = fanSlot(t, b.piece(j, 0).halfedge);
     end.pos = PolyPos{n, Rat(0)};
     end.node = irregularNode(b.joints[j][n].id);
-    end.slot = fanSlot(t, c.pieces[n - 1].halfedge ^ 1);
+    end.slot = fanSlot(t, b.piece(j, n - 1).halfedge ^ 1);
     std::vector<NodeHit>& hs = b.hits[j];
     hs.push_back(start);
     hs.push_back(end);
@@ -445,46 +483,39 @@ std::vector<int> cutCandidates(const Built& b, const std::vector<int>& cycles) {
   return s;
 }
 
-// Candidates of the whole set whose polylines pass through (or along the boundary of) given mesh faces.
-class FaceCandidateIndex {
+// Candidates of the whole set whose polylines pass through (or along the boundary of) given mesh faces: from the
+// set's index, or from one built for this check when the set's index is missing or stale (hand-made sets).
+class FaceCandidates {
 public:
-  FaceCandidateIndex(const QuadTopology& t, const CandidateSet& set) : stamp_(set.candidates.size(), 0) {
-    start_.assign(t.numFaces + 1, 0);
-    auto each = [&](auto&& fn) {
-      for (const Candidate& c : set.candidates)
-        for (const PolylinePiece& p : c.pieces) {
-          if (p.isEdge()) {
-            for (int h : {p.halfedge, p.halfedge ^ 1})
-              if (t.face[h] >= 0) fn(t.face[h], c.id);
-          } else {
-            fn(p.face, c.id);
-          }
-        }
-    };
-    each([&](int f, int) { ++start_[f + 1]; });
-    for (int f = 0; f < t.numFaces; ++f)
-      start_[f + 1] += start_[f];
-    ids_.resize(start_[t.numFaces]);
-    std::vector<int> fill(start_.begin(), start_.end() - 1);
-    each([&](int f, int id) { ids_[fill[f]++] = id; });
+  FaceCandidates(const QuadTopology& t, const CandidateSet& set) : stamp_(set.candidates.size(), 0) {
+    if (set.index.builtFor(int(set.candidates.size()), t.numFaces)) {
+      index_ = &set.index;
+    } else {
+      own_ = buildCandidateIndex(t, set.candidates);
+      index_ = &own_;
+    }
   }
   std::vector<int> collect(const std::vector<int>& faces, const std::vector<int>& exclude) {
     ++round_;
     for (int id : exclude)
       stamp_[id] = round_;
     std::vector<int> out;
+    const std::vector<int32_t>& start = index_->faceOffsets;
+    const std::vector<int32_t>& ids = index_->faceCandidates;
     for (int f : faces)
-      for (int i = start_[f]; i < start_[f + 1]; ++i)
-        if (stamp_[ids_[i]] != round_) {
-          stamp_[ids_[i]] = round_;
-          out.push_back(ids_[i]);
+      for (int i = start[f]; i < start[f + 1]; ++i)
+        if (stamp_[ids[i]] != round_) {
+          stamp_[ids[i]] = round_;
+          out.push_back(ids[i]);
         }
     std::sort(out.begin(), out.end());
     return out;
   }
 
 private:
-  std::vector<int> start_, ids_, stamp_;
+  const CandidateIndex* index_ = nullptr;
+  CandidateIndex own_;
+  std::vector<int> stamp_;
   int round_ = 0;
 };
 
@@ -509,6 +540,8 @@ LayoutCheck checkLayout(const Mesh& mesh, const QuadTopology& topo, const Candid
   }
   b.numIrregular = int(topo.irregularVertices.size());
   const int P = int(b.selection.size());
+  PieceLease lease(b);
+  gatherPieces(b);
   std::vector<JointKey> jointKeys;
   readPolylines(b, jointKeys);
   b.hits.assign(P, {});
@@ -640,14 +673,14 @@ LayoutCheck checkLayout(const Mesh& mesh, const QuadTopology& topo, const Candid
     }
   }
   if (!options.collectDefects || out.valid) return out;
-  std::unique_ptr<FaceCandidateIndex> index;
+  std::unique_ptr<FaceCandidates> index;
   std::vector<char> regionDone;
   auto badPatch = [&](int ri) {
     if (int(regionDone.size()) <= ri) regionDone.resize(ri + 1, 0);
     if (regionDone[ri]) return;
     regionDone[ri] = 1;
     const RegionInfo& r = regions.region(ri);
-    if (!index) index = std::make_unique<FaceCandidateIndex>(topo, candidates);
+    if (!index) index = std::make_unique<FaceCandidates>(topo, candidates);
     LayoutDefect d;
     d.kind = LayoutDefect::BadPatch;
     d.patch = r.cycles.front();

@@ -51,6 +51,8 @@ struct Built {
   const QuadTopology* topo = nullptr;
   const CandidateSet* set = nullptr;
   std::vector<int> selection;                       // candidate ids, ascending; poly j = selection[j]
+  std::vector<PolylinePiece> pieces;                // the selected polylines' pieces, poly after poly
+  std::vector<int> pieceStart;                      // per poly j: its pieces start at pieces[pieceStart[j]] (P + 1)
   std::vector<ChordRec> chords;                     // sorted by (face, poly, piece)
   std::vector<RunRec> runs;                         // sorted by (edge, poly, piece)
   std::vector<std::vector<SurfaceLocation>> joints; // per poly: start of piece i (i < n) and the end (i = n)
@@ -65,6 +67,9 @@ struct Built {
   std::vector<std::vector<int>> cycles;             // per traced face: its darts in order
   std::vector<Touch> touches;                       // touching points (no node)
 
+  // Piece i of poly j, and the number of pieces of poly j.
+  const PolylinePiece& piece(int poly, int i) const { return pieces[size_t(pieceStart[poly] + i)]; }
+  int numPieces(int poly) const { return pieceStart[poly + 1] - pieceStart[poly]; }
   // The arc of poly j holding position pos, which must lie strictly between two nodes.
   int arcAt(int poly, const PolyPos& pos) const;
   int numArcs() const { return int(arcPoly.size()); }

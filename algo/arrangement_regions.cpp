@@ -253,8 +253,7 @@ int RegionFinder::leftCellOfDart(int dart) const {
   Rat s1 = h1.pos.piece == piece ? h1.pos.s : Rat(1);
   Rat mid = (h0.pos.s + s1) * kHalf;
   const bool forward = (dart & 1) == 0;
-  const Candidate& cand = b_.set->candidates[b_.selection[poly]];
-  const PolylinePiece& pc = cand.pieces[piece];
+  const PolylinePiece& pc = b_.piece(poly, piece);
   if (pc.isEdge()) {
     int h = forward ? pc.halfedge : (pc.halfedge ^ 1);
     int f = t.face[h];

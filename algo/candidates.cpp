@@ -1,5 +1,7 @@
-// Candidates from the STAs of every port: de-duplication, energies and the geodesic pieces (ALGORITHM.md 4-5).
+// Candidates from the STAs of every port: de-duplication, energies, the geodesic pieces generated on demand and the
+// face index (ALGORITHM.md 4-5).
 #include <algorithm>
+#include <string>
 #include <tuple>
 
 #include "algo/candidates.h"
@@ -9,10 +11,14 @@ namespace ql {
 
 namespace {
 
+// Index k (0..3) of halfedge h in its quad face f: compares corner 0 with h and h's neighbours in the face, whose
+// loads do not wait for f.
 int cornerIndex(const QuadTopology& t, int f, int h) {
-  int g = t.faceHalfedge[f];
-  for (int k = 0; k < 4; ++k, g = t.next[g])
-    if (g == h) return k;
+  const int g = t.faceHalfedge[f];
+  if (g == h) return 0;
+  if (g == t.prev[h]) return 1;
+  if (g == t.next[h]) return 3;
+  if (g == t.next[t.next[h]]) return 2;
   throw InternalError("halfedge " + std::to_string(h) + " is not on face " + std::to_string(f));
 }
 
@@ -57,68 +63,143 @@ CellMap cellMap(const QuadTopology& t, int hx, bool left) {
   return m;
 }
 
-PolylinePiece edgePiece(int h) {
-  PolylinePiece p;
-  p.halfedge = h;
-  return p;
+// Exact number of pieces of a candidate's geodesic: edges for Y = 0 or X = 2; otherwise the two port edges plus
+// one piece per cell the segment crosses, (X-2) + Y - gcd(X-2, Y).
+int64_t pieceCount(const Candidate& c) {
+  if (c.Y == 0) return c.X;
+  if (c.X == 2) return c.Y + 2;
+  return (c.X - 2) + c.Y - int64_t(Rat::gcd64(c.X - 2, c.Y)) + 2;
 }
 
-// Builds the pieces of the geodesic representative (0,0)->(1,0)->(X-1,Y)->(X,Y).
-std::vector<PolylinePiece> buildPieces(const QuadTopology& t, const Candidate& c) {
-  std::vector<PolylinePiece> pieces;
-  {
-    // Exact count: edges for Y = 0 or X = 2; otherwise the two port edges plus one piece per cell the segment
-    // crosses, (X-2) + Y - gcd(X-2, Y).
-    int64_t n = c.Y == 0 ? c.X : (c.X == 2 ? c.Y + 2 : (c.X - 2) + c.Y - int64_t(Rat::gcd64(c.X - 2, c.Y)) + 2);
-    pieces.reserve(size_t(n));
-  }
+// Throws InputError unless c's chart can be walked: port halfedges on the mesh and extents of a kept STA.
+void checkChart(const QuadTopology& t, const Candidate& c) {
+  auto bad = [&](const std::string& what) {
+    throw InputError("candidate " + std::to_string(c.id) + " has no explicit pieces and " + what);
+  };
+  if (c.halfedge0 < 0 || c.halfedge0 >= t.numHalfedges || c.halfedge1 < 0 || c.halfedge1 >= t.numHalfedges)
+    bad("its port halfedges are not on the mesh");
+  if (c.X < 1 || c.Y < 0 || (c.Y > 0 && c.X < 2)) bad("its chart corner (X, Y) is not that of an STA");
+  if (c.Y > 0 && c.side != StaSide::Left && c.side != StaSide::Right) bad("no side (left or right) for Y >= 1");
+}
+
+// Walks c's geodesic representative (0,0)->(1,0)->(X-1,Y)->(X,Y) through its chart, in order: edge(h) for an
+// edge piece along halfedge h, cell(hx, ci, cj, sa, sb, endX, endY) for a face piece, the part s in [sa, sb] of the
+// straight segment x = 1 + s/dy, y = s/dx (dx = X-2, dy = Y) inside chart cell (ci, cj), whose x-direction is hx;
+// endX / endY tell whether x / y is an integer at sb (the piece ends on the cell's right / top side).
+// Checks that the walk ends on c's far port.
+template <class EdgeFn, class CellFn>
+void walkGeodesic(const QuadTopology& t, const Candidate& c, EdgeFn&& edge, CellFn&& cell) {
   const int e0 = c.halfedge0;
   if (c.Y == 0) {
     int h = e0;
     for (int i = 0; i < c.X; ++i) {
-      pieces.push_back(edgePiece(h));
+      edge(h);
       if (i + 1 < c.X) h = t.straight(h);
     }
     QL_ASSERT((h ^ 1) == c.halfedge1, "initial separatrix of candidate " + std::to_string(c.id) + " misses its end");
-    return pieces;
+    return;
   }
   const bool left = c.side == StaSide::Left;
-  pieces.push_back(edgePiece(e0));
+  edge(e0);
   int hx = t.straight(e0); // x-direction at (1, 0)
   if (c.X == 2) {
     for (int j = 0; j < c.Y; ++j) {
-      pieces.push_back(edgePiece(left ? t.left(hx) : t.right(hx)));
+      edge(left ? t.left(hx) : t.right(hx));
       hx = left ? t.upLeft(hx) : t.upRight(hx);
     }
   } else {
-    // Straight segment from (1,0) to (X-1,Y), with the integer parameter s in [0, dx*dy]:
-    // x = 1 + s/dy, y = s/dx. Breakpoints (x or y an integer) are the multiples of dy and of dx, merged.
+    // Breakpoints of the segment (x or y an integer) are the multiples of dy and of dx, merged; passing one moves
+    // to the next cell on the right or above (both at a lattice point). The last one, D, reaches (X-1, Y).
     const int64_t dx = c.X - 2, dy = c.Y, D = dx * dy;
     int ci = 1, cj = 0; // current cell, hx is its x-direction
-    int64_t sa = 0;
+    int64_t sa = 0, nextX = dy, nextY = dx;
     while (sa < D) {
-      int64_t nextX = (sa / dy + 1) * dy, nextY = (sa / dx + 1) * dx;
-      int64_t sb = std::min(nextX, nextY);
-      // The cell holding the open piece (sa, sb): floors at its midpoint.
-      int wantI = int(1 + (sa + sb) / (2 * dy)), wantJ = int((sa + sb) / (2 * dx));
-      while (ci < wantI) { hx = t.straight(hx); ++ci; }
-      while (cj < wantJ) { hx = left ? t.upLeft(hx) : t.upRight(hx); ++cj; }
-      CellMap m = cellMap(t, hx, left);
-      PolylinePiece p;
-      p.face = m.face;
-      p.a = m.map(Rat(sa + dy * (1 - ci), dy), Rat(sa - dx * cj, dx));
-      p.b = m.map(Rat(sb + dy * (1 - ci), dy), Rat(sb - dx * cj, dx));
-      pieces.push_back(p);
+      const int64_t sb = std::min(nextX, nextY);
+      const bool endX = sb == nextX, endY = sb == nextY;
+      cell(hx, ci, cj, sa, sb, endX, endY);
+      if (endX) { hx = t.straight(hx); ++ci; nextX += dy; }
+      if (endY) { hx = left ? t.upLeft(hx) : t.upRight(hx); ++cj; nextY += dx; }
       sa = sb;
     }
-    // Walk hx on to (X-1, Y).
-    while (ci < c.X - 1) { hx = t.straight(hx); ++ci; }
-    while (cj < c.Y) { hx = left ? t.upLeft(hx) : t.upRight(hx); ++cj; }
+    QL_ASSERT(ci == c.X - 1 && cj == c.Y, "walk of candidate " + std::to_string(c.id) + " misses (X-1, Y)");
   }
   // hx is now the x-direction at (X-1, Y), the reverse of e1.
   QL_ASSERT(hx == (c.halfedge1 ^ 1), "candidate " + std::to_string(c.id) + " does not reach its far port");
-  pieces.push_back(edgePiece(hx));
-  return pieces;
+  edge(hx);
+}
+
+// Appends the pieces of the geodesic representative to `pieces`.
+void appendGeodesicPieces(const QuadTopology& t, const Candidate& c, std::vector<PolylinePiece>& pieces) {
+  const size_t need = size_t(pieceCount(c));
+  if (pieces.capacity() - pieces.size() < need) pieces.reserve(std::max(pieces.size() + need, 2 * pieces.capacity()));
+  const bool left = c.side == StaSide::Left;
+  const int64_t dx = c.X - 2, dy = c.Y;
+  // The piece's start in the current cell's local coordinates (a, b) in [0,1]^2; consecutive pieces share their
+  // joint, so each piece computes (and reduces) only its end.
+  Rat a0(0), b0(0);
+  // Pieces are filled in place (no copy through a temporary).
+  walkGeodesic(
+      t, c, [&](int h) { pieces.emplace_back().halfedge = h; },
+      [&](int hx, int ci, int cj, int64_t, int64_t sb, bool endX, bool endY) {
+        const Rat a1 = endX ? Rat(1) : Rat(sb - dy * (ci - 1), dy);
+        const Rat b1 = endY ? Rat(1) : Rat(sb - dx * cj, dx);
+        const CellMap m = cellMap(t, hx, left);
+        PolylinePiece& p = pieces.emplace_back();
+        p.face = m.face;
+        p.a = m.map(a0, b0);
+        p.b = m.map(a1, b1);
+        a0 = endX ? Rat(0) : a1; // local coordinates of the joint in the next cell
+        b0 = endY ? Rat(0) : b1;
+      });
+}
+
+// The face index of n candidates; visit(id, addFace) reports the faces candidate id meets (repeats allowed, faces
+// < 0 ignored). Visits every candidate twice: once to count, once to fill.
+template <class Visit>
+CandidateIndex makeIndex(const QuadTopology& t, int n, Visit&& visit) {
+  CandidateIndex idx;
+  idx.numCandidates = n;
+  idx.faceOffsets.assign(size_t(t.numFaces) + 1, 0);
+  std::vector<int32_t> lastCandidate(t.numFaces, -1); // per face: the last candidate added (repeats)
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int id = 0; id < n; ++id) {
+      auto addFace = [&](int f) {
+        if (f < 0 || lastCandidate[f] == id) return;
+        lastCandidate[f] = id;
+        if (pass == 0) ++idx.faceOffsets[f + 1];
+        else idx.faceCandidates[idx.faceOffsets[f]++] = id;
+      };
+      visit(id, addFace);
+    }
+    if (pass == 0) {
+      // Prefix sums; the fill pass then advances faceOffsets[f] from the start of f to the start of f + 1.
+      for (int f = 0; f < t.numFaces; ++f) idx.faceOffsets[f + 1] += idx.faceOffsets[f];
+      idx.faceCandidates.resize(size_t(idx.faceOffsets[t.numFaces]));
+      std::fill(lastCandidate.begin(), lastCandidate.end(), -1);
+    }
+  }
+  // Shift the advanced offsets back by one face.
+  for (int f = t.numFaces; f > 0; --f) idx.faceOffsets[f] = idx.faceOffsets[f - 1];
+  idx.faceOffsets[0] = 0;
+  return idx;
+}
+
+// Reports the faces a geodesic candidate meets (both faces of each edge piece), walking its chart without building
+// pieces.
+template <class AddFace>
+void visitGeodesic(const QuadTopology& t, const Candidate& c, AddFace& addFace) {
+  const bool left = c.side == StaSide::Left;
+  walkGeodesic(
+      t, c,
+      [&](int h) {
+        addFace(t.face[h]);
+        addFace(t.face[h ^ 1]);
+      },
+      [&](int hx, int, int, int64_t, int64_t, bool, bool) {
+        const int f = t.face[left ? hx : (hx ^ 1)];
+        QL_ASSERT(f >= 0, "chart cell of candidate " + std::to_string(c.id) + " outside the mesh");
+        addFace(f);
+      });
 }
 
 } // namespace
@@ -174,7 +255,6 @@ CandidateSet findCandidates(const QuadTopology& topo, const CandidateOptions& op
     c.X = k.X;
     c.Y = k.Y;
     c.energy = candidateEnergy(c.X, c.Y, options.alphaMilli);
-    c.pieces = buildPieces(topo, c);
     set.ofPort[c.port0].push_back(c.id);
     set.ofPort[c.port1].push_back(c.id);
     ++set.stats.count;
@@ -187,7 +267,55 @@ CandidateSet findCandidates(const QuadTopology& topo, const CandidateOptions& op
     }
     set.candidates.push_back(std::move(c));
   }
+  // The index walks every chart once more (integers only), which also checks that each reaches its far port.
+  set.index = makeIndex(topo, int(set.candidates.size()),
+                        [&](int id, auto& addFace) { visitGeodesic(topo, set.candidates[id], addFace); });
   return set;
+}
+
+void appendCandidatePieces(const QuadTopology& topo, const Candidate& c, std::vector<PolylinePiece>& out) {
+  if (!c.explicitPieces.empty()) {
+    out.insert(out.end(), c.explicitPieces.begin(), c.explicitPieces.end());
+    return;
+  }
+  checkChart(topo, c);
+  appendGeodesicPieces(topo, c, out);
+}
+
+void candidatePieces(const QuadTopology& topo, const Candidate& c, std::vector<PolylinePiece>& out) {
+  out.clear();
+  appendCandidatePieces(topo, c, out);
+}
+
+std::vector<PolylinePiece> candidatePieces(const QuadTopology& topo, const Candidate& c) {
+  std::vector<PolylinePiece> out;
+  candidatePieces(topo, c, out);
+  return out;
+}
+
+CandidateIndex buildCandidateIndex(const QuadTopology& topo, const std::vector<Candidate>& candidates) {
+  return makeIndex(topo, int(candidates.size()), [&](int id, auto& addFace) {
+    const Candidate& c = candidates[id];
+    if (c.explicitPieces.empty()) {
+      checkChart(topo, c);
+      visitGeodesic(topo, c, addFace);
+      return;
+    }
+    for (size_t i = 0; i < c.explicitPieces.size(); ++i) {
+      const PolylinePiece& p = c.explicitPieces[i];
+      const std::string where = "candidate " + std::to_string(c.id) + " piece " + std::to_string(i);
+      if (p.isEdge()) {
+        if (p.halfedge >= topo.numHalfedges)
+          throw InputError(where + ": halfedge " + std::to_string(p.halfedge) + " does not exist");
+        addFace(topo.face[p.halfedge]);
+        addFace(topo.face[p.halfedge ^ 1]);
+      } else {
+        if (p.face < 0 || p.face >= topo.numFaces)
+          throw InputError(where + ": face " + std::to_string(p.face) + " does not exist");
+        addFace(p.face);
+      }
+    }
+  });
 }
 
 void setAlpha(CandidateSet& set, int64_t alphaMilli) {
@@ -208,7 +336,7 @@ std::vector<OpenMesh::Vec3d> candidatePolyline3d(const Mesh& mesh, const QuadTop
   std::vector<OpenMesh::Vec3d> pts;
   pts.push_back(mesh.point(Mesh::VertexHandle(c.vertex0)));
   const int n = std::max(1, samplesPerPiece);
-  for (const PolylinePiece& p : c.pieces) {
+  for (const PolylinePiece& p : candidatePieces(topo, c)) {
     if (p.isEdge()) {
       pts.push_back(mesh.point(Mesh::VertexHandle(topo.to[p.halfedge])));
       continue;

@@ -1,4 +1,5 @@
-// Safety turning areas (ALGORITHM.md 4) and their candidate separatrices with geodesic pieces (5).
+// Safety turning areas (ALGORITHM.md 4) and their candidate separatrices with geodesic pieces (5). The pieces are
+// not stored: candidatePieces generates them from the candidate's chart (X, Y, side) when they are needed.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -35,7 +36,9 @@ struct Candidate {
   StaSide side = StaSide::None;
   int X = 0, Y = 0;                   // corner in e0's chart: L_ext = X, L_wid = Y
   int64_t energy = 0;                 // En = L_ext + alpha L_wid, in thousandths (exact)
-  std::vector<PolylinePiece> pieces;  // the geodesic representative, (0,0)->(1,0)->(X-1,Y)->(X,Y)
+  // For tests and hand-made candidates only: when non-empty, these pieces are the candidate's polyline instead of
+  // the geodesic generated from its chart. findCandidates leaves it empty.
+  std::vector<PolylinePiece> explicitPieces;
 };
 
 struct CandidateOptions {
@@ -52,10 +55,23 @@ struct CandidateStats {
   int droppedSelfPort = 0; // STAs dropped because e1 == e0 (a chart wrapping round onto its own port)
 };
 
+// Which candidates' polylines meet each mesh face, as CSR arrays (int32 to keep it small).
+struct CandidateIndex {
+  int numCandidates = -1;               // size of the candidate list it was built for (-1: not built)
+  std::vector<int32_t> faceOffsets;     // numFaces + 1: candidates of face f are faceCandidates[faceOffsets[f]..[f+1])
+  std::vector<int32_t> faceCandidates;  // ascending ids, each once per face: a face piece in f, or an edge piece
+                                        // along one of f's edges
+  // True when built for a list of `count` candidates on a mesh of `numFaces` faces.
+  bool builtFor(int count, int numFaces) const {
+    return numCandidates == count && int(faceOffsets.size()) == numFaces + 1;
+  }
+};
+
 struct CandidateSet {
   std::vector<Candidate> candidates;     // ordered by id
   std::vector<std::vector<int>> ofPort;  // port index -> candidate ids touching it
   CandidateStats stats;
+  CandidateIndex index;                  // built by findCandidates; stale after edits (see buildCandidateIndex)
 };
 
 // One STA as the sweep of one port and side found it (before de-duplication).
@@ -68,8 +84,23 @@ struct StaFind {
 // Runs the STA sweep of port `port` on side `side` (Left or Right) and returns what it finds, in sweep order.
 std::vector<StaFind> sweepPort(const QuadTopology& topo, int port, StaSide side, int maxWid = -1);
 
-// Sweeps every port on both sides, keeps one candidate per STA, computes energies and geodesic pieces.
+// Sweeps every port on both sides, keeps one candidate per STA, computes energies and the face index.
 CandidateSet findCandidates(const QuadTopology& topo, const CandidateOptions& options = {});
+
+// Clears `out` and fills it with the pieces of c's polyline, in order from vertex0 to vertex1: its explicitPieces
+// when it has some, else the geodesic representative (0,0)->(1,0)->(X-1,Y)->(X,Y) of its chart. Throws InputError
+// when c has neither explicit pieces nor a usable chart.
+void candidatePieces(const QuadTopology& topo, const Candidate& c, std::vector<PolylinePiece>& out);
+
+// The pieces of c's polyline (see above).
+std::vector<PolylinePiece> candidatePieces(const QuadTopology& topo, const Candidate& c);
+
+// Appends the pieces of c's polyline (see above) to `out`.
+void appendCandidatePieces(const QuadTopology& topo, const Candidate& c, std::vector<PolylinePiece>& out);
+
+// The face index of a candidate list, from its pieces (explicit or generated); e.g. after adding candidates
+// by hand: set.index = buildCandidateIndex(topo, set.candidates).
+CandidateIndex buildCandidateIndex(const QuadTopology& topo, const std::vector<Candidate>& candidates);
 
 // Recomputes the energies of all candidates for a new alpha (thousandths).
 void setAlpha(CandidateSet& set, int64_t alphaMilli);

@@ -1,12 +1,16 @@
 // Best-first branch-and-bound over perfect matchings (ALGORITHM.md 7 and 7.1).
 //
-// A node is a set of fixings (candidates in / out); its bound is the minimum-weight perfect matching under them.
+// A node is a set of fixings (candidates in / out). Its relaxation is the minimum-weight perfect matching under
+// them (weight W, with reduced costs from the dual solution). Its bound is W plus what the pooled cuts that the
+// matching violates must still cost: every valid selection breaks each such cut, and by the reduced costs
+// breaking cut K costs at least alt(K) (dropping s = uv means covering u and v by other edges; forcing c in means
+// paying c's reduced cost). For cuts whose end ports are pairwise apart (no usable edge between them) these
+// costs use distinct edges and add up.
+//
 // Branching on a cut (S, C) or on a whole selection (Lawler-Murty) partitions the node's matchings into children
 // that together hold every matching except those violating the cut. Children are produced lazily: one heap entry
-// (a "generator") stands for the not yet evaluated children of one branching and yields them one at a time, in
-// the order of a cheap lower bound from the parent's dual solution (the reduced costs: a child that drops s = uv
-// must cover u and v by other edges, a child that forces c in pays c's reduced cost). The heap order is
-// (bound, creation order): deterministic.
+// (a "generator") stands for the not yet evaluated children of one branching and yields them one at a time in the
+// order of their lower bounds. The heap order is (bound, creation order): deterministic.
 #include <algorithm>
 #include <cstdint>
 #include <memory>
@@ -25,6 +29,9 @@ namespace {
 
 constexpr int64_t kInf = INT64_MAX / 4;
 
+// ceil(x / 4) for x >= 0: reduced costs are scaled by 4.
+int64_t quarterUp(int64_t x) { return (x + 3) / 4; }
+
 // Fixings added by one node on top of its parent's: inList[0..inCount) in, outList[0..outCount) out, and `extra`.
 struct FixLink {
   std::shared_ptr<const FixLink> parent;
@@ -41,7 +48,8 @@ struct FixLink {
 struct Branching {
   std::shared_ptr<const FixLink> parent;
   std::shared_ptr<const std::vector<int>> S, C;
-  std::vector<std::pair<int64_t, int>> queue; // (lower bound, child index) of the feasible children, ascending
+  std::vector<std::pair<int64_t, int>> queue; // (lower bound, child index) of the children to make, ascending
+
   // The fixings of child t.
   std::shared_ptr<const FixLink> child(int t) const {
     auto link = std::make_shared<FixLink>();
@@ -63,13 +71,22 @@ struct Branching {
   }
 };
 
+// A pooled cut counted in a node's bound, with 4 x its least breaking cost.
+struct BoundCut {
+  int cut = -1;
+  int64_t cost4 = 0;
+};
+
 // A heap entry: either an evaluated node (fix + matching) or a generator of a branching's children from `next`.
 struct Node {
-  int64_t bound = 0;
-  int64_t order = 0;
-  std::shared_ptr<const FixLink> fix;    // evaluated node
+  int64_t bound = 0;                     // priority: a lower bound on every valid selection below this entry
+  int64_t order = 0;                     // creation order, breaks ties of bound
+  int64_t weight = 0;                    // evaluated node: its matching's energy W
+  std::shared_ptr<const FixLink> fix;    // evaluated node: its fixings
   std::vector<int> matching;             // evaluated node: its relaxation solution
-  std::vector<int64_t> alt;              // evaluated node: per matching[i], 4 x the cheapest way to avoid it
+  std::vector<int64_t> alt;              // evaluated node: per matching[i], 4 x the least cost of dropping it
+  std::vector<BoundCut> boundCuts;       // evaluated node: the violated pooled cuts counted in `bound`
+  int64_t boundCuts4 = 0;                // evaluated node: the sum of their cost4
   std::shared_ptr<const Branching> gen;  // generator
   int next = 0;                          // generator: index into gen->queue of the next child to yield
 };
@@ -87,8 +104,9 @@ class BranchAndBound {
 public:
   BranchAndBound(const LayoutProblem& problem, const SelectionOracle& oracle, const SolverOptions& options)
       : problem_(problem), oracle_(oracle), options_(options), control_(options), n_(int(problem.candidates.size())),
-        pool_(n_), fixState_(n_, 0), member_(n_, 0), allowed_(n_, 1), altOf_(n_, kInf),
-        ofPort_(problem.numPorts) {
+        pool_(n_), relaxation_(problem.numPorts, problem.candidates), fixState_(n_, 0), member_(n_, 0),
+        altOf_(n_, kInf),
+        ofPort_(problem.numPorts), portMark_(problem.numPorts, -1) {
     for (int id = 0; id < n_; ++id) {
       ofPort_[problem.candidates[id].a].push_back(id);
       ofPort_[problem.candidates[id].b].push_back(id);
@@ -104,17 +122,19 @@ private:
   SolveControl control_;
   const int n_;
   CutPool pool_;
+  MatchingRelaxation relaxation_;
   SolverResult result_;
   std::vector<Node> heap_;
   int64_t nextOrder_ = 0;
-  std::vector<char> fixState_; // per candidate: 0 free, 1 in, 2 out (for the node being handled)
-  std::vector<int> touched_;   // candidates with fixState_ != 0
-  std::vector<char> member_;   // per candidate: in the selection being examined
-  std::vector<char> allowed_;  // scratch for the matching
-  std::vector<int64_t> rc4_;   // reduced costs x 4 of the last relaxation
-  int64_t rcOwner_ = -1;       // order of the node whose relaxation rc4_ holds
-  std::vector<int64_t> altOf_; // per candidate: its `alt` in the node being examined (kInf elsewhere)
+  std::vector<char> fixState_;           // per candidate: 0 free, 1 in, 2 out (for the node being handled)
+  std::vector<int> touched_;             // candidates with fixState_ != 0
+  std::vector<char> member_;             // per candidate: in the selection being looked at
+  std::vector<int64_t> rc4_;             // reduced costs x 4 of the last relaxation
+  int64_t rcOwner_ = -1;                 // order of the node whose relaxation rc4_ holds
+  std::vector<int64_t> altOf_;           // per candidate: its `alt` in the selection being looked at
   std::vector<std::vector<int>> ofPort_; // port -> candidate ids
+  std::vector<int64_t> portMark_;        // scratch: ports of the cuts counted in a bound
+  int64_t markStamp_ = 0;
   bool haveIncumbent_ = false;
   std::vector<int> incumbent_;
   int64_t incumbentEnergy_ = 0;
@@ -132,23 +152,45 @@ private:
     heap_.pop_back();
     return node;
   }
+  // Marks a node's matching in member_ and altOf_; unmark undoes it.
+  void mark(const Node& node);
+  void unmark(const Node& node);
   // Sets fixState_ from a chain of fixings.
   void loadFixings(const FixLink* link);
   // Minimum-weight perfect matching under fixState_ (its reduced costs in rc4_).
   MatchingResult relax();
-  // Makes an evaluated node from a relaxation result (rc4_ must belong to it).
-  Node evaluated(MatchingResult r, std::shared_ptr<const FixLink> fix);
+  // Makes an evaluated node from the last relaxation; false when a violated pooled cut cannot be broken under
+  // the fixings (no valid selection below the node).
+  bool evaluate(MatchingResult r, std::shared_ptr<const FixLink> fix, Node& node);
   // Examines an evaluated node's matching: pool, oracle, then ties or branching.
   void examine(const Node& node);
-  // Children counted by a cut's members not yet fixed (its cost as a branching rule).
-  int branchCost(const SelectionCut& cut) const;
-  // Pushes the generator of the children of a branching on (S, C) below `node`.
-  void branch(const Node& node, const std::vector<int>& S, const std::vector<int>& C);
+  // The children of a branching on (S, C) below `node`, with their lower bounds; `poolIndex` names the cut when it
+  // is pooled (-1 otherwise).
+  std::shared_ptr<Branching> plan(const Node& node, const std::vector<int>& S, const std::vector<int>& C,
+                                  int poolIndex) const;
+  // Pushes the generator of a planned branching (nothing when it has no children).
+  void push(std::shared_ptr<Branching> b);
+  // Branches on the violated cut with the fewest children (the first on ties).
+  void branchOnBest(const Node& node, const std::vector<const SelectionCut*>& cuts, const std::vector<int>& poolIndex);
   // Lawler-Murty on the whole selection, with the members named by `cuts` first.
-  void branchOnSelection(const Node& node, const std::vector<int>& selection, const std::vector<SelectionCut>& cuts);
+  void branchOnSelection(const Node& node, const std::vector<SelectionCut>& cuts);
   void reportProgress(bool force);
   void finish(Stop stop);
 };
+
+void BranchAndBound::mark(const Node& node) {
+  for (size_t i = 0; i < node.matching.size(); ++i) {
+    member_[node.matching[i]] = 1;
+    altOf_[node.matching[i]] = node.alt[i];
+  }
+}
+
+void BranchAndBound::unmark(const Node& node) {
+  for (int id : node.matching) {
+    member_[id] = 0;
+    altOf_[id] = kInf;
+  }
+}
 
 void BranchAndBound::loadFixings(const FixLink* link) {
   for (int id : touched_) fixState_[id] = 0;
@@ -166,27 +208,20 @@ void BranchAndBound::loadFixings(const FixLink* link) {
 }
 
 MatchingResult BranchAndBound::relax() {
-  std::vector<int> forced;
-  for (int id : touched_) {
-    if (fixState_[id] == 1) forced.push_back(id);
-    if (fixState_[id] == 2) allowed_[id] = 0;
-  }
-  std::sort(forced.begin(), forced.end());
-  MatchingResult r =
-      minWeightPerfectMatchingWithDuals(problem_.numPorts, problem_.candidates, &allowed_, &forced, &rc4_);
-  for (int id : touched_) allowed_[id] = 1;
+  MatchingResult r = relaxation_.solve(fixState_, &rc4_);
   ++result_.relaxations;
   rcOwner_ = -1;
   return r;
 }
 
-Node BranchAndBound::evaluated(MatchingResult r, std::shared_ptr<const FixLink> fix) {
-  Node node;
-  node.bound = r.weight;
+bool BranchAndBound::evaluate(MatchingResult r, std::shared_ptr<const FixLink> fix, Node& node) {
+  node = Node();
+  node.weight = r.weight;
   node.order = nextOrder_++;
   node.fix = std::move(fix);
   node.matching = std::move(r.edges);
   node.alt.resize(node.matching.size());
+  rcOwner_ = node.order;
   // To drop s = uv, a matching must cover u and v by other usable edges: one u-v edge, or one at each end.
   for (size_t i = 0; i < node.matching.size(); ++i) {
     const int s = node.matching[i];
@@ -207,18 +242,46 @@ Node BranchAndBound::evaluated(MatchingResult r, std::shared_ptr<const FixLink> 
     }
     node.alt[i] = std::min(both, atU >= kInf || atV >= kInf ? kInf : atU + atV);
   }
-  rcOwner_ = node.order;
-  return node;
+
+  // The violated pooled cuts: each must be broken; those whose ports are apart add their costs.
+  mark(node);
+  std::vector<int> violated = pool_.violated(node.matching, member_);
+  const int64_t stamp = markStamp_++;
+  bool breakable = true;
+  for (int k : violated) {
+    const SelectionCut& cut = pool_.cuts()[k];
+    int64_t cost = kInf;
+    for (int s : cut.S) cost = std::min(cost, altOf_[s]);
+    for (int c : cut.C)
+      if (rc4_[c] >= 0) cost = std::min(cost, rc4_[c]);
+    if (cost >= kInf) {
+      breakable = false;
+      break;
+    }
+    bool apart = true;
+    auto visit = [&](int port) {
+      if (portMark_[port] == stamp) apart = false;
+      for (int e : ofPort_[port]) {
+        if (rc4_[e] < 0) continue;
+        const MatchingEdge& c = problem_.candidates[e];
+        if (portMark_[c.a == port ? c.b : c.a] == stamp) apart = false;
+      }
+    };
+    for (int id : cut.S) visit(problem_.candidates[id].a), visit(problem_.candidates[id].b);
+    for (int id : cut.C) visit(problem_.candidates[id].a), visit(problem_.candidates[id].b);
+    if (!apart) continue;
+    for (auto* ids : {&cut.S, &cut.C})
+      for (int id : *ids) portMark_[problem_.candidates[id].a] = portMark_[problem_.candidates[id].b] = stamp;
+    node.boundCuts.push_back({k, cost});
+    node.boundCuts4 += cost;
+  }
+  unmark(node);
+  node.bound = node.weight + quarterUp(node.boundCuts4);
+  return breakable;
 }
 
-int BranchAndBound::branchCost(const SelectionCut& cut) const {
-  int cost = 0;
-  for (int s : cut.S) cost += fixState_[s] != 1;
-  for (int c : cut.C) cost += fixState_[c] != 2;
-  return cost;
-}
-
-void BranchAndBound::branch(const Node& node, const std::vector<int>& S, const std::vector<int>& C) {
+std::shared_ptr<Branching> BranchAndBound::plan(const Node& node, const std::vector<int>& S, const std::vector<int>& C,
+                                                int poolIndex) const {
   auto b = std::make_shared<Branching>();
   b->parent = node.fix;
   auto freeS = std::make_shared<std::vector<int>>();
@@ -227,23 +290,31 @@ void BranchAndBound::branch(const Node& node, const std::vector<int>& S, const s
     if (fixState_[s] != 1) freeS->push_back(s);
   for (int c : C)
     if (fixState_[c] != 2) freeC->push_back(c);
-  // Lower bounds of the children: dropping S[t] costs its `alt`, forcing C[j] in its reduced cost (known only
-  // while rc4_ belongs to this node). Children that cannot be completed are not made.
+  // Lower bounds of the children: the node's own bound, or better W + the child's breaking cost + the costs of
+  // the node's other bound cuts (when this cut is one of them, the others lie apart from it).
+  int64_t others4 = 0;
+  for (const BoundCut& bc : node.boundCuts)
+    if (bc.cut == poolIndex) others4 = node.boundCuts4 - bc.cost4;
   const bool fresh = rcOwner_ == node.order;
+  auto lowerBound = [&](int64_t cost4) { return std::max(node.bound, node.weight + quarterUp(others4 + cost4)); };
   for (int t = 0; t < int(freeS->size()); ++t) {
     const int64_t alt = altOf_[(*freeS)[t]];
-    if (alt >= kInf) continue;
-    b->queue.emplace_back(node.bound + (alt + 3) / 4, t);
+    if (alt >= kInf) continue; // the member's ends cannot be covered otherwise: no matching
+    b->queue.emplace_back(lowerBound(alt), t);
   }
   for (int j = 0; j < int(freeC->size()); ++j) {
     const int64_t rc = fresh ? rc4_[(*freeC)[j]] : 0;
-    if (rc < 0) continue;
-    b->queue.emplace_back(node.bound + (rc + 3) / 4, int(freeS->size()) + j);
+    if (rc < 0) continue; // unusable under the fixings
+    b->queue.emplace_back(lowerBound(rc), int(freeS->size()) + j);
   }
   std::sort(b->queue.begin(), b->queue.end());
   b->S = std::move(freeS);
   b->C = std::move(freeC);
-  if (b->queue.empty()) return; // every matching of this node violates the cut: nothing is left
+  return b;
+}
+
+void BranchAndBound::push(std::shared_ptr<Branching> b) {
+  if (b->queue.empty()) return; // every matching of the node violates the cut: nothing is left
   Node gen;
   gen.bound = b->queue.front().first;
   gen.order = nextOrder_++;
@@ -251,50 +322,60 @@ void BranchAndBound::branch(const Node& node, const std::vector<int>& S, const s
   push(std::move(gen));
 }
 
-void BranchAndBound::branchOnSelection(const Node& node, const std::vector<int>& selection,
-                                       const std::vector<SelectionCut>& cuts) {
+void BranchAndBound::branchOnBest(const Node& node, const std::vector<const SelectionCut*>& cuts,
+                                  const std::vector<int>& poolIndex) {
+  // The fewest children (members not yet fixed), the first on ties. (Measured on fandisk_bommes_quad: preferring
+  // the cut whose least child bound is highest explores 50% more nodes.)
+  size_t best = 0;
+  int bestCost = 0;
+  for (size_t i = 0; i < cuts.size(); ++i) {
+    int cost = 0;
+    for (int s : cuts[i]->S) cost += fixState_[s] != 1;
+    for (int c : cuts[i]->C) cost += fixState_[c] != 2;
+    if (i == 0 || cost < bestCost) {
+      best = i;
+      bestCost = cost;
+    }
+  }
+  push(plan(node, cuts[best]->S, cuts[best]->C, poolIndex[best]));
+}
+
+void BranchAndBound::branchOnSelection(const Node& node, const std::vector<SelectionCut>& cuts) {
   std::vector<int> ordered;
   std::vector<char> taken(n_, 0);
   for (const SelectionCut& cut : cuts)
     for (int s : cut.S)
-      if (s >= 0 && s < n_ && member_[s] && !taken[s]) {
+      if (member_[s] && !taken[s]) {
         taken[s] = 1;
         ordered.push_back(s);
       }
-  for (int s : selection)
+  for (int s : node.matching)
     if (!taken[s]) ordered.push_back(s);
-  branch(node, ordered, {});
+  push(plan(node, ordered, {}, -1));
 }
 
 void BranchAndBound::examine(const Node& node) {
   const std::vector<int>& sel = node.matching;
-  for (size_t i = 0; i < sel.size(); ++i) {
-    member_[sel[i]] = 1;
-    altOf_[sel[i]] = node.alt[i];
-  }
-  struct Clear {
-    std::vector<char>& m;
-    std::vector<int64_t>& alt;
-    const std::vector<int>& s;
-    ~Clear() {
-      for (int id : s) m[id] = 0, alt[id] = kInf;
-    }
-  } clear{member_, altOf_, sel};
+  mark(node);
+  struct Unmark {
+    BranchAndBound& b;
+    const Node& n;
+    ~Unmark() { b.unmark(n); }
+  } unmarkLater{*this, node};
 
   SolverStep step;
-  step.bound = node.bound;
+  step.bound = node.weight;
   if (options_.recordSteps) step.selection = sel;
 
   // A pooled cut rejects the matching without asking the oracle.
   std::vector<int> violated = pool_.violated(sel, member_);
   if (!violated.empty()) {
-    int best = violated[0];
-    for (int k : violated)
-      if (branchCost(pool_.cuts()[k]) < branchCost(pool_.cuts()[best])) best = k;
+    std::vector<const SelectionCut*> cuts;
+    for (int k : violated) cuts.push_back(&pool_.cuts()[k]);
     step.fromPool = true;
-    step.cuts = {pool_.cuts()[best]};
+    step.cuts = {pool_.cuts()[violated.front()]};
     recordStep(options_, result_, std::move(step));
-    branch(node, pool_.cuts()[best].S, pool_.cuts()[best].C);
+    branchOnBest(node, cuts, violated);
     return;
   }
 
@@ -306,23 +387,22 @@ void BranchAndBound::examine(const Node& node) {
   recordStep(options_, result_, std::move(step));
 
   if (check.valid) {
+    QL_ASSERT(node.bound == node.weight, "a valid selection violates a pooled cut");
     if (!optimal_) {
       optimal_ = true;
-      optimum_ = node.bound;
+      optimum_ = node.weight;
     }
-    QL_ASSERT(node.bound == optimum_, "a tie with a different energy");
+    QL_ASSERT(node.weight == optimum_, "a tie with a different energy");
     result_.ties.push_back(sel);
     if (int(result_.ties.size()) >= options_.maxTies) {
       tiesFull_ = true;
       return;
     }
-    branchOnSelection(node, sel, {});
+    branchOnSelection(node, {});
     return;
   }
 
-  // Pool the oracle's cuts; branch on the violated one with the fewest children.
-  const SelectionCut* best = nullptr;
-  int bestCost = 0;
+  // Pool the oracle's cuts; branch on the best violated one.
   std::vector<SelectionCut> normalized;
   normalized.reserve(check.cuts.size());
   for (const SelectionCut& raw : check.cuts) {
@@ -333,18 +413,13 @@ void BranchAndBound::examine(const Node& node) {
     pool_.add(cut);
     normalized.push_back(std::move(cut));
   }
-  for (const SelectionCut& cut : normalized) {
-    if (!violates(cut, member_)) continue;
-    int cost = branchCost(cut);
-    if (!best || cost < bestCost) {
-      best = &cut;
-      bestCost = cost;
-    }
-  }
-  if (best)
-    branch(node, best->S, best->C);
+  std::vector<const SelectionCut*> cuts;
+  for (const SelectionCut& cut : normalized)
+    if (violates(cut, member_)) cuts.push_back(&cut);
+  if (!cuts.empty())
+    branchOnBest(node, cuts, std::vector<int>(cuts.size(), -1));
   else
-    branchOnSelection(node, sel, normalized);
+    branchOnSelection(node, normalized);
 }
 
 void BranchAndBound::reportProgress(bool force) {
@@ -395,7 +470,8 @@ SolverResult BranchAndBound::run() {
     result_.cutPool = pool_.cuts();
     return std::move(result_);
   }
-  push(evaluated(std::move(r), root));
+  Node rootNode;
+  if (evaluate(std::move(r), root, rootNode)) push(std::move(rootNode));
   reportProgress(true);
 
   Stop stop = Stop::None;
@@ -428,12 +504,13 @@ SolverResult BranchAndBound::run() {
       }
       loadFixings(link.get());
       MatchingResult cr = relax();
-      if (!cr.feasible) {
+      Node child;
+      if (!cr.feasible || !evaluate(std::move(cr), std::move(link), child)) {
         ++result_.nodes;
         continue;
       }
-      QL_ASSERT(cr.weight >= lowerBound, "a child's matching is below its dual lower bound");
-      Node child = evaluated(std::move(cr), std::move(link));
+      // The child's valid selections also lie below the generator: its bound is at least the generator's.
+      child.bound = std::max(child.bound, lowerBound);
       const bool later = (!heap_.empty() && ComesAfter()(child, heap_.front())) ||
                          (optimal_ && child.bound > optimum_) ||
                          (!optimal_ && haveIncumbent_ && child.bound > incumbentEnergy_);

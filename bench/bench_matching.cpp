@@ -1,4 +1,5 @@
-// Times one minimum-weight perfect matching on a random sparse graph (2000 nodes, 10000 edges).
+// Times one minimum-weight perfect matching on a random sparse graph (2000 nodes, 10000 edges), and the
+// branch-and-bound's reused relaxation.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -7,6 +8,7 @@
 #include <vector>
 
 #include "algo/matching.h"
+#include "algo/solver_relaxation.h"
 
 namespace {
 
@@ -53,6 +55,26 @@ void BM_MatchingWithFixings(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_MatchingWithFixings)->Unit(benchmark::kMillisecond);
+
+// The branch-and-bound's relaxation: one graph kept across solves, a different edge forbidden each time, with the
+// reduced costs.
+void BM_ReusedRelaxationWithReducedCosts(benchmark::State& state) {
+  const int nodes = int(state.range(0)), edges = int(state.range(1));
+  auto graph = randomGraph(nodes, edges, 7);
+  auto base = ql::minWeightPerfectMatching(nodes, graph);
+  ql::MatchingRelaxation relaxation(nodes, graph);
+  std::vector<char> fix(graph.size(), 0);
+  std::vector<int64_t> rc;
+  size_t k = 0;
+  for (auto _ : state) {
+    const int out = base.edges[k++ % base.edges.size()];
+    fix[out] = 2;
+    auto r = relaxation.solve(fix, &rc);
+    fix[out] = 0;
+    benchmark::DoNotOptimize(r.weight);
+  }
+}
+BENCHMARK(BM_ReusedRelaxationWithReducedCosts)->Args({2000, 10000})->Args({200, 1000})->Unit(benchmark::kMillisecond);
 
 } // namespace
 

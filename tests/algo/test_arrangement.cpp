@@ -6,6 +6,7 @@
 #include <chrono>
 #include <map>
 #include <set>
+#include <thread>
 
 #include "algo/arrangement.h"
 #include "algo/candidates.h"
@@ -175,10 +176,10 @@ std::vector<PolylinePiece> polylinePieces(const Box& box, const std::vector<P3>&
 int addCandidate(CandidateSet& set, const Box& box, const std::vector<P3>& pts) {
   Candidate c;
   c.id = int(set.candidates.size());
-  c.pieces = polylinePieces(box, pts);
+  c.explicitPieces = polylinePieces(box, pts);
   const QuadTopology& t = box.topo;
-  c.halfedge0 = c.pieces.front().halfedge;
-  c.halfedge1 = c.pieces.back().halfedge ^ 1;
+  c.halfedge0 = c.explicitPieces.front().halfedge;
+  c.halfedge1 = c.explicitPieces.back().halfedge ^ 1;
   c.port0 = t.portOfHalfedge[c.halfedge0];
   c.port1 = t.portOfHalfedge[c.halfedge1];
   c.vertex0 = t.from(c.halfedge0);
@@ -600,7 +601,7 @@ TEST(Arrangement, BadInputIsRejectedWithTheCandidateNamed) {
   EXPECT_THROW(checkLayout(box.mesh, box.topo, set, {5}), InputError);
   Candidate bad = set.candidates[0];
   bad.id = 1;
-  std::swap(bad.pieces[0], bad.pieces[1]); // pieces no longer joined
+  std::swap(bad.explicitPieces[0], bad.explicitPieces[1]); // pieces no longer joined
   set.candidates.push_back(bad);
   try {
     checkLayout(box.mesh, box.topo, set, {1});
@@ -617,7 +618,7 @@ TEST(Arrangement, BadInputIsRejectedWithTheCandidateNamed) {
 std::vector<int> floodLabels(const QuadTopology& t, const CandidateSet& set, const std::vector<int>& sel) {
   std::vector<char> cut(t.numEdges, 0);
   for (int id : sel)
-    for (const PolylinePiece& p : set.candidates[id].pieces)
+    for (const PolylinePiece& p : candidatePieces(t, set.candidates[id]))
       cut[p.halfedge / 2] = 1;
   std::vector<int> label(t.numFaces, -1);
   int n = 0;
@@ -735,6 +736,137 @@ TEST(ArrangementMeshes, CutsOfMatchingSelectionsAreViolatedByThem) {
       EXPECT_EQ(darts, 2 * int(lc.arcs.size())) << name;
     }
   }
+}
+
+
+// A copy of the set whose candidates carry their generated pieces as explicit pieces (and no index): checkLayout then
+// checks every joint and computes the cut sets from an index of its own.
+CandidateSet withExplicitPieces(const QuadTopology& topo, const CandidateSet& set) {
+  CandidateSet out = set;
+  out.index = CandidateIndex{};
+  for (Candidate& c : out.candidates) c.explicitPieces = candidatePieces(topo, c);
+  return out;
+}
+
+std::vector<std::pair<std::string, Mesh>> pieceTestMeshes() {
+  std::vector<std::pair<std::string, Mesh>> meshes;
+  meshes.emplace_back("cube 5", makeSubdividedCube(5));
+  meshes.emplace_back("spiral blob", makeSpiralBlob());
+  meshes.emplace_back("torus", makeTorusWithDefects());
+  if (!qltest::meshDir().empty())
+    for (const char* f : {"bunny_qf_1k.obj", "cup_qf_1k.obj"}) {
+      std::string p = qltest::meshDir() + "/" + f;
+      if (std::filesystem::exists(p)) meshes.emplace_back(f, loadQuadMesh(p));
+    }
+  return meshes;
+}
+
+// Generated pieces pass every check that explicit pieces get (joints located on both sides, ends along port edges at
+// irregular vertices), one candidate at a time, and the arrangements agree with the generated set's.
+TEST(ArrangementMeshes, GeneratedPiecesPassTheChecksOfExplicitPieces) {
+  const ArrangementOptions bare{false, false, false};
+  for (const auto& [name, mesh] : pieceTestMeshes()) {
+    QuadTopology topo = buildQuadTopology(mesh);
+    CandidateSet set = findCandidates(topo);
+    CandidateSet explicitSet = withExplicitPieces(topo, set);
+    for (const Candidate& c : set.candidates) {
+      LayoutCheck a, b;
+      ASSERT_NO_THROW(a = checkLayout(mesh, topo, explicitSet, {c.id}, bare)) << name << " candidate " << c.id;
+      ASSERT_NO_THROW(b = checkLayout(mesh, topo, set, {c.id}, bare)) << name << " candidate " << c.id;
+      EXPECT_EQ(a.nodes.size(), b.nodes.size()) << name << " candidate " << c.id;
+      EXPECT_EQ(a.arcs.size(), b.arcs.size()) << name << " candidate " << c.id;
+      EXPECT_EQ(a.euler, b.euler) << name << " candidate " << c.id;
+    }
+  }
+}
+
+// Two candidates whose polylines meet disjoint sets of faces (so they neither cross nor touch), or {} if none.
+std::vector<int> twoApartCandidates(const QuadTopology& topo, const CandidateSet& set) {
+  std::vector<std::vector<int>> faces;
+  for (const Candidate& c : set.candidates) {
+    std::vector<int> f;
+    for (const PolylinePiece& p : candidatePieces(topo, c)) {
+      if (!p.isEdge()) f.push_back(p.face);
+      else
+        for (int h : {p.halfedge, p.halfedge ^ 1}) f.push_back(topo.face[h]);
+    }
+    faces.push_back(f);
+  }
+  std::vector<char> mark(topo.numFaces, 0);
+  for (size_t a = 0; a < faces.size(); ++a) {
+    for (int f : faces[a]) mark[f] = 1;
+    for (size_t b = a + 1; b < faces.size(); ++b)
+      if (std::none_of(faces[b].begin(), faces[b].end(), [&](int f) { return mark[f] != 0; }))
+        return {int(a), int(b)};
+    for (int f : faces[a]) mark[f] = 0;
+  }
+  return {};
+}
+
+// The cuts are the same from the set's own index and from an index built for the check: for a matching selection,
+// and for two polylines apart (a patch that is no disk: its cut has a C set).
+TEST(ArrangementMeshes, CutsFromTheSetIndexEqualCutsFromAFreshIndex) {
+  int withC = 0;
+  for (const auto& [name, mesh] : pieceTestMeshes()) {
+    QuadTopology topo = buildQuadTopology(mesh);
+    CandidateSet set = findCandidates(topo);
+    CandidateSet explicitSet = withExplicitPieces(topo, set);
+    std::vector<MatchingEdge> edges;
+    for (const Candidate& c : set.candidates) edges.push_back(MatchingEdge{c.port0, c.port1, c.energy});
+    MatchingResult m = minWeightPerfectMatching(int(topo.ports.size()), edges);
+    ASSERT_TRUE(m.feasible) << name;
+    std::vector<std::vector<int>> selections{m.edges};
+    const std::vector<int> apart = twoApartCandidates(topo, set);
+    if (!apart.empty()) selections.push_back(apart);
+    for (const std::vector<int>& sel : selections) {
+      const ArrangementOptions fast{false, false, true};
+      LayoutCheck a = checkLayout(mesh, topo, set, sel, fast);
+      LayoutCheck b = checkLayout(mesh, topo, explicitSet, sel, fast);
+      EXPECT_EQ(a.valid, b.valid) << name;
+      ASSERT_EQ(a.defects.size(), b.defects.size()) << name;
+      for (size_t i = 0; i < a.defects.size(); ++i) {
+        EXPECT_EQ(a.defects[i].cut, b.defects[i].cut) << name << " defect " << i;
+        withC += a.defects[i].cut.C.empty() ? 0 : 1;
+      }
+    }
+    EXPECT_EQ(findOverlapPairs(topo, set), findOverlapPairs(topo, explicitSet)) << name;
+  }
+  EXPECT_GT(withC, 0);
+}
+
+// Several checks at once on different threads (as parallel solves do) give the serial answers.
+TEST(ArrangementMeshes, ConcurrentChecksAgreeWithSerialOnes) {
+  Mesh mesh = makeSpiralBlob();
+  QuadTopology topo = buildQuadTopology(mesh);
+  CandidateSet set = findCandidates(topo);
+  std::vector<std::vector<int>> selections;
+  std::vector<int> initial;
+  for (const Candidate& c : set.candidates)
+    if (c.Y == 0) initial.push_back(c.id);
+  selections.push_back(initial);
+  std::vector<MatchingEdge> edges;
+  for (const Candidate& c : set.candidates) edges.push_back(MatchingEdge{c.port0, c.port1, c.energy});
+  MatchingResult m = minWeightPerfectMatching(int(topo.ports.size()), edges);
+  ASSERT_TRUE(m.feasible);
+  selections.push_back(m.edges);
+  auto summary = [&](const std::vector<int>& sel) {
+    LayoutCheck lc = checkLayout(mesh, topo, set, sel, ArrangementOptions{false, false, true});
+    std::vector<SelectionCut> cuts;
+    for (const LayoutDefect& d : lc.defects) cuts.push_back(d.cut);
+    return std::make_tuple(lc.valid, lc.nodes.size(), lc.arcs.size(), lc.patches.size(), cuts);
+  };
+  std::vector<decltype(summary(initial))> serial;
+  for (const auto& sel : selections) serial.push_back(summary(sel));
+  std::vector<int> mismatches(4, 0);
+  std::vector<std::thread> threads;
+  for (int k = 0; k < 4; ++k)
+    threads.emplace_back([&, k] {
+      for (int r = 0; r < 20; ++r)
+        for (size_t i = 0; i < selections.size(); ++i)
+          if (summary(selections[(i + k) % selections.size()]) != serial[(i + k) % selections.size()]) ++mismatches[k];
+    });
+  for (std::thread& t : threads) t.join();
+  EXPECT_EQ(mismatches, std::vector<int>(4, 0));
 }
 
 } // namespace

@@ -251,7 +251,7 @@ TEST(LayoutExport, SeparatricesObjHasOnePolylinePerCandidate) {
   ASSERT_EQ(d.l.size(), L.selection.size());
   for (size_t i = 0; i < d.l.size(); ++i) {
     const Candidate& c = L.set.candidates[L.selection[i]];
-    ASSERT_EQ(d.l[i].size(), c.pieces.size() + 1); // edge pieces only: one point per vertex passed
+    ASSERT_EQ(d.l[i].size(), candidatePieces(L.topo, c).size() + 1); // edge pieces only: one point per vertex passed
     auto p0 = mesh.point(Mesh::VertexHandle(c.vertex0)), p1 = mesh.point(Mesh::VertexHandle(c.vertex1));
     EXPECT_EQ(d.v[d.l[i].front()], (std::array<double, 3>{p0[0], p0[1], p0[2]}));
     EXPECT_EQ(d.v[d.l[i].back()], (std::array<double, 3>{p1[0], p1[1], p1[2]}));

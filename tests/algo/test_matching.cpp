@@ -223,6 +223,57 @@ TEST(Matching, ReducedCostsBoundEveryOtherMatching) {
   EXPECT_GT(tight, 1000);
 }
 
+TEST(Matching, ReusedRelaxationAgreesWithTheStatelessMatching) {
+  // One MatchingRelaxation per graph, solved under many random fixings: same feasibility and weight as
+  // minWeightPerfectMatching, the fixings honoured, and its reduced costs bound every matching (brute force).
+  std::mt19937 rng(1357);
+  int solves = 0, feasible = 0;
+  for (int graph = 0; graph < 200; ++graph) {
+    int n = 2 * std::uniform_int_distribution<int>(1, 5)(rng);
+    int m = std::uniform_int_distribution<int>(n, 4 * n)(rng);
+    auto edges = randomEdges(rng, n, m, graph % 2 ? 4 : 80);
+    ql::MatchingRelaxation relaxation(n, edges);
+    for (int round = 0; round < 15; ++round) {
+      std::vector<char> fix(m, 0);
+      for (auto& f : fix) {
+        int r = std::uniform_int_distribution<int>(0, 9)(rng);
+        f = r == 0 ? 1 : r <= 2 ? 2 : 0;
+      }
+      std::vector<char> allowed(m, 1);
+      std::vector<int> forced;
+      for (int i = 0; i < m; ++i) {
+        if (fix[i] == 2) allowed[i] = 0;
+        if (fix[i] == 1) forced.push_back(i);
+      }
+      std::vector<int64_t> rc;
+      auto r = relaxation.solve(fix, &rc);
+      auto expected = ql::minWeightPerfectMatching(n, edges, &allowed, &forced);
+      ++solves;
+      ASSERT_EQ(r.feasible, expected.feasible) << "graph " << graph << " round " << round;
+      if (!r.feasible) continue;
+      ++feasible;
+      EXPECT_EQ(r.weight, expected.weight);
+      expectConsistent(n, edges, allowed, forced, r);
+      std::vector<char> used(n, 0);
+      std::vector<int> cur;
+      for (int id : forced) used[edges[id].a] = used[edges[id].b] = 1, cur.push_back(id);
+      std::vector<std::vector<int>> all;
+      allMatchings(n, edges, allowed, used, cur, all);
+      for (const auto& mm : all) {
+        int64_t w = 0, sum = 0;
+        for (int id : mm) {
+          w += edges[id].weight;
+          ASSERT_GE(rc[id], 0) << "an edge of a matching under the fixings is marked unusable";
+          sum += rc[id];
+        }
+        EXPECT_GE(w, r.weight + (sum + 3) / 4);
+      }
+    }
+  }
+  EXPECT_GT(feasible, 300);
+  EXPECT_GT(solves - feasible, 300);
+}
+
 TEST(Matching, ParallelEdgesPickTheLighter) {
   // Nodes 0-1 joined twice; 2-3 joined twice with equal weights: the lower id wins the tie.
   std::vector<MatchingEdge> edges = {{0, 1, 50}, {1, 0, 20}, {2, 3, 7}, {3, 2, 7}, {0, 2, 1}, {1, 3, 1000}};

@@ -1,11 +1,15 @@
 // Topology, initial separatrices, base complex (N1) and the STA sweep: hand-derived answers and real meshes.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <map>
+#include <numeric>
 #include <set>
+#include <string>
 #include <tuple>
 
 #include "algo/candidates.h"
+#include "algo/error.h"
 #include "algo/generators.h"
 #include "algo/mesh_io.h"
 #include "algo/quad_topology.h"
@@ -205,11 +209,12 @@ TEST(Stages, GeodesicPiecesAreConnected) {
   QuadTopology t = buildQuadTopology(m);
   CandidateSet cs = findCandidates(t);
   for (const Candidate& c : cs.candidates) {
-    ASSERT_FALSE(c.pieces.empty());
-    ASSERT_TRUE(c.pieces.front().isEdge());
-    EXPECT_EQ(c.pieces.front().halfedge, c.halfedge0);
-    ASSERT_TRUE(c.pieces.back().isEdge());
-    EXPECT_EQ(c.pieces.back().halfedge, c.halfedge1 ^ 1);
+    const std::vector<PolylinePiece> pieces = candidatePieces(t, c);
+    ASSERT_FALSE(pieces.empty());
+    ASSERT_TRUE(pieces.front().isEdge());
+    EXPECT_EQ(pieces.front().halfedge, c.halfedge0);
+    ASSERT_TRUE(pieces.back().isEdge());
+    EXPECT_EQ(pieces.back().halfedge, c.halfedge1 ^ 1);
     auto pts = candidatePolyline3d(m, t, c, 1);
     for (size_t i = 0; i + 1 < pts.size(); ++i) EXPECT_LT((pts[i + 1] - pts[i]).norm(), 1.0) << "candidate " << c.id;
     EXPECT_EQ(pts.back(), m.point(Mesh::VertexHandle(c.vertex1)));
@@ -319,4 +324,114 @@ TEST(Stages, EveryCandidateSatisfiesTheDefinition) {
     }
     EXPECT_EQ(bad, 0) << "mesh " << k;
   }
+}
+
+namespace {
+
+// Small meshes whose candidates have face pieces (Y >= 1, X > 2) as well as edge-only ones.
+std::vector<std::pair<std::string, Mesh>> smallPieceMeshes() {
+  std::vector<std::pair<std::string, Mesh>> out;
+  out.emplace_back("cube 5", makeSubdividedCube(5));
+  out.emplace_back("torus", makeTorusWithDefects());
+  out.emplace_back("spiral blob", makeSpiralBlob());
+  if (!qltest::meshDir().empty()) {
+    const std::string p = qltest::meshDir() + "/bunny_qf_1k.obj";
+    if (std::filesystem::exists(p)) out.emplace_back("bunny_qf_1k", loadQuadMesh(p));
+  }
+  return out;
+}
+
+} // namespace
+
+// The straight segment (1,0)->(X-1,Y) crosses (X-2) + Y - gcd(X-2, Y) chart cells, one face piece each; the edge
+// pieces are the two port edges, or the X edges of a straight walk (Y = 0), or the Y + 2 edges of a column (X = 2).
+TEST(Stages, GeodesicPieceCountsAreTheCellsTheSegmentCrosses) {
+  int withFacePieces = 0;
+  for (const auto& [name, mesh] : smallPieceMeshes()) {
+    QuadTopology t = buildQuadTopology(mesh);
+    CandidateSet cs = findCandidates(t);
+    for (const Candidate& c : cs.candidates) {
+      int faces = 0, edges = 0;
+      for (const PolylinePiece& p : candidatePieces(t, c))
+        (p.isEdge() ? edges : faces) += 1;
+      int wantFaces = 0, wantEdges = 2;
+      if (c.Y == 0) {
+        wantEdges = c.X;
+      } else if (c.X == 2) {
+        wantEdges = c.Y + 2;
+      } else {
+        wantFaces = (c.X - 2) + c.Y - std::gcd(c.X - 2, c.Y);
+      }
+      EXPECT_EQ(faces, wantFaces) << name << " candidate " << c.id << " (" << c.X << "," << c.Y << ")";
+      EXPECT_EQ(edges, wantEdges) << name << " candidate " << c.id << " (" << c.X << "," << c.Y << ")";
+      withFacePieces += faces > 0 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(withFacePieces, 0);
+}
+
+// The face index built by findCandidates lists, for each face, exactly the candidates with a face piece in it or an
+// edge piece on one of its edges, ascending and once each; built from explicit copies of the pieces it is the same.
+TEST(Stages, FaceIndexListsTheFacesOfEachCandidatesPieces) {
+  for (const auto& [name, mesh] : smallPieceMeshes()) {
+    QuadTopology t = buildQuadTopology(mesh);
+    CandidateSet cs = findCandidates(t);
+    const int n = int(cs.candidates.size());
+    ASSERT_TRUE(cs.index.builtFor(n, t.numFaces)) << name;
+    std::vector<std::set<int>> want(t.numFaces);
+    for (const Candidate& c : cs.candidates)
+      for (const PolylinePiece& p : candidatePieces(t, c)) {
+        if (!p.isEdge()) {
+          want[p.face].insert(c.id);
+          continue;
+        }
+        for (int h : {p.halfedge, p.halfedge ^ 1})
+          if (t.face[h] >= 0) want[t.face[h]].insert(c.id);
+      }
+    const CandidateIndex& idx = cs.index;
+    ASSERT_EQ(idx.faceOffsets.front(), 0) << name;
+    ASSERT_EQ(size_t(idx.faceOffsets.back()), idx.faceCandidates.size()) << name;
+    for (int f = 0; f < t.numFaces; ++f) {
+      std::vector<int> got(idx.faceCandidates.begin() + idx.faceOffsets[f],
+                           idx.faceCandidates.begin() + idx.faceOffsets[f + 1]);
+      EXPECT_EQ(got, std::vector<int>(want[f].begin(), want[f].end())) << name << " face " << f;
+    }
+    std::vector<Candidate> copies = cs.candidates;
+    for (Candidate& c : copies) c.explicitPieces = candidatePieces(t, c);
+    CandidateIndex fromExplicit = buildCandidateIndex(t, copies);
+    EXPECT_TRUE(fromExplicit.builtFor(n, t.numFaces)) << name;
+    EXPECT_EQ(fromExplicit.faceOffsets, idx.faceOffsets) << name;
+    EXPECT_EQ(fromExplicit.faceCandidates, idx.faceCandidates) << name;
+  }
+}
+
+TEST(Stages, CandidatePiecesUsesExplicitPiecesAndRejectsAnUnusableChart) {
+  Mesh m = makeSubdividedCube(3);
+  QuadTopology t = buildQuadTopology(m);
+  CandidateSet cs = findCandidates(t);
+  ASSERT_FALSE(cs.candidates.empty());
+  Candidate c = cs.candidates[0];
+  PolylinePiece only;
+  only.halfedge = c.halfedge0;
+  c.explicitPieces = {only};
+  std::vector<PolylinePiece> got = candidatePieces(t, c);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].halfedge, c.halfedge0);
+  // Appending keeps what is there.
+  appendCandidatePieces(t, c, got);
+  EXPECT_EQ(got.size(), 2u);
+  Candidate handMade;
+  handMade.id = 7; // no explicit pieces and no chart
+  try {
+    candidatePieces(t, handMade);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("candidate 7"), std::string::npos) << e.what();
+  }
+  Candidate noSide = cs.candidates[0];
+  noSide.id = 8;
+  noSide.Y = 1;
+  noSide.X = 3;
+  noSide.side = StaSide::None;
+  EXPECT_THROW(candidatePieces(t, noSide), InputError);
 }

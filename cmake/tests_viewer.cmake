@@ -1,0 +1,49 @@
+# Tests of engine/ and the viewer: render (headless OSMesa goldens), ui (ImGui logic without a renderer, the
+# worker thread), gui (the real window under Xvfb). Included by CMakeLists.txt after the test setup.
+if(NOT TARGET quadlayout_engine)
+  return()
+endif()
+
+# The app's render files are compiled again into the tests (the app itself is an executable).
+set(QL_APP_RENDER_SOURCES
+  ${CMAKE_SOURCE_DIR}/app/render_scene.cpp
+  ${CMAKE_SOURCE_DIR}/app/render_palette.cpp
+  ${CMAKE_SOURCE_DIR}/app/render_headless.cpp)
+
+# ---- render: golden images and engine behaviour, through OSMesa -------------
+file(GLOB QL_TEST_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/render/*.cpp)
+add_executable(test_render ${QL_TEST_RENDER_SOURCES} ${QL_APP_RENDER_SOURCES})
+target_link_libraries(test_render PRIVATE quadlayout_algo quadlayout_engine GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_render PRIVATE
+  QL_MESH_DIR="${QUADLAYOUT_MESH_DIR}"
+  QL_BINARY="$<TARGET_FILE:quadlayout>"
+  QL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  QL_GOLDEN_DIR="${CMAKE_SOURCE_DIR}/tests/render/golden"
+  QL_RENDER_OUTPUT_DIR="${CMAKE_BINARY_DIR}/render_test_output")
+add_dependencies(test_render quadlayout)
+gtest_discover_tests(test_render PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
+
+# ---- ui: the UI models and widgets through hand-driven ImGui frames (no GL) --------------------------------
+set(QL_APP_UI_SOURCES
+  ${CMAKE_SOURCE_DIR}/app/viewer_state.cpp
+  ${CMAKE_SOURCE_DIR}/app/viewer_widgets.cpp
+  ${CMAKE_SOURCE_DIR}/app/viewer_picking.cpp
+  ${CMAKE_SOURCE_DIR}/app/render_headless.cpp
+  ${CMAKE_SOURCE_DIR}/app/render_scene.cpp
+  ${CMAKE_SOURCE_DIR}/app/render_palette.cpp)
+add_executable(test_ui ${CMAKE_SOURCE_DIR}/tests/ui/test_ui_state.cpp ${CMAKE_SOURCE_DIR}/tests/ui/test_ui_frames.cpp
+  ${CMAKE_SOURCE_DIR}/tests/ui/test_ui_picking.cpp ${QL_APP_UI_SOURCES})
+target_link_libraries(test_ui PRIVATE quadlayout_algo quadlayout_engine GTest::gtest GTest::gtest_main)
+gtest_discover_tests(test_ui PROPERTIES LABELS ui DISCOVERY_TIMEOUT 60)
+
+# The worker thread on its own (small enough for a ThreadSanitizer build: -DQUADLAYOUT_TSAN=ON).
+add_executable(test_worker ${CMAKE_SOURCE_DIR}/tests/ui/test_worker.cpp ${CMAKE_SOURCE_DIR}/app/viewer_worker.cpp
+  ${CMAKE_SOURCE_DIR}/app/render_scene.cpp ${CMAKE_SOURCE_DIR}/app/render_palette.cpp)
+target_link_libraries(test_worker PRIVATE quadlayout_algo quadlayout_engine GTest::gtest GTest::gtest_main)
+gtest_discover_tests(test_worker PROPERTIES LABELS ui DISCOVERY_TIMEOUT 60)
+
+# ---- gui: the real window under Xvfb (skipped without Xvfb and without a display) --------------------------
+add_test(NAME gui_smoke
+  COMMAND sh ${CMAKE_SOURCE_DIR}/tests/ui/gui_smoke.sh $<TARGET_FILE:quadlayout> ${CMAKE_BINARY_DIR}/gui_smoke)
+set_tests_properties(gui_smoke PROPERTIES LABELS gui TIMEOUT 240 SKIP_RETURN_CODE 77)
+target_compile_definitions(test_worker PRIVATE QL_MESH_DIR="${QUADLAYOUT_MESH_DIR}")

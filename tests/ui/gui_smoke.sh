@@ -1,0 +1,53 @@
+#!/bin/sh
+# GUI smoke test: starts the real quadlayout window on a virtual display, steps through every stage, takes a
+# screenshot through the GUI path and checks it exits 0. Usage: gui_smoke.sh QUADLAYOUT_BINARY OUT_DIR
+# Exit 77 (ctest: skipped) when neither Xvfb nor a DISPLAY is available.
+set -u
+bin=${1:?usage: gui_smoke.sh QUADLAYOUT_BINARY OUT_DIR}
+out=${2:?usage: gui_smoke.sh QUADLAYOUT_BINARY OUT_DIR}
+mkdir -p "$out"
+rm -f "$out/smoke.png" "$out/window.png"
+export XDG_CONFIG_HOME="$out/config" # never touch the user's settings
+run_viewer() {
+  timeout -k 10 180 "$bin" view default --smoke-test "$out/smoke.png" --capture-window "$out/window.png" --timeout 120
+}
+
+status=0
+if command -v Xvfb >/dev/null 2>&1; then
+  # Our own Xvfb on a free display: -displayfd prints the display number it picked.
+  fifo="$out/displayfd"
+  rm -f "$fifo"
+  Xvfb -displayfd 1 -screen 0 1280x800x24 -nolisten tcp >"$fifo" 2>"$out/xvfb.log" &
+  xvfb=$!
+  n=0
+  while [ ! -s "$fifo" ] && [ $n -lt 100 ]; do sleep 0.1; n=$((n + 1)); done
+  if [ ! -s "$fifo" ]; then
+    echo "gui_smoke: Xvfb did not start (see $out/xvfb.log)"
+    kill "$xvfb" 2>/dev/null
+    exit 1
+  fi
+  DISPLAY=":$(head -n 1 "$fifo")"
+  export DISPLAY
+  run_viewer
+  status=$?
+  kill "$xvfb" 2>/dev/null
+  wait "$xvfb" 2>/dev/null
+elif [ -n "${DISPLAY:-}" ]; then
+  run_viewer
+  status=$?
+else
+  echo "gui_smoke: SKIPPED: neither Xvfb nor a DISPLAY is available"
+  exit 77
+fi
+
+if [ $status -ne 0 ]; then
+  echo "gui_smoke: the viewer exited with $status"
+  exit 1
+fi
+for f in smoke.png window.png; do
+  if [ ! -s "$out/$f" ]; then
+    echo "gui_smoke: $out/$f was not written"
+    exit 1
+  fi
+done
+echo "gui_smoke: passed ($out/smoke.png, $out/window.png)"
