@@ -100,17 +100,21 @@ private:
 // Materializes the pieces of the selected candidates into b.pieces, poly after poly.
 void gatherPieces(Built& b) {
   const int P = int(b.selection.size());
+  PieceCounts total;
+  for (int id : b.selection) {
+    const PieceCounts n = candidatePieceCounts(b.set->candidates[id]);
+    total.face += n.face;
+    total.edge += n.edge;
+  }
   b.pieces.clear();
+  b.pieces.reserve(size_t(total.face + total.edge));
+  b.chords.reserve(size_t(total.face));
+  b.runs.reserve(size_t(total.edge));
   b.pieceStart.assign(P + 1, 0);
   for (int j = 0; j < P; ++j) {
     appendCandidatePieces(*b.topo, b.set->candidates[b.selection[j]], b.pieces);
     b.pieceStart[j + 1] = int(b.pieces.size());
   }
-  size_t edgePieces = 0;
-  for (const PolylinePiece& p : b.pieces)
-    edgePieces += p.isEdge() ? 1 : 0;
-  b.runs.reserve(edgePieces);
-  b.chords.reserve(b.pieces.size() - edgePieces);
 }
 
 // Reads the selected polylines into b (joints, chords, runs) and lists every interior joint.

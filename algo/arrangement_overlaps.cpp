@@ -1,7 +1,6 @@
 #include "algo/arrangement_overlaps.h"
 
 #include <algorithm>
-#include <climits>
 #include <cstdint>
 #include <string>
 
@@ -22,39 +21,44 @@ bool sameChord(const FacePoint& a0, const FacePoint& b0, const FacePoint& a1, co
 
 namespace {
 
-// A face piece as an exact key: face, then the chord's two endpoints (each coordinate packed exactly, see packCoordinate) in a
-// canonical order. Equal keys are the same chord.
+// A face piece as an exact key: its face and its two endpoints (packed, see packBoundaryPoint) in increasing order.
+// Equal keys are the same chord.
 struct ChordKey {
   int32_t face = -1, candidate = -1;
-  uint64_t lo[2] = {0, 0}, hi[2] = {0, 0};
+  uint64_t lo = 0, hi = 0;
 };
 
-// A face-frame coordinate in [0, 1], exactly: denominator in the high 32 bits, numerator in the low 32 bits
-// (rationals are kept reduced, so equal values pack equally).
-uint64_t packCoordinate(const Rat& r, int candidate, size_t piece) {
-  if (r.n < 0 || r.n > r.d || r.d > int64_t(UINT32_MAX))
-    throw InputError("candidate " + std::to_string(candidate) + " piece " + std::to_string(piece) + ": face point " +
-                     "coordinate " + r.str() + " is outside [0, 1] or has a denominator above 2^32");
-  return (uint64_t(r.d) << 32) | uint64_t(r.n);
-}
-
-// Lexicographic order of packed points (an order of the packed values, not of the coordinates).
-int comparePacked(const uint64_t* x, const uint64_t* y) {
-  if (x[0] != y[0]) return x[0] < y[0] ? -1 : 1;
-  if (x[1] != y[1]) return x[1] < y[1] ? -1 : 1;
+// A boundary point of the unit square as one exact 64-bit code: a corner k as (k, 0/0); a point inside side k
+// (0: v = 0, 1: u = 1, 2: v = 1, 3: u = 0) as (k, n/d), its u (sides 0, 2) or v (sides 1, 3); k in the top 2 bits,
+// then 31 bits of n and 31 of d (rationals are kept reduced, so equal points pack equally).
+uint64_t packBoundaryPoint(const FacePoint& p, int candidate, size_t piece) {
+  auto bad = [&](const char* why) {
+    throw InputError("candidate " + std::to_string(candidate) + " piece " + std::to_string(piece) + ": face point (" +
+                     p.u.str() + ", " + p.v.str() + ") " + why);
+  };
+  const int64_t kMax = (int64_t(1) << 31) - 1;
+  for (const Rat* r : {&p.u, &p.v})
+    if (r->n < 0 || r->n > r->d) bad("is outside the face");
+    else if (r->d > kMax) bad("has a denominator of 2^31 or more");
+  const bool u0 = p.u.n == 0, u1 = p.u.n == p.u.d, v0 = p.v.n == 0, v1 = p.v.n == p.v.d;
+  auto code = [](uint64_t side, const Rat& r) { return side << 62 | uint64_t(r.n) << 31 | uint64_t(r.d); };
+  if ((u0 || u1) && (v0 || v1)) return uint64_t(v0 ? (u0 ? 0 : 1) : (u1 ? 2 : 3)) << 62; // a corner
+  if (v0) return code(0, p.u);
+  if (u1) return code(1, p.v);
+  if (v1) return code(2, p.u);
+  if (u0) return code(3, p.v);
+  bad("is not on the face boundary");
   return 0;
 }
 
 bool sameKey(const ChordKey& x, const ChordKey& y) {
-  return x.face == y.face && comparePacked(x.lo, y.lo) == 0 && comparePacked(x.hi, y.hi) == 0;
+  return x.face == y.face && x.lo == y.lo && x.hi == y.hi;
 }
 
 bool chordKeyLess(const ChordKey& x, const ChordKey& y) {
   if (x.face != y.face) return x.face < y.face;
-  int c = comparePacked(x.lo, y.lo);
-  if (c != 0) return c < 0;
-  c = comparePacked(x.hi, y.hi);
-  if (c != 0) return c < 0;
+  if (x.lo != y.lo) return x.lo < y.lo;
+  if (x.hi != y.hi) return x.hi < y.hi;
   return x.candidate < y.candidate;
 }
 
@@ -75,9 +79,17 @@ void pairsOfChordRuns(const std::vector<ChordKey>& v, std::vector<std::pair<int,
 
 std::vector<std::pair<int, int>> findOverlapPairs(const QuadTopology& topo, const CandidateSet& candidates) {
   const int n = int(candidates.candidates.size());
-  // Every piece, generated one candidate at a time, kept as a compact exact key.
+  // Every piece, generated one candidate at a time, kept as a compact exact key (arrays sized exactly up front).
+  PieceCounts total;
+  for (const Candidate& c : candidates.candidates) {
+    const PieceCounts k = candidatePieceCounts(c);
+    total.face += k.face;
+    total.edge += k.edge;
+  }
   std::vector<std::pair<int32_t, int32_t>> edges; // (edge, candidate)
   std::vector<ChordKey> chords;
+  edges.reserve(size_t(total.edge));
+  chords.reserve(size_t(total.face));
   std::vector<PolylinePiece> pieces;
   for (int id = 0; id < n; ++id) {
     candidatePieces(topo, candidates.candidates[id], pieces);
@@ -87,16 +99,12 @@ std::vector<std::pair<int, int>> findOverlapPairs(const QuadTopology& topo, cons
         edges.emplace_back(p.halfedge / 2, id);
         continue;
       }
+      const uint64_t a = packBoundaryPoint(p.a, id, i), b = packBoundaryPoint(p.b, id, i);
       ChordKey k;
       k.face = p.face;
       k.candidate = id;
-      uint64_t a[2] = {packCoordinate(p.a.u, id, i), packCoordinate(p.a.v, id, i)};
-      uint64_t b[2] = {packCoordinate(p.b.u, id, i), packCoordinate(p.b.v, id, i)};
-      const bool aFirst = comparePacked(a, b) <= 0;
-      k.lo[0] = aFirst ? a[0] : b[0];
-      k.lo[1] = aFirst ? a[1] : b[1];
-      k.hi[0] = aFirst ? b[0] : a[0];
-      k.hi[1] = aFirst ? b[1] : a[1];
+      k.lo = std::min(a, b);
+      k.hi = std::max(a, b);
       chords.push_back(k);
     }
   }
@@ -112,6 +120,7 @@ std::vector<std::pair<int, int>> findOverlapPairs(const QuadTopology& topo, cons
         out.emplace_back(edges[x].second, edges[y].second);
     i = k;
   }
+  std::vector<std::pair<int32_t, int32_t>>().swap(edges);
   std::sort(chords.begin(), chords.end(), chordKeyLess);
   chords.erase(
       std::unique(chords.begin(), chords.end(),

@@ -63,12 +63,19 @@ CellMap cellMap(const QuadTopology& t, int hx, bool left) {
   return m;
 }
 
-// Exact number of pieces of a candidate's geodesic: edges for Y = 0 or X = 2; otherwise the two port edges plus
-// one piece per cell the segment crosses, (X-2) + Y - gcd(X-2, Y).
-int64_t pieceCount(const Candidate& c) {
-  if (c.Y == 0) return c.X;
-  if (c.X == 2) return c.Y + 2;
-  return (c.X - 2) + c.Y - int64_t(Rat::gcd64(c.X - 2, c.Y)) + 2;
+// Exact piece counts of a candidate's geodesic: edges for Y = 0 (X) or X = 2 (Y + 2); otherwise the two port edges
+// and one face piece per cell the segment crosses, (X-2) + Y - gcd(X-2, Y).
+PieceCounts geodesicPieceCounts(const Candidate& c) {
+  PieceCounts n;
+  if (c.Y == 0) {
+    n.edge = c.X;
+  } else if (c.X == 2) {
+    n.edge = c.Y + 2;
+  } else {
+    n.edge = 2;
+    n.face = (c.X - 2) + c.Y - int64_t(Rat::gcd64(uint64_t(c.X - 2), uint64_t(c.Y)));
+  }
+  return n;
 }
 
 // Throws InputError unless c's chart can be walked: port halfedges on the mesh and extents of a kept STA.
@@ -130,7 +137,8 @@ void walkGeodesic(const QuadTopology& t, const Candidate& c, EdgeFn&& edge, Cell
 
 // Appends the pieces of the geodesic representative to `pieces`.
 void appendGeodesicPieces(const QuadTopology& t, const Candidate& c, std::vector<PolylinePiece>& pieces) {
-  const size_t need = size_t(pieceCount(c));
+  const PieceCounts counts = geodesicPieceCounts(c);
+  const size_t need = size_t(counts.face + counts.edge);
   if (pieces.capacity() - pieces.size() < need) pieces.reserve(std::max(pieces.size() + need, 2 * pieces.capacity()));
   const bool left = c.side == StaSide::Left;
   const int64_t dx = c.X - 2, dy = c.Y;
@@ -280,6 +288,14 @@ void appendCandidatePieces(const QuadTopology& topo, const Candidate& c, std::ve
   }
   checkChart(topo, c);
   appendGeodesicPieces(topo, c, out);
+}
+
+PieceCounts candidatePieceCounts(const Candidate& c) {
+  if (c.explicitPieces.empty()) return geodesicPieceCounts(c);
+  PieceCounts n;
+  for (const PolylinePiece& p : c.explicitPieces)
+    (p.isEdge() ? n.edge : n.face) += 1;
+  return n;
 }
 
 void candidatePieces(const QuadTopology& topo, const Candidate& c, std::vector<PolylinePiece>& out) {

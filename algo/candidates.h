@@ -98,6 +98,12 @@ std::vector<PolylinePiece> candidatePieces(const QuadTopology& topo, const Candi
 // Appends the pieces of c's polyline (see above) to `out`.
 void appendCandidatePieces(const QuadTopology& topo, const Candidate& c, std::vector<PolylinePiece>& out);
 
+// How many face pieces and edge pieces c's polyline has (explicit or generated), without building them.
+struct PieceCounts {
+  int64_t face = 0, edge = 0;
+};
+PieceCounts candidatePieceCounts(const Candidate& c);
+
 // The face index of a candidate list, from its pieces (explicit or generated); e.g. after adding candidates
 // by hand: set.index = buildCandidateIndex(topo, set.candidates).
 CandidateIndex buildCandidateIndex(const QuadTopology& topo, const std::vector<Candidate>& candidates);

@@ -182,7 +182,6 @@ SolverResult solveGlpkNoGood(const LayoutProblem& problem, const SelectionOracle
   bool optimal = false;
   int64_t optimum = 0;
   BipOutcome stop = BipOutcome::Solved;
-  std::vector<char> member(n, 0);
   std::vector<int> selection;
   auto report = [&](bool force) {
     SolverProgress p;

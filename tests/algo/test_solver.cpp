@@ -604,6 +604,41 @@ TEST(Solver, SameInputGivesSameResult) {
   }
 }
 
+TEST(Solver, SolvesInParallelThreadsGiveTheSameResults) {
+  // GLPK keeps a per-thread environment that each GLPK solve frees at its end: concurrent solves must not disturb
+  // each other.
+  std::mt19937 rng(626);
+  std::vector<LayoutProblem> problems;
+  std::vector<ForbiddenSubsets> rules;
+  for (int k = 0; k < 16; ++k) {
+    problems.push_back(randomProblem(rng, 10, 20, true, 5));
+    rules.push_back(randomForbidden(rng, allPerfectMatchings(problems.back()), 4));
+  }
+  auto runAll = [&](SolverMethod m, std::vector<SolverResult>& out) {
+    for (size_t k = 0; k < problems.size(); ++k) {
+      SolverOptions o;
+      o.method = m;
+      out.push_back(ql::solveLayout(problems[k], [&](const Selection& s) { return rules[k].check(s); }, o));
+    }
+  };
+  std::vector<SolverResult> serialBnb, serialGlpk, parallelBnb, parallelGlpk, parallelGlpk2;
+  runAll(SolverMethod::BranchAndBound, serialBnb);
+  runAll(SolverMethod::GlpkNoGood, serialGlpk);
+  std::thread a([&] { runAll(SolverMethod::GlpkNoGood, parallelGlpk); });
+  std::thread b([&] { runAll(SolverMethod::GlpkNoGood, parallelGlpk2); });
+  std::thread c([&] { runAll(SolverMethod::BranchAndBound, parallelBnb); });
+  a.join();
+  b.join();
+  c.join();
+  for (size_t k = 0; k < problems.size(); ++k) {
+    EXPECT_EQ(parallelBnb[k].best, serialBnb[k].best);
+    EXPECT_EQ(parallelGlpk[k].status, serialGlpk[k].status);
+    EXPECT_EQ(parallelGlpk[k].energy, serialGlpk[k].energy);
+    EXPECT_EQ(parallelGlpk2[k].energy, serialGlpk[k].energy);
+    EXPECT_EQ(serialGlpk[k].energy, serialBnb[k].energy);
+  }
+}
+
 TEST(Solver, ProgressIsReportedAndStepsAreCapped) {
   auto p = completeGraph(10);
   auto matchings = allPerfectMatchings(p);
