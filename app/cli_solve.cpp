@@ -26,6 +26,9 @@ const std::vector<OptionSpec> kSolveOptions = {
     {"time-limit", true}, {"node-limit", true}, {"ties", true},      {"force-in", true},
     {"force-out", true},  {"plain-nogood", false}, {"no-timings", false}, {"help", false}};
 
+// Seconds a solve may take unless --time-limit says otherwise: then the incumbent and its gap are reported.
+constexpr double kDefaultTimeLimit = 60;
+
 // Everything `solve` and `table` share: the parsed options.
 struct SolveSettings {
   int64_t alphaMilli = 1000;
@@ -46,7 +49,11 @@ SolveSettings readSettings(const ParsedArgs& a) {
     else if (m == "glpk-nogood") s.solver.method = SolverMethod::GlpkNoGood;
     else throw UsageError("option --solver: '" + m + "' is not one of bnb, glpk-nogood");
   }
-  if (a.has("time-limit")) s.solver.timeLimitSeconds = parseSeconds("time-limit", a.get("time-limit"));
+  s.solver.timeLimitSeconds = kDefaultTimeLimit;
+  if (a.has("time-limit")) {
+    s.solver.timeLimitSeconds = parseSeconds("time-limit", a.get("time-limit"));
+    if (s.solver.timeLimitSeconds == 0) s.solver.timeLimitSeconds = -1; // 0: no limit
+  }
   if (a.has("node-limit"))
     s.solver.nodeLimit = parseInteger("node-limit", a.get("node-limit"), 1, 4000000000000000000LL);
   if (a.has("ties")) s.solver.maxTies = int(parseInteger("ties", a.get("ties"), 1, 100000));
@@ -88,19 +95,20 @@ void printSolveHelp() {
       "  --max-wid W        sweep STAs up to L_wid = W (default unlimited)\n"
       "  --solver S         bnb (our branch-and-bound, default) or glpk-nogood (the paper's loop with GLPK)\n"
       "  --plain-nogood     glpk-nogood: add only the paper's Eqn. 4 cuts, not the defect cuts\n"
-      "  --time-limit S     stop after S seconds and report the incumbent and the gap (default none)\n"
+      "  --time-limit S     stop after S seconds and report the incumbent and the gap (default 60; 0: none)\n"
       "  --node-limit N     stop after N branch-and-bound nodes / BIP solves (default none)\n"
       "  --ties K           collect up to K equal-optimal layouts, the optimum included (default 16)\n"
       "  --force-in I,J     candidate ids that must be in the layout (ids: see candidates.json)\n"
       "  --force-out K,L    candidate ids that must not be in the layout\n"
       "  --out DIR          also write report.json, candidates.json, initial_separatrices.obj,\n"
       "                     base_complex.obj, patches.txt, separatrices.obj, bip.lp and tie_K/ into DIR\n"
-      "  --no-timings       write all timings as 0, so that reports are byte-identical between runs\n");
+      "  --no-timings       write all timings as 0, so that reports are byte-identical between runs\n"
+      "                     (a solve stopped by --time-limit depends on the machine's speed; --node-limit does not)\n");
 }
 
 void printTableHelp() {
   std::printf(
-      "usage: quadlayout table MESH... [--alpha A] [--time-limit S] [--solver S]\n"
+      "usage: quadlayout table MESH... [--alpha A] [--time-limit S (default 60, 0: none)] [--solver S]\n"
       "Solves each mesh and prints a Markdown table with the paper's Table 1 columns (model, N1, N2, M, T)\n"
       "plus irregular vertices, ports, candidates, energy and whether the optimum was proven.\n"
       "T is the time in seconds from the loaded mesh to the proven layout.\n");
