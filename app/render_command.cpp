@@ -16,40 +16,39 @@ namespace ql {
 namespace {
 
 const std::vector<OptionSpec> kRenderOptions = {
-    {"stage", true},       {"out", true},        {"width", true},       {"height", true},     {"alpha", true},
-    {"view", true},        {"save-view", true},  {"transparent", false}, {"port", true},      {"step", true},
-    {"tie", true},         {"candidate", true},  {"supersample", true}, {"flat", false},      {"no-wireframe", false},
-    {"up", true},          {"backend", true},    {"time-limit", true},  {"node-limit", true}, {"max-wid", true},
-    {"ortho", false},      {"help", false}};
+    {"stage", true},  {"out", true},       {"width", true},        {"height", true},     {"alpha", true},
+    {"view", true},   {"save-view", true}, {"transparent", false}, {"port", true},       {"step", true},
+    {"tie", true},    {"candidate", true}, {"supersample", true},  {"flat", false},      {"no-wireframe", false},
+    {"up", true},     {"backend", true},   {"time-limit", true},   {"node-limit", true}, {"max-wid", true},
+    {"ortho", false}, {"help", false}};
 
 void printRenderHelp() {
-  std::printf(
-      "usage: quadlayout render MESH --stage STAGE --out FILE.png [options]\n"
-      "Renders one stage of MESH to a PNG without a display (offscreen OpenGL through OSMesa).\n"
-      "MESH: an OBJ, OFF, PLY or OM file of an all-quad mesh, 'default' for the built-in mesh, or a\n"
-      "      procedural one: gen:cube:N, gen:large:QUADS, gen:torus, gen:blob:N.\n"
-      "STAGE: mesh, ports, initial, sta, candidates, steps, layout, ties.\n"
-      "\n"
-      "  --width W --height H  image size in pixels, 1..8192 (default 1600 x 1200)\n"
-      "  --supersample S       render S x S samples per pixel and filter down, 1..4 (default 2)\n"
-      "  --transparent         transparent background (straight alpha in the PNG)\n"
-      "  --view FILE           camera file (JSON, as written by --save-view or the viewer)\n"
-      "  --save-view FILE      write the camera used to FILE, to reuse it for other figures\n"
-      "  --up x|y|z            up axis of the default view (default y)\n"
-      "  --ortho               orthographic projection\n"
-      "  --flat                flat shading (default smooth)\n"
-      "  --no-wireframe        hide the mesh edges\n"
-      "  --port P              sta: the port whose STAs are shown (default 0); without --view the camera\n"
-      "                        looks at its STAs\n"
-      "  --candidate C         sta: show only candidate C (one STA of the port)\n"
-      "  --step K              steps: the solver step (default the last one)\n"
-      "  --tie K               ties: which equal-optimal layout, 0 = the optimum (default 0)\n"
-      "  --alpha A             energy weight of L_wid, A >= 1 (default 1)\n"
-      "  --max-wid W           sweep STAs up to L_wid = W (default unlimited)\n"
-      "  --time-limit S        stop the solver after S seconds and show its best layout\n"
-      "  --node-limit N        stop the solver after N nodes\n"
-      "  --backend B           offscreen backend: osmesa or auto (default auto)\n"
-      "Exit codes: 0 written, 1 the solver or the renderer failed, 2 bad arguments or input.\n");
+  std::printf("usage: quadlayout render MESH --stage STAGE --out FILE.png [options]\n"
+              "Renders one stage of MESH to a PNG without a display (offscreen OpenGL through OSMesa).\n"
+              "MESH: an OBJ, OFF, PLY or OM file of an all-quad mesh, 'default' for the built-in mesh, or a\n"
+              "      procedural one: gen:cube:N, gen:large:QUADS, gen:torus, gen:blob:N.\n"
+              "STAGE: mesh, ports, initial, sta, candidates, steps, layout, ties.\n"
+              "\n"
+              "  --width W --height H  image size in pixels, 1..8192 (default 1600 x 1200)\n"
+              "  --supersample S       render S x S samples per pixel and filter down, 1..4 (default 2)\n"
+              "  --transparent         transparent background (straight alpha in the PNG)\n"
+              "  --view FILE           camera file (JSON, as written by --save-view or the viewer)\n"
+              "  --save-view FILE      write the camera used to FILE, to reuse it for other figures\n"
+              "  --up x|y|z            up axis of the default view (default y)\n"
+              "  --ortho               orthographic projection\n"
+              "  --flat                flat shading (default smooth)\n"
+              "  --no-wireframe        hide the mesh edges\n"
+              "  --port P              sta: the port whose STAs are shown (default 0); without --view the camera\n"
+              "                        looks at its STAs\n"
+              "  --candidate C         sta: show only candidate C (one STA of the port)\n"
+              "  --step K              steps: the solver step (default the last one)\n"
+              "  --tie K               ties: which equal-optimal layout, 0 = the optimum (default 0)\n"
+              "  --alpha A             energy weight of L_wid, A >= 1 (default 1)\n"
+              "  --max-wid W           sweep STAs up to L_wid = W (default unlimited)\n"
+              "  --time-limit S        stop the solver after S seconds and show its best layout\n"
+              "  --node-limit N        stop the solver after N nodes\n"
+              "  --backend B           offscreen backend: osmesa or auto (default auto)\n"
+              "Exit codes: 0 written, 1 the solver or the renderer failed, 2 bad arguments or input.\n");
 }
 
 bool folderOf(const std::string& path, std::string* folder) {
@@ -88,7 +87,8 @@ int runRender(const std::vector<std::string>& args) {
     }
     if (a.positional.size() != 1) throw UsageError("render takes exactly one MESH");
     meshArg = a.positional[0];
-    if (!a.has("stage")) throw UsageError("missing --stage (mesh, ports, initial, sta, candidates, steps, layout, ties)");
+    if (!a.has("stage"))
+      throw UsageError("missing --stage (mesh, ports, initial, sta, candidates, steps, layout, ties)");
     if (!parseStage(a.get("stage"), &stage))
       throw UsageError("--stage: '" + a.get("stage") +
                        "' is not one of mesh, ports, initial, sta, candidates, steps, layout, ties");
@@ -121,10 +121,14 @@ int runRender(const std::vector<std::string>& args) {
     }
     if (a.has("up")) {
       std::string u = a.get("up");
-      if (u == "x") upAxis = 0;
-      else if (u == "y") upAxis = 1;
-      else if (u == "z") upAxis = 2;
-      else throw UsageError("--up: '" + u + "' is not one of x, y, z");
+      if (u == "x")
+        upAxis = 0;
+      else if (u == "y")
+        upAxis = 1;
+      else if (u == "z")
+        upAxis = 2;
+      else
+        throw UsageError("--up: '" + u + "' is not one of x, y, z");
     }
   } catch (const UsageError& e) {
     return fail(2, std::string(e.what()) + " (try quadlayout render --help)");

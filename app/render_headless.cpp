@@ -20,7 +20,8 @@ Camera portCamera(const LayoutPipeline& pipeline, const MeshDisplay& display, in
   const auto& pos = display.geometry.positions;
   std::vector<int> faces;
   for (int id : pipeline.candidates().ofPort[size_t(port)])
-    for (int f : staRectangleFaces(topo, pipeline.candidates().candidates[size_t(id)])) faces.push_back(f);
+    for (int f : staRectangleFaces(topo, pipeline.candidates().candidates[size_t(id)]))
+      faces.push_back(f);
   // The faces round the port's vertex, so a port with only Y = 0 candidates still gets a view.
   const int v = topo.from(topo.ports[size_t(port)]);
   for (int h : topo.outgoing(v))
@@ -67,7 +68,9 @@ Image HeadlessRenderer::render(const MeshDisplay& display, const StageScene& sce
   return renderScreenshot(*renderer_, camera, style, options);
 }
 
-std::string HeadlessRenderer::description() const { return glContextDescription(gl_); }
+std::string HeadlessRenderer::description() const {
+  return glContextDescription(gl_);
+}
 
 unsigned HeadlessRenderer::glError() {
   context_->makeCurrent();

@@ -26,7 +26,8 @@ std::vector<int> greedyColoring(const std::vector<std::vector<int>>& adjacency, 
   std::vector<int> color(size_t(n), -1), used(size_t(paletteSize), 0);
   // Most-constrained first: nodes by decreasing degree (ties by index), which keeps neighbours distinct more often.
   std::vector<int> order(static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i) order[size_t(i)] = i;
+  for (int i = 0; i < n; ++i)
+    order[size_t(i)] = i;
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return adjacency[size_t(a)].size() > adjacency[size_t(b)].size(); });
   std::vector<char> taken(static_cast<size_t>(paletteSize));
@@ -65,19 +66,28 @@ std::vector<std::vector<int>> patchAdjacency(const std::vector<int>& patchOfFace
 
 glm::vec4 valenceColor(int valence) {
   switch (valence) {
-  case 3: return hex(0x2f6fd0);
-  case 5: return hex(0xe04a3a);
-  case 6: return hex(0x8e44ad);
-  case 2: return hex(0x1f9e89);
-  case 1: return hex(0x555555);
-  default: return valence >= 7 ? hex(0xf0a020) : hex(0x777777);
+  case 3:
+    return hex(0x2f6fd0);
+  case 5:
+    return hex(0xe04a3a);
+  case 6:
+    return hex(0x8e44ad);
+  case 2:
+    return hex(0x1f9e89);
+  case 1:
+    return hex(0x555555);
+  default:
+    return valence >= 7 ? hex(0xf0a020) : hex(0x777777);
   }
 }
 
 glm::vec4 rampColor(float t) {
   t = std::clamp(t, 0.0f, 1.0f);
-  static const glm::vec3 stops[] = {{0.16f, 0.07f, 0.47f}, {0.49f, 0.05f, 0.62f}, {0.78f, 0.24f, 0.47f},
-                                    {0.95f, 0.50f, 0.25f}, {0.98f, 0.76f, 0.16f}};
+  static const glm::vec3 stops[] = {{0.16f, 0.07f, 0.47f},
+                                    {0.49f, 0.05f, 0.62f},
+                                    {0.78f, 0.24f, 0.47f},
+                                    {0.95f, 0.50f, 0.25f},
+                                    {0.98f, 0.76f, 0.16f}};
   float x = t * 4.0f;
   int i = std::min(int(x), 3);
   float f = x - float(i);

@@ -1,8 +1,8 @@
 #include "app/render_scene.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "algo/error.h"
@@ -12,11 +12,17 @@
 namespace ql {
 namespace {
 
-glm::vec3 toGlm(const OpenMesh::Vec3d& p) { return glm::vec3(float(p[0]), float(p[1]), float(p[2])); }
+glm::vec3 toGlm(const OpenMesh::Vec3d& p) {
+  return glm::vec3(float(p[0]), float(p[1]), float(p[2]));
+}
 
-glm::vec3 vertexPosition(const Mesh& mesh, int v) { return toGlm(mesh.point(Mesh::VertexHandle(v))); }
+glm::vec3 vertexPosition(const Mesh& mesh, int v) {
+  return toGlm(mesh.point(Mesh::VertexHandle(v)));
+}
 
-glm::vec4 mix(const glm::vec4& a, const glm::vec4& b, float t) { return a * (1.0f - t) + b * t; }
+glm::vec4 mix(const glm::vec4& a, const glm::vec4& b, float t) {
+  return a * (1.0f - t) + b * t;
+}
 
 // Builder of one scene: face colours plus overlay layers, with the mesh's scale for depth biases.
 struct SceneBuilder {
@@ -44,7 +50,8 @@ struct SceneBuilder {
 
   std::vector<glm::vec3> candidatePoints(const Candidate& c) const {
     std::vector<glm::vec3> out;
-    for (const OpenMesh::Vec3d& p : candidatePolyline3d(pipe.mesh(), topo(), c, 6)) out.push_back(toGlm(p));
+    for (const OpenMesh::Vec3d& p : candidatePolyline3d(pipe.mesh(), topo(), c, 6))
+      out.push_back(toGlm(p));
     return out;
   }
 
@@ -79,12 +86,13 @@ struct SceneBuilder {
     a.depthBias = pointBias();
     for (size_t i = 0; i < ports.size(); ++i) {
       int h = topo().ports[size_t(ports[i])];
-      glm::vec3 p0 = vertexPosition(pipe.mesh(), topo().from(h)), p1 = vertexPosition(pipe.mesh(), topo().to[size_t(h)]);
+      glm::vec3 p0 = vertexPosition(pipe.mesh(), topo().from(h)),
+                p1 = vertexPosition(pipe.mesh(), topo().to[size_t(h)]);
       a.tails.push_back(p0);
       a.tips.push_back(p0 + 0.5f * (p1 - p0));
-      uint32_t c = colors ? (*colors)[i]
-                          : packColor(mix(valenceColor(topo().valence[size_t(topo().from(h))]),
-                                          glm::vec4(0, 0, 0, 1), 0.35f));
+      uint32_t c =
+          colors ? (*colors)[i]
+                 : packColor(mix(valenceColor(topo().valence[size_t(topo().from(h))]), glm::vec4(0, 0, 0, 1), 0.35f));
       a.colors.push_back(c);
     }
   }
@@ -118,7 +126,8 @@ struct SceneBuilder {
     LineLayer& arcs = lines(style.separatrixWidth);
     for (const LayoutArc& arc : check.arcs) {
       std::vector<glm::vec3> pts;
-      for (const auto& p : arc.points) pts.push_back(toGlm(p));
+      for (const auto& p : arc.points)
+        pts.push_back(toGlm(p));
       arcs.addPolyline(pts, packColor(style.separatrixColor));
     }
     scene.overlay.points.emplace_back();
@@ -132,9 +141,9 @@ struct SceneBuilder {
         crossings.colors.push_back(packColor(glm::vec4(0.97f, 0.97f, 0.95f, 1)));
       }
     char buf[256];
-    std::snprintf(buf, sizeof buf, "%s, %d patches, %d arcs, %d crossings, euler %d%s%s", check.valid ? "valid" : "invalid",
-                  numPatches, int(check.arcs.size()), check.numCrossings(), check.euler,
-                  overlaps ? (", " + std::to_string(overlaps) + " overlaps").c_str() : "",
+    std::snprintf(buf, sizeof buf, "%s, %d patches, %d arcs, %d crossings, euler %d%s%s",
+                  check.valid ? "valid" : "invalid", numPatches, int(check.arcs.size()), check.numCrossings(),
+                  check.euler, overlaps ? (", " + std::to_string(overlaps) + " overlaps").c_str() : "",
                   bad ? (", " + std::to_string(bad) + " bad patches").c_str() : "");
     scene.caption += buf;
   }
@@ -155,7 +164,8 @@ struct SceneBuilder {
     scene.vertexColors.resize(faceColor.size() * 4);
     for (size_t f = 0; f < faceColor.size(); ++f) {
       uint32_t c = packColor(faceColor[f]);
-      for (int k = 0; k < 4; ++k) scene.vertexColors[f * 4 + size_t(k)] = c;
+      for (int k = 0; k < 4; ++k)
+        scene.vertexColors[f * 4 + size_t(k)] = c;
     }
     return std::move(scene);
   }
@@ -174,9 +184,14 @@ const char* stageName(Stage s) {
 }
 
 const char* stageTitle(Stage s) {
-  static const char* titles[] = {"Mesh and irregular vertices", "Ports", "Initial separatrices (N1)",
-                                 "STAs of a port",              "All candidates", "Branch-and-bound steps",
-                                 "Final layout (N2)",           "Ties"};
+  static const char* titles[] = {"Mesh and irregular vertices",
+                                 "Ports",
+                                 "Initial separatrices (N1)",
+                                 "STAs of a port",
+                                 "All candidates",
+                                 "Branch-and-bound steps",
+                                 "Final layout (N2)",
+                                 "Ties"};
   int i = int(s);
   return i >= 0 && i < kStageCount ? titles[i] : "?";
 }
@@ -194,7 +209,8 @@ MeshDisplay buildMeshDisplay(const Mesh& mesh, const QuadTopology& topo) {
   MeshDisplay d;
   const int F = topo.numFaces, V = topo.numVertices;
   std::vector<glm::vec3> pos(static_cast<size_t>(V));
-  for (int v = 0; v < V; ++v) pos[size_t(v)] = vertexPosition(mesh, v);
+  for (int v = 0; v < V; ++v)
+    pos[size_t(v)] = vertexPosition(mesh, v);
   SurfaceGeometry& g = d.geometry;
   g.positions.reserve(size_t(F) * 4);
   g.corners.reserve(size_t(F) * 4);
@@ -204,7 +220,8 @@ MeshDisplay buildMeshDisplay(const Mesh& mesh, const QuadTopology& topo) {
   static const glm::vec2 kCorners[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   for (int f = 0; f < F; ++f) {
     int h = topo.faceHalfedge[size_t(f)];
-    for (int k = 0; k < 4; ++k, h = topo.next[size_t(h)]) corner[size_t(f) * 4 + size_t(k)] = topo.from(h);
+    for (int k = 0; k < 4; ++k, h = topo.next[size_t(h)])
+      corner[size_t(f) * 4 + size_t(k)] = topo.from(h);
     const int* c = &corner[size_t(f) * 4];
     // Area-weighted quad normal: cross product of the diagonals.
     faceNormal[size_t(f)] = glm::cross(pos[size_t(c[2])] - pos[size_t(c[0])], pos[size_t(c[3])] - pos[size_t(c[1])]);
@@ -213,7 +230,8 @@ MeshDisplay buildMeshDisplay(const Mesh& mesh, const QuadTopology& topo) {
       g.positions.push_back(pos[size_t(c[k])]);
       g.corners.push_back(kCorners[k]);
     }
-    float d02 = glm::length(pos[size_t(c[2])] - pos[size_t(c[0])]), d13 = glm::length(pos[size_t(c[3])] - pos[size_t(c[1])]);
+    float d02 = glm::length(pos[size_t(c[2])] - pos[size_t(c[0])]),
+          d13 = glm::length(pos[size_t(c[3])] - pos[size_t(c[1])]);
     if (d02 <= d13)
       g.triangles.insert(g.triangles.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
     else
@@ -222,10 +240,13 @@ MeshDisplay buildMeshDisplay(const Mesh& mesh, const QuadTopology& topo) {
   // Smooth normals that keep creases: a corner averages the normals of the faces round its vertex that are
   // within 40 degrees of its own face (so a cube stays flat-sided and organic meshes stay smooth).
   std::vector<int> start(static_cast<size_t>(V) + 1, 0), incident(size_t(F) * 4);
-  for (int v : corner) ++start[size_t(v) + 1];
-  for (int v = 0; v < V; ++v) start[size_t(v) + 1] += start[size_t(v)];
+  for (int v : corner)
+    ++start[size_t(v) + 1];
+  for (int v = 0; v < V; ++v)
+    start[size_t(v) + 1] += start[size_t(v)];
   std::vector<int> fill(start.begin(), start.end() - 1);
-  for (size_t i = 0; i < corner.size(); ++i) incident[size_t(fill[size_t(corner[i])]++)] = int(i / 4);
+  for (size_t i = 0; i < corner.size(); ++i)
+    incident[size_t(fill[size_t(corner[i])]++)] = int(i / 4);
   const float cosCrease = std::cos(40.0f * float(M_PI) / 180.0f);
   g.normals.reserve(g.positions.size());
   for (int f = 0; f < F; ++f) {
@@ -302,7 +323,8 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
   }
   case Stage::Ports: {
     std::vector<int> all(topo.ports.size());
-    for (size_t i = 0; i < all.size(); ++i) all[i] = int(i);
+    for (size_t i = 0; i < all.size(); ++i)
+      all[i] = int(i);
     b.addPortArrows(all, style.portWidth, nullptr);
     std::snprintf(buf, sizeof buf, "%d ports at %d irregular vertices", int(topo.ports.size()),
                   int(topo.irregularVertices.size()));
@@ -316,7 +338,8 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
     for (const InitialSeparatrix& s : init.separatrices) {
       std::vector<glm::vec3> pts;
       if (!s.halfedges.empty()) pts.push_back(vertexPosition(pipe.mesh(), topo.from(s.halfedges[0])));
-      for (int h : s.halfedges) pts.push_back(vertexPosition(pipe.mesh(), topo.to[size_t(h)]));
+      for (int h : s.halfedges)
+        pts.push_back(vertexPosition(pipe.mesh(), topo.to[size_t(h)]));
       l.addPolyline(pts, packColor(style.separatrixColor));
     }
     std::snprintf(buf, sizeof buf, "N1 = %d patches, %d initial separatrices, energy %lld", init.numPatches,
@@ -330,7 +353,8 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
       break;
     }
     if (view.port < 0 || view.port >= int(topo.ports.size()))
-      throw InputError("port " + std::to_string(view.port) + " out of range 0.." + std::to_string(topo.ports.size() - 1));
+      throw InputError("port " + std::to_string(view.port) + " out of range 0.." +
+                       std::to_string(topo.ports.size() - 1));
     const std::vector<int>& ids = pipe.candidates().ofPort[size_t(view.port)];
     if (view.candidate >= 0 && std::find(ids.begin(), ids.end(), view.candidate) == ids.end())
       throw InputError("candidate " + std::to_string(view.candidate) + " is not an STA of port " +
@@ -347,7 +371,8 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
       const Candidate& c = cands[size_t(id)];
       bool left = c.side == StaSide::Left, right = c.side == StaSide::Right;
       nLeft += left, nRight += right, nZero += c.Y == 0;
-      for (int f : staRectangleFaces(topo, c)) ++(left ? leftCount : rightCount)[size_t(f)];
+      for (int f : staRectangleFaces(topo, c))
+        ++(left ? leftCount : rightCount)[size_t(f)];
       glm::vec4 lc = left ? leftLine : right ? rightLine : style.separatrixColor;
       geo.addPolyline(b.candidatePoints(c), packColor(lc));
       otherPorts.push_back(c.port0 == view.port ? c.port1 : c.port0);
@@ -362,8 +387,8 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
     b.addPortArrows(otherPorts, style.portWidth * 1.3f, &otherColors);
     std::vector<uint32_t> picked = {packColor(glm::vec4(0.05f, 0.05f, 0.05f, 1))};
     b.addPortArrows({view.port}, style.portWidth * 1.8f, &picked);
-    std::snprintf(buf, sizeof buf, "port %d: %d left STAs, %d right STAs, %d initial (%d candidates)", view.port,
-                  nLeft, nRight, nZero, int(ids.size()));
+    std::snprintf(buf, sizeof buf, "port %d: %d left STAs, %d right STAs, %d initial (%d candidates)", view.port, nLeft,
+                  nRight, nZero, int(ids.size()));
     b.scene.caption = buf;
     break;
   }
@@ -378,15 +403,18 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
     LineLayer& l = b.lines(style.candidateWidth);
     // Highest energies first, so the cheap candidates end on top.
     std::vector<int> order(cands.size());
-    for (size_t i = 0; i < order.size(); ++i) order[i] = int(i);
+    for (size_t i = 0; i < order.size(); ++i)
+      order[i] = int(i);
     std::stable_sort(order.begin(), order.end(), [&](int a, int c) { return energy[size_t(a)] > energy[size_t(c)]; });
     for (int id : order) {
       float t = hi > lo ? float(double(energy[size_t(id)] - lo) / double(hi - lo)) : 0.0f;
       l.addPolyline(b.candidatePoints(cands[size_t(id)]), packColor(rampColor(0.85f * t)));
     }
     const CandidateStats& st = pipe.candidates().stats;
-    std::snprintf(buf, sizeof buf, "%d candidates (%d initial, %d left, %d right STAs), coloured by energy %.3f (purple) to "
-                  "%.3f (amber)", st.count, st.wid0, st.staLeft, st.staRight, double(lo == INT64_MAX ? 0 : lo) / 1000.0,
+    std::snprintf(buf, sizeof buf,
+                  "%d candidates (%d initial, %d left, %d right STAs), coloured by energy %.3f (purple) to "
+                  "%.3f (amber)",
+                  st.count, st.wid0, st.staLeft, st.staRight, double(lo == INT64_MAX ? 0 : lo) / 1000.0,
                   double(hi == INT64_MIN ? 0 : hi) / 1000.0);
     b.scene.caption = buf;
     break;
@@ -414,9 +442,10 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
     int k = view.stage == Stage::Layout ? 0 : view.tie;
     if (solution->ties.empty()) throw InputError("the solver found no layout (" + solution->solver.failure + ")");
     if (k < 0 || k >= int(solution->ties.size()))
-      throw InputError("tie " + std::to_string(view.tie) + " out of range 0.." + std::to_string(solution->ties.size() - 1));
-    std::snprintf(buf, sizeof buf, "%s%d of %d, energy %.3f, ", view.stage == Stage::Ties ? "solution " : "layout ", k + 1,
-                  int(solution->ties.size()), double(solution->solver.energy) / 1000.0);
+      throw InputError("tie " + std::to_string(view.tie) + " out of range 0.." +
+                       std::to_string(solution->ties.size() - 1));
+    std::snprintf(buf, sizeof buf, "%s%d of %d, energy %.3f, ", view.stage == Stage::Ties ? "solution " : "layout ",
+                  k + 1, int(solution->ties.size()), double(solution->solver.energy) / 1000.0);
     b.scene.caption = buf;
     b.addArrangement(solution->ties[size_t(k)], false);
     break;

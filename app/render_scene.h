@@ -20,31 +20,33 @@ const char* stageTitle(Stage s);
 // Parses a stage name; false when unknown.
 bool parseStage(const std::string& text, Stage* out);
 // True for the stages that need a solution (steps, layout, ties).
-inline bool stageNeedsSolution(Stage s) { return s == Stage::Steps || s == Stage::Layout || s == Stage::Ties; }
+inline bool stageNeedsSolution(Stage s) {
+  return s == Stage::Steps || s == Stage::Layout || s == Stage::Ties;
+}
 
 // Which stage to show and its sub-selection.
 struct StageView {
   Stage stage = Stage::Mesh;
-  int port = 0;                 // sta: the picked port
-  int candidate = -1;           // sta: show only this STA of the port (-1: all of them)
-  int step = -1;                // steps: the solver step (-1: the last one)
-  int tie = 0;                  // ties: which equal-optimal layout (0: the optimum)
-  int64_t alphaMilli = 1000;    // candidates: energies En = X + alpha Y for the colours (thousandths)
-  std::vector<int> forcedIn;    // candidates fixed in by the user (drawn green from the candidates stage on)
-  std::vector<int> forcedOut;   // candidates fixed out (drawn red)
+  int port = 0;               // sta: the picked port
+  int candidate = -1;         // sta: show only this STA of the port (-1: all of them)
+  int step = -1;              // steps: the solver step (-1: the last one)
+  int tie = 0;                // ties: which equal-optimal layout (0: the optimum)
+  int64_t alphaMilli = 1000;  // candidates: energies En = X + alpha Y for the colours (thousandths)
+  std::vector<int> forcedIn;  // candidates fixed in by the user (drawn green from the candidates stage on)
+  std::vector<int> forcedOut; // candidates fixed out (drawn red)
 };
 
 // Sizes in pixels at the screenshot reference height (720 px), colours straight RGBA.
 struct FigureStyle {
-  float separatrixWidth = 3.2f;   // layout arcs and initial separatrices
-  float geodesicWidth = 3.0f;     // STA geodesics
-  float candidateWidth = 1.3f;    // all candidates
-  float portWidth = 2.2f;         // port arrows
-  float irregularRadius = 4.6f;   // irregular vertices
-  float crossingRadius = 2.8f;    // crossing nodes
+  float separatrixWidth = 3.2f; // layout arcs and initial separatrices
+  float geodesicWidth = 3.0f;   // STA geodesics
+  float candidateWidth = 1.3f;  // all candidates
+  float portWidth = 2.2f;       // port arrows
+  float irregularRadius = 4.6f; // irregular vertices
+  float crossingRadius = 2.8f;  // crossing nodes
   glm::vec4 surfaceColor{0.87f, 0.87f, 0.89f, 1.0f};
   glm::vec4 separatrixColor{0.11f, 0.12f, 0.16f, 1.0f};
-  bool showIrregular = true;      // irregular vertices in every stage
+  bool showIrregular = true; // irregular vertices in every stage
 };
 
 // Per-mesh data built once: the surface (4 vertices per face, face f at 4f..4f+3) and face neighbours.
@@ -65,7 +67,7 @@ std::vector<int> staRectangleFaces(const QuadTopology& topo, const Candidate& c)
 struct StageScene {
   std::vector<uint32_t> vertexColors; // per surface vertex
   Overlay overlay;
-  std::string caption;                // one line: what is shown, with counts
+  std::string caption; // one line: what is shown, with counts
 };
 
 // Builds the scene of `view`. `solution` may be null for the stages before steps. Throws InputError when the

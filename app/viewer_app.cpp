@@ -1,11 +1,10 @@
-#include "app/render_mesh_source.h"
+// The viewer window: GLFW + ImGui setup, the frame loop (redraw on demand), worker results, the 3D view.
 #include "app/viewer_app.h"
-#include "app/viewer_widgets.h"
 
 #include <GLFW/glfw3.h>
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,35 +15,59 @@
 
 #include "algo/default_mesh.h"
 #include "algo/error.h"
-#include "algo/export_files.h"
-#include "algo/mesh_io.h"
-#include "algo/report.h"
-#include "engine/file_util.h"
-#include "engine/image.h"
+#include "app/render_mesh_source.h"
 
 namespace ql {
 namespace {
 
-ViewerApp* appOf(GLFWwindow* w) { return static_cast<ViewerApp*>(glfwGetWindowUserPointer(w)); }
+ViewerApp* appOf(GLFWwindow* w) {
+  return static_cast<ViewerApp*>(glfwGetWindowUserPointer(w));
+}
 
 // Our callbacks only ask for redraws (and collect drops); ImGui, installed after them, chains to them.
-void onCursor(GLFWwindow* w, double, double) { appOf(w)->requestRedraw(); }
-void onButton(GLFWwindow* w, int, int, int) { appOf(w)->requestRedraw(); }
-void onScroll(GLFWwindow* w, double, double) { appOf(w)->requestRedraw(); }
-void onKey(GLFWwindow* w, int, int, int, int) { appOf(w)->requestRedraw(); }
-void onChar(GLFWwindow* w, unsigned) { appOf(w)->requestRedraw(); }
-void onDropCb(GLFWwindow* w, int n, const char** paths) { appOf(w)->onDrop(n, paths); }
-void onResize(GLFWwindow* w, int, int) { appOf(w)->requestRedraw(); }
-void onRefresh(GLFWwindow* w) { appOf(w)->requestRedraw(); }
-void onScale(GLFWwindow* w, float, float) { appOf(w)->requestRedraw(); }
-void onGlfwError(int code, const char* text) { std::fprintf(stderr, "quadlayout: GLFW error %d: %s\n", code, text); }
+void onCursor(GLFWwindow* w, double, double) {
+  appOf(w)->requestRedraw();
+}
+void onButton(GLFWwindow* w, int, int, int) {
+  appOf(w)->requestRedraw();
+}
+void onScroll(GLFWwindow* w, double, double) {
+  appOf(w)->requestRedraw();
+}
+void onKey(GLFWwindow* w, int, int, int, int) {
+  appOf(w)->requestRedraw();
+}
+void onChar(GLFWwindow* w, unsigned) {
+  appOf(w)->requestRedraw();
+}
+void onDropCb(GLFWwindow* w, int n, const char** paths) {
+  appOf(w)->onDrop(n, paths);
+}
+void onResize(GLFWwindow* w, int, int) {
+  appOf(w)->requestRedraw();
+}
+void onRefresh(GLFWwindow* w) {
+  appOf(w)->requestRedraw();
+}
+void onScale(GLFWwindow* w, float, float) {
+  appOf(w)->requestRedraw();
+}
+void onGlfwError(int code, const char* text) {
+  std::fprintf(stderr, "quadlayout: GLFW error %d: %s\n", code, text);
+}
 
-void* glfwLoader(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
+void* glfwLoader(const char* name) {
+  return reinterpret_cast<void*>(glfwGetProcAddress(name));
+}
+
+} // namespace
 
 bool sameView(const StageView& a, const StageView& b) {
   return a.stage == b.stage && a.port == b.port && a.candidate == b.candidate && a.step == b.step && a.tie == b.tie &&
          a.alphaMilli == b.alphaMilli && a.forcedIn == b.forcedIn && a.forcedOut == b.forcedOut;
 }
+
+namespace {
 
 std::function<Mesh()> meshMaker(const std::string& source) {
   return [source] { return loadMeshSource(source); };
@@ -60,10 +83,13 @@ ViewerApp::ViewerApp(const ViewerOptions& options) : options_(options) {
   zenityAvailable_ = std::system("command -v zenity >/dev/null 2>&1") == 0;
 }
 
-ViewerApp::~ViewerApp() { shutdown(); }
+ViewerApp::~ViewerApp() {
+  shutdown();
+}
 
 void ViewerApp::onDrop(int count, const char** paths) {
-  for (int i = 0; i < count; ++i) droppedPaths_.push_back(paths[i]);
+  for (int i = 0; i < count; ++i)
+    droppedPaths_.push_back(paths[i]);
   requestRedraw();
 }
 
@@ -156,8 +182,7 @@ void ViewerApp::setupImGui() {
 void ViewerApp::rebuildFonts() {
   ImGuiIO& io = ImGui::GetIO();
   io.Fonts->Clear();
-  const char* candidates[] = {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
-                              "/usr/share/fonts/TTF/DejaVuSans.ttf"};
+  const char* candidates[] = {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", "/usr/share/fonts/TTF/DejaVuSans.ttf"};
   ImFont* font = nullptr;
   for (const char* path : candidates)
     if (std::filesystem::exists(path)) {
@@ -182,7 +207,6 @@ void ViewerApp::rebuildFonts() {
 }
 
 void ViewerApp::shutdown() {
-  if (zenityThread_.joinable()) zenityThread_.detach(); // zenity may still be open; do not block the exit
   worker_.reset();
   if (!window_) return;
   int w = 0, h = 0;
@@ -215,8 +239,10 @@ int ViewerApp::run() {
   }
   setupImGui();
   worker_ = std::make_unique<ViewerWorker>([] { glfwPostEmptyEvent(); });
-  if (!options_.layoutFile.empty()) loadLayoutFile(options_.layoutFile);
-  else openMesh(options_.mesh);
+  if (!options_.layoutFile.empty())
+    loadLayoutFile(options_.layoutFile);
+  else
+    openMesh(options_.mesh);
   if (!options_.cameraFile.empty()) {
     try {
       camera_ = loadCamera(options_.cameraFile, camera_);
@@ -227,8 +253,8 @@ int ViewerApp::run() {
   smokeStart_ = glfwGetTime();
 
   while (!glfwWindowShouldClose(window_)) {
-    const bool busy = worker_->loading() || worker_->solving() || solvePending_ || sceneRequested_ ||
-                      !options_.smokeTestOut.empty();
+    const bool busy =
+        worker_->loading() || worker_->solving() || solvePending_ || sceneRequested_ || !options_.smokeTestOut.empty();
     if (framesToDraw_ <= 0) {
       // Redraw on demand: sleep until an event, a worker result (glfwPostEmptyEvent) or a progress tick.
       glfwWaitEventsTimeout(busy ? 0.1 : 1.0);
@@ -251,15 +277,21 @@ int ViewerApp::run() {
     if (!droppedPaths_.empty()) {
       std::string path = droppedPaths_.back();
       droppedPaths_.clear();
-      if (path.size() > 8 && path.substr(path.size() - 8) == ".qlayout") loadLayoutFile(path);
-      else openMesh(path);
+      if (path.size() > 8 && path.substr(path.size() - 8) == ".qlayout")
+        loadLayoutFile(path);
+      else
+        openMesh(path);
     }
     {
-      std::lock_guard<std::mutex> lock(zenityMutex_);
-      if (zenityDone_) {
-        zenityDone_ = false;
-        if (!zenityResult_.empty()) openMesh(zenityResult_);
+      std::string picked;
+      {
+        std::lock_guard<std::mutex> lock(zenity_->mutex);
+        if (zenity_->done) {
+          zenity_->done = false;
+          picked = zenity_->result;
+        }
       }
+      if (!picked.empty()) openMesh(picked);
     }
 
     ImGui_ImplOpenGL3_NewFrame();
@@ -488,348 +520,6 @@ void ViewerApp::drawScene() {
   style.showSurface = mesh_ != nullptr;
   gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
   renderer_->draw(frame, style);
-}
-
-// ---- input -------------------------------------------------------------------------------------------------
-
-void ViewerApp::handleInput() {
-  ImGuiIO& io = ImGui::GetIO();
-  int winW = 1, winH = 1, fbW = 1, fbH = 1;
-  glfwGetWindowSize(window_, &winW, &winH);
-  glfwGetFramebufferSize(window_, &fbW, &fbH);
-  const float toFb = winW > 0 ? float(fbW) / float(winW) : 1.0f;
-  const glm::vec2 mouse(io.MousePos.x * toFb, io.MousePos.y * toFb);
-
-  if (pressButton_ < 0 && !io.WantCaptureMouse) {
-    for (int b = 0; b < 3; ++b)
-      if (ImGui::IsMouseClicked(b)) {
-        pressButton_ = b;
-        pressPos_ = mouse;
-        dragging_ = false;
-        break;
-      }
-    if (ImGui::IsMouseDoubleClicked(0)) centreAt(mouse);
-    if (io.MouseWheel != 0 && mesh_) {
-      camera_.zoom(std::pow(0.88f, io.MouseWheel));
-      requestRedraw();
-    }
-  }
-  if (pressButton_ >= 0) {
-    if (glm::length(mouse - pressPos_) > kClickSlopPixels * uiScale_) dragging_ = true;
-    glm::vec2 d(io.MouseDelta.x * toFb, io.MouseDelta.y * toFb);
-    if (dragging_ && (d.x != 0 || d.y != 0)) {
-      const bool pan = pressButton_ == 1 || pressButton_ == 2 || io.KeyShift;
-      if (pan) camera_.pan(d.x, d.y, float(fbH));
-      else camera_.orbit(d.x, d.y, 0.45f * float(fbH));
-      requestRedraw();
-    }
-    if (ImGui::IsMouseReleased(pressButton_)) {
-      if (!dragging_ && pressButton_ == 0) pickAt(pressPos_);
-      pressButton_ = -1;
-      dragging_ = false;
-    }
-  }
-  if (!io.WantCaptureKeyboard) handleKeys();
-}
-
-void ViewerApp::handleKeys() {
-  ImGuiIO& io = ImGui::GetIO();
-  auto pressed = [](int key) { return ImGui::IsKeyPressed(key); };
-  if (io.KeyCtrl) {
-    if (pressed(GLFW_KEY_O)) openPrompt_ = true;
-    fixingsKeys(fixings_);
-    if (pressed(GLFW_KEY_S)) saveLayoutFile(layoutPath_);
-    return;
-  }
-  navigatorKeys(nav_);
-  if (pressed(GLFW_KEY_R) || pressed(GLFW_KEY_HOME)) fitView(true);
-  if (pressed(GLFW_KEY_F)) fitView(false);
-  if (pressed(GLFW_KEY_W)) style_.wireframe = !style_.wireframe;
-  if (pressed(GLFW_KEY_S)) style_.shading = style_.shading == Shading::Flat ? Shading::Smooth : Shading::Flat;
-  if (pressed(GLFW_KEY_O)) camera_.orthographic = !camera_.orthographic;
-  if (pressed(GLFW_KEY_P)) shot_.open = true;
-  if (pressed(GLFW_KEY_H) || pressed(GLFW_KEY_F1)) settings_.showHelp = !settings_.showHelp;
-  if (pressed(GLFW_KEY_TAB)) {
-    bool show = !(settings_.showLeftPanel || settings_.showRightPanel);
-    settings_.showLeftPanel = settings_.showRightPanel = show;
-  }
-  if (pressed(GLFW_KEY_ESCAPE)) {
-    shot_.open = false;
-    settings_.showHelp = false;
-    if (solvePending_) worker_->cancelSolve();
-  }
-}
-
-void ViewerApp::pickAt(const glm::vec2& px) {
-  if (!mesh_) return;
-  const LayoutPipeline& pl = *mesh_->pipeline;
-  const ScreenProjector proj = projector();
-  const float radius = 10.0f * uiScale_;
-  const Stage stage = nav_.stage();
-  if (stage == Stage::Candidates || stage == Stage::Sta) {
-    // A port first (pick it and show its STAs); else a candidate polyline (force it in, or release it).
-    int port = pickPort(pl, *mesh_->display, proj, px, radius);
-    if (port >= 0) {
-      nav_.setPort(port);
-      nav_.setStage(Stage::Sta);
-      return;
-    }
-    std::vector<int> ids;
-    if (stage == Stage::Sta && nav_.port() < int(pl.candidates().ofPort.size())) ids = pl.candidates().ofPort[size_t(nav_.port())];
-    else
-      for (const Candidate& c : pl.candidates().candidates) ids.push_back(c.id);
-    int c = pickCandidate(pl, ids, proj, px, radius);
-    if (c >= 0) {
-      if (fixings_.isIn(c)) fixings_.remove(c);
-      else fixings_.forceIn(c);
-    }
-    return;
-  }
-  if (stage == Stage::Layout || stage == Stage::Ties || stage == Stage::Steps) {
-    // A separatrix of the shown layout: forbid it (or release a fixing).
-    std::vector<int> ids;
-    const LayoutCheck* check = nullptr;
-    if (solution_ && stage != Stage::Steps) {
-      int k = stage == Stage::Ties ? nav_.tie() : 0;
-      if (k < int(solution_->ties.size())) check = &solution_->ties[size_t(k)];
-    }
-    if (check)
-      for (const LayoutArc& a : check->arcs) ids.push_back(a.candidate);
-    else if (solution_ && stage == Stage::Steps && nav_.step() >= 0 && nav_.step() < int(solution_->solver.steps.size()))
-      ids = solution_->solver.steps[size_t(nav_.step())].selection;
-    for (int id : fixings_.in()) ids.push_back(id);
-    for (int id : fixings_.out()) ids.push_back(id);
-    std::sort(ids.begin(), ids.end());
-    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-    int c = pickCandidate(pl, ids, proj, px, radius);
-    if (c >= 0) {
-      if (fixings_.isOut(c) || fixings_.isIn(c)) fixings_.remove(c);
-      else fixings_.forceOut(c);
-    }
-    return;
-  }
-  int port = pickPort(pl, *mesh_->display, proj, px, radius);
-  if (port >= 0) {
-    nav_.setPort(port);
-    nav_.setStage(Stage::Sta);
-  }
-}
-
-void ViewerApp::fitView(bool home) {
-  if (home) camera_.reset();
-  if (!mesh_) return;
-  int x0, x1, fbW, fbH;
-  sceneArea(&x0, &x1, &fbW, &fbH);
-  camera_.fitPoints(mesh_->display->geometry.positions, float(std::max(x1 - x0, 1)) / float(std::max(fbH, 1)));
-  requestRedraw();
-}
-
-void ViewerApp::centreAt(const glm::vec2& px) {
-  if (!mesh_) return;
-  const ScreenProjector proj = projector();
-  const auto& g = mesh_->display->geometry;
-  float best = 30.0f * uiScale_;
-  int bestIndex = -1;
-  for (size_t i = 0; i < g.positions.size(); i += 4) { // one corner per face is enough to find the spot
-    glm::vec2 s;
-    if (!proj.project(g.positions[i], &s) || !proj.facing(g.positions[i], g.normals[i])) continue;
-    float d = glm::length(s - px);
-    if (d < best) best = d, bestIndex = int(i);
-  }
-  if (bestIndex >= 0) {
-    glm::vec3 eye = camera_.eye();
-    camera_.target = g.positions[size_t(bestIndex)];
-    camera_.distance = glm::length(eye - camera_.target);
-  }
-}
-
-// ---- files -------------------------------------------------------------------------------------------------
-
-bool ViewerApp::saveScreenshot(const ScreenshotOptions& shot, const std::string& path, std::string* error) {
-  try {
-    DrawStyle style = style_;
-    style.pixelScale = 1.0f;
-    Image img = renderScreenshot(*renderer_, camera_, style, shot);
-    writePng(path, img);
-    saveCamera(path + ".view.json", camera_); // the view next to the image, so other figures can share it
-    statusLine_ = "wrote " + path;
-    return true;
-  } catch (const std::exception& e) {
-    if (error) *error = e.what();
-    return false;
-  }
-}
-
-void ViewerApp::exportLayout(const std::string& dir) {
-  if (!mesh_) return;
-  try {
-    SolverOptions o;
-    o.forceIn = fixings_.in();
-    o.forceOut = fixings_.out();
-    ReportInfo info;
-    info.file = mesh_->source;
-    info.loadMs = mesh_->loadMs;
-    std::string report = buildReport(*mesh_->pipeline, solution_.get(), o, info);
-    writeRunFiles(dir, *mesh_->pipeline, solution_.get(), o, report);
-    statusLine_ = "exported the layout files into " + dir;
-  } catch (const std::exception& e) {
-    showError("export: " + std::string(e.what()));
-  }
-}
-
-void ViewerApp::saveLayoutFile(const std::string& path) {
-  if (!mesh_) return;
-  LayoutFile f;
-  f.mesh = mesh_->source;
-  f.alphaMilli = alphaMilli_;
-  f.fixingsText = fixings_.toText();
-  if (solution_) f.selection = solution_->solver.best;
-  try {
-    writeBytesAtomically(path, f.toText());
-    statusLine_ = "saved " + path;
-  } catch (const std::exception& e) {
-    showError(e.what());
-  }
-}
-
-void ViewerApp::loadLayoutFile(const std::string& path) {
-  try {
-    LayoutFile f = LayoutFile::fromText(readWholeFile(path));
-    pendingLayout_ = std::make_unique<LayoutFile>(f);
-    openMesh(f.mesh); // the fixings and alpha are applied when the mesh arrives
-  } catch (const std::exception& e) {
-    showError(path + ": " + e.what());
-  }
-}
-
-void ViewerApp::startZenity() {
-  if (zenityThread_.joinable()) return;
-  zenityThread_ = std::thread([this] {
-    std::string result;
-    if (FILE* p = popen("zenity --file-selection --title='Open a quad mesh' 2>/dev/null", "r")) {
-      char buf[4096];
-      while (fgets(buf, sizeof buf, p)) result += buf;
-      pclose(p);
-    }
-    while (!result.empty() && (result.back() == '\n' || result.back() == '\r')) result.pop_back();
-    std::lock_guard<std::mutex> lock(zenityMutex_);
-    zenityResult_ = result;
-    zenityDone_ = true;
-    glfwPostEmptyEvent();
-  });
-  zenityThread_.detach();
-}
-
-void ViewerApp::captureWindow(const std::string& path) {
-  int fbW = 0, fbH = 0;
-  glfwGetFramebufferSize(window_, &fbW, &fbH);
-  Image img;
-  img.width = fbW;
-  img.height = fbH;
-  img.rgba.resize(size_t(fbW) * size_t(fbH) * 4);
-  gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
-  gl_.ReadBuffer(GL_BACK);
-  gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  gl_.ReadPixels(0, 0, fbW, fbH, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
-  flipRows(img);
-  for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
-  try {
-    writePng(path, img);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "quadlayout: %s\n", e.what());
-  }
-}
-
-// ---- smoke test --------------------------------------------------------------------------------------------
-
-void ViewerApp::smokeStep() {
-  requestRedraw(2);
-  const double elapsed = glfwGetTime() - smokeStart_;
-  auto finish = [&](int code, const std::string& message) {
-    std::fprintf(code == 0 ? stdout : stderr, "smoke test: %s\n", message.c_str());
-    std::fflush(stdout);
-    exitCode_ = code;
-    glfwSetWindowShouldClose(window_, GLFW_TRUE);
-    options_.smokeTestOut.clear();
-  };
-  if (elapsed > options_.smokeTimeoutSeconds) {
-    finish(1, "timed out in state " + std::to_string(smokeState_) + " (stage " + std::to_string(smokeStage_) + ")");
-    return;
-  }
-  if (!errorMessage_.empty()) {
-    finish(1, "error: " + errorMessage_);
-    return;
-  }
-  switch (smokeState_) {
-  case 0: // wait for the mesh and its solution
-    if (mesh_ && solution_ && !solvePending_) {
-      std::printf("smoke test: loaded %s, %s\n", mesh_->name.c_str(), solveStatus_.c_str());
-      smokeState_ = 1;
-      smokeStage_ = 0;
-      nav_.setStage(Stage(0));
-      smokeFrames_ = 0;
-    }
-    break;
-  case 1: { // every stage: wait until its scene is shown, draw a few frames, go on
-    StageView want = nav_.view();
-    want.forcedIn = fixings_.in();
-    want.forcedOut = fixings_.out();
-    want.alphaMilli = alphaMilli_;
-    if (scene_ && sameView(shownView_, want) && !sceneRequested_) {
-      if (++smokeFrames_ >= 3) {
-        std::printf("smoke test: stage %s: %s\n", stageName(nav_.stage()), scene_->caption.c_str());
-        if (!options_.captureWindowOut.empty()) {
-          std::string base = options_.captureWindowOut;
-          if (base.size() > 4 && base.substr(base.size() - 4) == ".png") base.resize(base.size() - 4);
-          captureWindow_ = true;
-          capturePath_ = base + "_" + stageName(nav_.stage()) + ".png";
-        }
-        if (nav_.stage() == Stage::Ports) {
-          // Click on the arrow of the first visible port, through the real picking path.
-          const LayoutPipeline& pl = *mesh_->pipeline;
-          const ScreenProjector proj = projector();
-          for (size_t p = 0; p < pl.topology().ports.size(); ++p) {
-            int h = pl.topology().ports[p];
-            const auto a = pl.mesh().point(Mesh::VertexHandle(pl.topology().from(h)));
-            const auto b = pl.mesh().point(Mesh::VertexHandle(pl.topology().to[size_t(h)]));
-            glm::vec3 mid(float(a[0] + 0.4 * (b[0] - a[0])), float(a[1] + 0.4 * (b[1] - a[1])),
-                          float(a[2] + 0.4 * (b[2] - a[2])));
-            glm::vec2 s;
-            if (!proj.project(mid, &s)) continue;
-            int picked = pickPort(pl, *mesh_->display, proj, s, 10.0f * uiScale_);
-            if (picked >= 0) {
-              pickAt(s);
-              std::printf("smoke test: clicked port %d, the viewer picked port %d\n", int(p), nav_.port());
-              break;
-            }
-          }
-          if (nav_.stage() != Stage::Sta) nav_.setStage(Stage::Sta);
-        } else if (nav_.stage() == Stage::Ties) {
-          smokeState_ = 2;
-          break;
-        } else {
-          nav_.nextStage();
-        }
-        smokeFrames_ = 0;
-      }
-    }
-    break;
-  }
-  case 2: { // a screenshot through the GUI path (offscreen framebuffer in the window's context)
-    ScreenshotOptions shot;
-    shot.width = 640;
-    shot.height = 480;
-    std::string error;
-    if (!saveScreenshot(shot, options_.smokeTestOut, &error)) {
-      finish(1, "screenshot failed: " + error);
-    } else {
-      captureWindow_ = !options_.captureWindowOut.empty();
-      capturePath_ = options_.captureWindowOut;
-      finish(0, "wrote " + options_.smokeTestOut);
-    }
-    break;
-  }
-  }
 }
 
 } // namespace ql

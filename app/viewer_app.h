@@ -4,7 +4,6 @@
 #include <memory>
 #include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "app/viewer_picking.h"
@@ -19,17 +18,20 @@ struct GLFWwindow;
 namespace ql {
 
 struct ViewerOptions {
-  std::string mesh = "default";   // a path or "default"
-  std::string cameraFile;         // --view FILE: initial camera
-  std::string layoutFile;         // --layout FILE: open a saved layout
-  std::string smokeTestOut;       // --smoke-test OUT.png: drive every stage, screenshot, quit
+  std::string mesh = "default"; // a path or "default"
+  std::string cameraFile;       // --view FILE: initial camera
+  std::string layoutFile;       // --layout FILE: open a saved layout
+  std::string smokeTestOut;     // --smoke-test OUT.png: drive every stage, screenshot, quit
   double smokeTimeoutSeconds = 120;
-  bool hidden = false;            // --hidden: do not show the window (smoke tests)
-  double quitAfterSeconds = 0;    // --quit-after S: close after S seconds (timing runs)
-  bool frameStats = false;        // --frame-stats: print the UI thread's frame times at exit
-  std::string captureWindowOut;   // --capture-window OUT.png: with --smoke-test, also save the window (UI too),
-                                  // at the end and as OUT_<stage>.png at every stage
+  bool hidden = false;          // --hidden: do not show the window (smoke tests)
+  double quitAfterSeconds = 0;  // --quit-after S: close after S seconds (timing runs)
+  bool frameStats = false;      // --frame-stats: print the UI thread's frame times at exit
+  std::string captureWindowOut; // --capture-window OUT.png: with --smoke-test, also save the window (UI too),
+                                // at the end and as OUT_<stage>.png at every stage
 };
+
+// True when two stage views show the same thing (stage, selection inside it, alpha, fixings).
+bool sameView(const StageView& a, const StageView& b);
 
 // State of the screenshot dialog.
 struct ScreenshotDialog {
@@ -109,7 +111,7 @@ private:
   FixingsModel fixings_;
   int requestedGeneration_ = 0;
   std::shared_ptr<const LoadedMesh> mesh_;
-  std::string pendingSource_;      // the mesh being loaded
+  std::string pendingSource_; // the mesh being loaded
   std::shared_ptr<const LayoutSolution> solution_;
   int solutionId_ = 0, requestedSolveId_ = 0;
   bool solvePending_ = false;
@@ -145,10 +147,14 @@ private:
   ScreenshotDialog shot_;
   std::string statusLine_;
   bool zenityAvailable_ = false;
-  std::mutex zenityMutex_;
-  std::thread zenityThread_;
-  std::string zenityResult_;
-  bool zenityDone_ = false;
+  // The optional zenity file dialog runs on its own detached thread; it shares only this state with the app,
+  // so the app may close while the dialog is still open.
+  struct ZenityState {
+    std::mutex mutex;
+    bool running = false, done = false;
+    std::string result;
+  };
+  std::shared_ptr<ZenityState> zenity_ = std::make_shared<ZenityState>();
 
   // Smoke test.
   int smokeState_ = 0, smokeStage_ = 0, smokeFrames_ = 0;

@@ -11,17 +11,16 @@ namespace ql {
 namespace {
 
 void printViewHelp() {
-  std::printf(
-      "usage: quadlayout view [MESH] [options]\n"
-      "Opens the viewer window on MESH (OBJ, OFF, PLY, OM), a saved .qlayout file, or 'default'.\n"
-      "\n"
-      "  --view FILE          start with the camera of FILE (as saved by the viewer or render --save-view)\n"
-      "  --smoke-test OUT.png steps through every stage, saves a screenshot through the GUI, and exits\n"
-      "  --timeout S          smoke test: give up after S seconds (default 120)\n"
-      "  --hidden             do not show the window (with --smoke-test)\n"
-      "  --quit-after S       close the window after S seconds; --frame-stats prints the UI frame times\n"
-      "MESH may also be a procedural mesh: gen:cube:N, gen:large:QUADS, gen:torus, gen:blob:N.\n"
-      "Keys: press H in the window.\n");
+  std::printf("usage: quadlayout view [MESH] [options]\n"
+              "Opens the viewer window on MESH (OBJ, OFF, PLY, OM), a saved .qlayout file, or 'default'.\n"
+              "\n"
+              "  --view FILE          start with the camera of FILE (as saved by the viewer or render --save-view)\n"
+              "  --smoke-test OUT.png steps through every stage, saves a screenshot through the GUI, and exits\n"
+              "  --timeout S          smoke test: give up after S seconds (default 120)\n"
+              "  --hidden             do not show the window (with --smoke-test)\n"
+              "  --quit-after S       close the window after S seconds; --frame-stats prints the UI frame times\n"
+              "MESH may also be a procedural mesh: gen:cube:N, gen:large:QUADS, gen:torus, gen:blob:N.\n"
+              "Keys: press H in the window.\n");
 }
 
 } // namespace
@@ -62,8 +61,10 @@ int runViewer(const std::vector<std::string>& args) {
       std::fprintf(stderr, "quadlayout view: unknown option '%s' (try quadlayout view --help)\n", a.c_str());
       return 2;
     } else {
-      if (a.size() > 8 && a.substr(a.size() - 8) == ".qlayout") o.layoutFile = a;
-      else o.mesh = a;
+      if (a.size() > 8 && a.substr(a.size() - 8) == ".qlayout")
+        o.layoutFile = a;
+      else
+        o.mesh = a;
     }
   }
   ViewerApp app(o);

@@ -6,7 +6,9 @@
 namespace ql {
 namespace {
 
-glm::vec3 toGlm(const OpenMesh::Vec3d& p) { return glm::vec3(float(p[0]), float(p[1]), float(p[2])); }
+glm::vec3 toGlm(const OpenMesh::Vec3d& p) {
+  return glm::vec3(float(p[0]), float(p[1]), float(p[2]));
+}
 
 } // namespace
 

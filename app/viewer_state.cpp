@@ -38,10 +38,17 @@ void StageNavigator::setStage(Stage s) {
 
 void StageNavigator::moveWithin(int delta) {
   switch (view_.stage) {
-  case Stage::Sta: setPort(view_.port + delta); break;
-  case Stage::Steps: setStep(view_.step + delta); break;
-  case Stage::Ties: setTie(view_.tie + delta); break;
-  default: break;
+  case Stage::Sta:
+    setPort(view_.port + delta);
+    break;
+  case Stage::Steps:
+    setStep(view_.step + delta);
+    break;
+  case Stage::Ties:
+    setTie(view_.tie + delta);
+    break;
+  default:
+    break;
   }
 }
 
@@ -67,7 +74,9 @@ void StageNavigator::setTie(int k) {
 
 namespace {
 
-bool contains(const std::vector<int>& v, int id) { return std::binary_search(v.begin(), v.end(), id); }
+bool contains(const std::vector<int>& v, int id) {
+  return std::binary_search(v.begin(), v.end(), id);
+}
 
 void insertSorted(std::vector<int>& v, int id) {
   auto it = std::lower_bound(v.begin(), v.end(), id);
@@ -81,8 +90,12 @@ void erase(std::vector<int>& v, int id) {
 
 } // namespace
 
-bool FixingsModel::isIn(int id) const { return contains(in_, id); }
-bool FixingsModel::isOut(int id) const { return contains(out_, id); }
+bool FixingsModel::isIn(int id) const {
+  return contains(in_, id);
+}
+bool FixingsModel::isOut(int id) const {
+  return contains(out_, id);
+}
 
 void FixingsModel::apply(const Snapshot& next) {
   if (next.in == in_ && next.out == out_) return;
@@ -114,7 +127,9 @@ void FixingsModel::remove(int id) {
   apply(s);
 }
 
-void FixingsModel::clear() { apply({{}, {}}); }
+void FixingsModel::clear() {
+  apply({{}, {}});
+}
 
 bool FixingsModel::undo() {
   if (undo_.empty()) return false;
@@ -139,9 +154,11 @@ bool FixingsModel::redo() {
 std::string FixingsModel::toText() const {
   std::ostringstream o;
   o << "in";
-  for (int id : in_) o << ' ' << id;
+  for (int id : in_)
+    o << ' ' << id;
   o << "\nout";
-  for (int id : out_) o << ' ' << id;
+  for (int id : out_)
+    o << ' ' << id;
   o << '\n';
   return o.str();
 }
@@ -185,7 +202,8 @@ std::string LayoutFile::toText() const {
   o << fixingsText;
   if (!fixingsText.empty() && fixingsText.back() != '\n') o << '\n';
   o << "selection";
-  for (int id : selection) o << ' ' << id;
+  for (int id : selection)
+    o << ' ' << id;
   o << '\n';
   return o.str();
 }
@@ -253,7 +271,8 @@ std::string ViewerSettings::toText() const {
   o << "panels " << showLeftPanel << ' ' << showRightPanel << ' ' << showHelp << '\n';
   o << "panel_widths " << leftPanelWidth << ' ' << rightPanelWidth << '\n';
   o << "display " << wireframe << ' ' << flatShading << '\n';
-  for (const std::string& f : recentFiles) o << "recent " << f << '\n';
+  for (const std::string& f : recentFiles)
+    o << "recent " << f << '\n';
   return o.str();
 }
 

@@ -27,13 +27,15 @@ public:
 
   Stage stage() const { return view_.stage; }
   int port() const { return view_.port; }
-  int step() const { return view_.step; }  // always a valid index once steps exist (the last by default)
+  int step() const { return view_.step; } // always a valid index once steps exist (the last by default)
   int tie() const { return view_.tie; }
   int numPorts() const { return numPorts_; }
   int numSteps() const { return numSteps_; }
   int numTies() const { return numTies_; }
   // True when the stage can be shown now (solution stages need a solution).
-  bool ready() const { return !stageNeedsSolution(view_.stage) || numTies_ > 0 || (view_.stage == Stage::Steps && numSteps_ > 0); }
+  bool ready() const {
+    return !stageNeedsSolution(view_.stage) || numTies_ > 0 || (view_.stage == Stage::Steps && numSteps_ > 0);
+  }
   // The StageView to build (fixings are added by the caller).
   const StageView& view() const { return view_; }
 
@@ -91,8 +93,8 @@ private:
 struct LayoutFile {
   std::string mesh;
   int64_t alphaMilli = 1000;
-  std::string fixingsText;      // the "in" and "out" lines (FixingsModel::toText)
-  std::vector<int> selection;   // candidate ids of the layout when it was saved (informative)
+  std::string fixingsText;    // the "in" and "out" lines (FixingsModel::toText)
+  std::vector<int> selection; // candidate ids of the layout when it was saved (informative)
 
   std::string toText() const;
   // Parses toText()'s format; throws InputError naming the line on a malformed file.
@@ -101,12 +103,12 @@ struct LayoutFile {
 
 // Remembered between runs in $XDG_CONFIG_HOME/quadlayout/settings.txt (fallback ~/.config/quadlayout/).
 struct ViewerSettings {
-  int windowWidth = 1400, windowHeight = 900;  // logical size
-  float uiScale = 0;                           // 0: from the monitor's content scale
+  int windowWidth = 1400, windowHeight = 900; // logical size
+  float uiScale = 0;                          // 0: from the monitor's content scale
   bool showLeftPanel = true, showRightPanel = true, showHelp = false;
   float leftPanelWidth = 300, rightPanelWidth = 320; // logical pixels at scale 1
   bool wireframe = true, flatShading = false;
-  std::vector<std::string> recentFiles;        // most recent first, at most 10
+  std::vector<std::string> recentFiles; // most recent first, at most 10
 
   // Adds a file at the front of the recent list (no duplicates).
   void addRecent(const std::string& path);

@@ -122,8 +122,11 @@ void ViewerApp::drawLeftPanel() {
         const Candidate& c = cands[size_t(id)];
         char label[128];
         std::snprintf(label, sizeof label, "#%d %s %dx%d -> port %d, En %.3f", id,
-                      c.side == StaSide::Left ? "left " : c.side == StaSide::Right ? "right" : "init ", c.X, c.Y,
-                      c.port0 == nav_.port() ? c.port1 : c.port0, double(candidateEnergy(c.X, c.Y, alphaMilli_)) / 1000.0);
+                      c.side == StaSide::Left    ? "left "
+                      : c.side == StaSide::Right ? "right"
+                                                 : "init ",
+                      c.X, c.Y, c.port0 == nav_.port() ? c.port1 : c.port0,
+                      double(candidateEnergy(c.X, c.Y, alphaMilli_)) / 1000.0);
         if (ImGui::Selectable(label, nav_.view().candidate == id)) nav_.setCandidate(id);
       }
       ImGui::EndListBox();
@@ -190,8 +193,8 @@ void ViewerApp::drawRightPanel() {
     for (int v : {2, 3, 5, 6, 7}) {
       glm::vec4 c = valenceColor(v);
       ImGui::SameLine();
-      ImGui::ColorButton(("##val" + std::to_string(v)).c_str(), ImVec4(c.r, c.g, c.b, 1),
-                         ImGuiColorEditFlags_NoTooltip, ImVec2(ImGui::GetFontSize(), ImGui::GetFontSize()));
+      ImGui::ColorButton(("##val" + std::to_string(v)).c_str(), ImVec4(c.r, c.g, c.b, 1), ImGuiColorEditFlags_NoTooltip,
+                         ImVec2(ImGui::GetFontSize(), ImGui::GetFontSize()));
       ImGui::SameLine();
       ImGui::Text(v == 7 ? "7+" : "%d", v);
     }
@@ -206,7 +209,8 @@ void ViewerApp::drawRightPanel() {
   if (ImGui::ColorEdit3("background", bg, ImGuiColorEditFlags_NoInputs))
     style_.background = glm::vec4(bg[0], bg[1], bg[2], 1);
   float scale = uiScale_;
-  if (ImGui::SliderFloat("UI scale", &scale, 0.75f, 3.0f, "%.2f")) {}
+  if (ImGui::SliderFloat("UI scale", &scale, 0.75f, 3.0f, "%.2f")) {
+  }
   if (ImGui::IsItemDeactivatedAfterEdit()) {
     pendingUiScale_ = scale;
     settings_.uiScale = scale;
@@ -258,8 +262,10 @@ void ViewerApp::drawDialogs() {
     bool go = ImGui::InputText("##path", openPath_, sizeof openPath_, ImGuiInputTextFlags_EnterReturnsTrue);
     if (ImGui::Button("Open") || go) {
       std::string p = openPath_;
-      if (p.size() > 8 && p.substr(p.size() - 8) == ".qlayout") loadLayoutFile(p);
-      else if (!p.empty()) openMesh(p);
+      if (p.size() > 8 && p.substr(p.size() - 8) == ".qlayout")
+        loadLayoutFile(p);
+      else if (!p.empty())
+        openMesh(p);
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
@@ -331,21 +337,28 @@ void ViewerApp::drawDialogs() {
 
 void ViewerApp::drawHelp() {
   ImGui::SetNextWindowSize(ImVec2(380 * uiScale_, 0), ImGuiCond_Appearing);
-  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f),
+                          ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   if (ImGui::Begin("Keys and mouse", &settings_.showHelp, ImGuiWindowFlags_AlwaysAutoResize)) {
-    static const char* rows[][2] = {
-        {"left drag", "orbit"},           {"right / middle drag, shift+drag", "pan"},
-        {"wheel", "zoom"},                {"double click", "orbit around that point"},
-        {"click a port", "its STAs (stage 4)"}, {"click a candidate", "force it in / release"},
-        {"click a layout separatrix", "forbid it / release"},
-        {"left / right, page up / down", "previous / next stage"},
-        {"up / down", "port, step or tie within the stage"},
-        {"1 .. 8", "jump to a stage"},    {"R, F", "reset view, fit"},
-        {"W, S, O", "wireframe, flat/smooth, orthographic"},
-        {"P", "screenshot"},              {"ctrl+O", "open a mesh (or drop a file)"},
-        {"ctrl+Z, ctrl+Y", "undo, redo fixings"}, {"ctrl+S", "save the layout file"},
-        {"tab", "hide / show the panels"}, {"escape", "close dialogs, cancel the solve"},
-        {"H, F1", "this help"}};
+    static const char* rows[][2] = {{"left drag", "orbit"},
+                                    {"right / middle drag, shift+drag", "pan"},
+                                    {"wheel", "zoom"},
+                                    {"double click", "orbit around that point"},
+                                    {"click a port", "its STAs (stage 4)"},
+                                    {"click a candidate", "force it in / release"},
+                                    {"click a layout separatrix", "forbid it / release"},
+                                    {"left / right, page up / down", "previous / next stage"},
+                                    {"up / down", "port, step or tie within the stage"},
+                                    {"1 .. 8", "jump to a stage"},
+                                    {"R, F", "reset view, fit"},
+                                    {"W, S, O", "wireframe, flat/smooth, orthographic"},
+                                    {"P", "screenshot"},
+                                    {"ctrl+O", "open a mesh (or drop a file)"},
+                                    {"ctrl+Z, ctrl+Y", "undo, redo fixings"},
+                                    {"ctrl+S", "save the layout file"},
+                                    {"tab", "hide / show the panels"},
+                                    {"escape", "close dialogs, cancel the solve"},
+                                    {"H, F1", "this help"}};
     if (ImGui::BeginTable("keys", 2)) {
       for (const auto& r : rows) {
         ImGui::TableNextRow();

@@ -141,8 +141,10 @@ bool fixingsKeys(FixingsModel& fixings) {
   if (!io.KeyCtrl) return false;
   const int before = fixings.revision();
   if (ImGui::IsKeyPressed(GLFW_KEY_Z)) {
-    if (io.KeyShift) fixings.redo();
-    else fixings.undo();
+    if (io.KeyShift)
+      fixings.redo();
+    else
+      fixings.undo();
   }
   if (ImGui::IsKeyPressed(GLFW_KEY_Y)) fixings.redo();
   return fixings.revision() != before;

@@ -21,9 +21,9 @@ struct WidgetProbe {
 
 // What the navigator shows besides the navigator's own state.
 struct NavigatorInfo {
-  bool haveSolution = false;   // steps/layout/ties available
-  std::string stepText;        // the shown step: "bound 148.000, valid"
-  std::string tieText;         // the shown tie: "energy 148.000, 6 patches"
+  bool haveSolution = false;       // steps/layout/ties available
+  std::string stepText;            // the shown step: "bound 148.000, valid"
+  std::string tieText;             // the shown tie: "energy 148.000, 6 patches"
   std::string counts[kStageCount]; // a short count per stage, shown after its name ("136 ports")
 };
 

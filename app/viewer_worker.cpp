@@ -17,13 +17,16 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 
 // ---- JobLane -----------------------------------------------------------------------------------------------
 
-JobLane::JobLane(int kinds) : slots_(size_t(kinds > 0 ? kinds : 1)) { thread_ = std::thread([this] { loop(); }); }
+JobLane::JobLane(int kinds) : slots_(size_t(kinds > 0 ? kinds : 1)) {
+  thread_ = std::thread([this] { loop(); });
+}
 
 JobLane::~JobLane() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stop_ = true;
-    for (Job& j : slots_) j = nullptr;
+    for (Job& j : slots_)
+      j = nullptr;
     if (runningCancel_) runningCancel_->store(true);
   }
   wake_.notify_all();
@@ -115,8 +118,9 @@ void ViewerWorker::notify() {
 }
 
 void ViewerWorker::notifyProgress() {
-  const int64_t now = std::chrono::duration_cast<std::chrono::milliseconds>(
-                          std::chrono::steady_clock::now().time_since_epoch()).count();
+  const int64_t now =
+      std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now().time_since_epoch())
+          .count();
   int64_t last = lastProgressWakeMs_.load();
   if (now - last >= 100 && lastProgressWakeMs_.compare_exchange_strong(last, now)) notify();
 }
@@ -214,7 +218,8 @@ int ViewerWorker::requestScene(std::shared_ptr<const LoadedMesh> mesh, std::shar
     out.view = view;
     auto t0 = std::chrono::steady_clock::now();
     try {
-      out.scene = std::make_shared<const StageScene>(buildStageScene(*mesh->pipeline, *mesh->display, solution.get(), view));
+      out.scene =
+          std::make_shared<const StageScene>(buildStageScene(*mesh->pipeline, *mesh->display, solution.get(), view));
     } catch (const std::exception& e) {
       out.error = e.what();
     }

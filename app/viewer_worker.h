@@ -52,9 +52,9 @@ private:
 
 // A loaded mesh with everything built from it (immutable, shared between threads).
 struct LoadedMesh {
-  int generation = 0;          // increases with every load request
-  std::string source;          // the path, or "default"
-  std::string name;            // for the title bar
+  int generation = 0; // increases with every load request
+  std::string source; // the path, or "default"
+  std::string name;   // for the title bar
   std::shared_ptr<const LayoutPipeline> pipeline;
   std::shared_ptr<const MeshDisplay> display;
   double loadMs = 0, pipelineMs = 0;
@@ -75,7 +75,7 @@ struct SolveRequest {
 
 struct SolveOutcome {
   int meshGeneration = 0;
-  int solveId = 0;          // increases with every solve request
+  int solveId = 0; // increases with every solve request
   SolveRequest request;
   std::shared_ptr<const LayoutSolution> solution; // null when failed; when cancelled, the best found so far
   bool cancelled = false;
@@ -85,8 +85,8 @@ struct SolveOutcome {
 
 struct SceneOutcome {
   int meshGeneration = 0;
-  int solveId = 0;          // the solution the scene was built from (0: none)
-  int sceneId = 0;          // increases with every scene request
+  int solveId = 0; // the solution the scene was built from (0: none)
+  int sceneId = 0; // increases with every scene request
   StageView view;
   std::shared_ptr<const StageScene> scene; // null on failure
   std::string error;
@@ -111,8 +111,8 @@ public:
   // Solves `mesh` for the request; cancels a running solve and replaces a queued one. Returns the solve id.
   int requestSolve(std::shared_ptr<const LoadedMesh> mesh, const SolveRequest& request);
   // Builds the scene of `view` (the newest request replaces a queued one). Returns the scene id.
-  int requestScene(std::shared_ptr<const LoadedMesh> mesh, std::shared_ptr<const LayoutSolution> solution,
-                   int solveId, const StageView& view);
+  int requestScene(std::shared_ptr<const LoadedMesh> mesh, std::shared_ptr<const LayoutSolution> solution, int solveId,
+                   const StageView& view);
   // Cancels the running solve, if any.
   void cancelSolve();
 

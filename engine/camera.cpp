@@ -29,7 +29,9 @@ glm::vec3 direction(float yaw, float pitch, int upAxis) {
 
 } // namespace
 
-glm::vec3 Camera::eye() const { return target + distance * direction(yaw, pitch, upAxis); }
+glm::vec3 Camera::eye() const {
+  return target + distance * direction(yaw, pitch, upAxis);
+}
 
 glm::mat4 Camera::view() const {
   glm::vec3 up = upBasis(upAxis) * glm::vec3(0, 1, 0);
@@ -83,7 +85,8 @@ void Camera::fit(const glm::vec3& center, float radius) {
 void Camera::fitPoints(const std::vector<glm::vec3>& points, float aspect, float margin) {
   if (points.empty()) return;
   glm::vec3 lo = points[0], hi = points[0];
-  for (const glm::vec3& p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  for (const glm::vec3& p : points)
+    lo = glm::min(lo, p), hi = glm::max(hi, p);
   sceneCenter = 0.5f * (lo + hi);
   sceneRadius = std::max(0.5f * glm::length(hi - lo), 1e-6f);
   target = sceneCenter;
@@ -149,13 +152,20 @@ Camera Camera::fromJson(const std::string& text, const Camera& defaults) {
       for (int i = 0; i < n; ++i)
         if (!(in >> out[i]) || !std::isfinite(out[i])) fail(key);
     };
-    if (key == "target") readFloats(&c.target.x, 3);
-    else if (key == "sceneCenter") readFloats(&c.sceneCenter.x, 3);
-    else if (key == "distance") readFloats(&c.distance, 1);
-    else if (key == "yaw") readFloats(&c.yaw, 1);
-    else if (key == "pitch") readFloats(&c.pitch, 1);
-    else if (key == "fovY") readFloats(&c.fovY, 1);
-    else if (key == "sceneRadius") readFloats(&c.sceneRadius, 1);
+    if (key == "target")
+      readFloats(&c.target.x, 3);
+    else if (key == "sceneCenter")
+      readFloats(&c.sceneCenter.x, 3);
+    else if (key == "distance")
+      readFloats(&c.distance, 1);
+    else if (key == "yaw")
+      readFloats(&c.yaw, 1);
+    else if (key == "pitch")
+      readFloats(&c.pitch, 1);
+    else if (key == "fovY")
+      readFloats(&c.fovY, 1);
+    else if (key == "sceneRadius")
+      readFloats(&c.sceneRadius, 1);
     else if (key == "upAxis") {
       if (!(in >> c.upAxis) || c.upAxis < 0 || c.upAxis > 2) fail(key);
     } else if (key == "orthographic") {
@@ -165,7 +175,8 @@ Camera Camera::fromJson(const std::string& text, const Camera& defaults) {
       c.orthographic = word == "true";
     }
   }
-  if (!(c.distance > 0) || !(c.fovY > 0.01f && c.fovY < 3.0f) || !(c.sceneRadius > 0)) fail("distance/fovY/sceneRadius");
+  if (!(c.distance > 0) || !(c.fovY > 0.01f && c.fovY < 3.0f) || !(c.sceneRadius > 0))
+    fail("distance/fovY/sceneRadius");
   c.pitch = std::clamp(c.pitch, -kMaxPitch, kMaxPitch);
   return c;
 }
@@ -182,6 +193,8 @@ Camera loadCamera(const std::string& path, const Camera& defaults) {
   }
 }
 
-void saveCamera(const std::string& path, const Camera& camera) { writeBytesAtomically(path, camera.toJson()); }
+void saveCamera(const std::string& path, const Camera& camera) {
+  writeBytesAtomically(path, camera.toJson());
+}
 
 } // namespace ql

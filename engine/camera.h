@@ -8,13 +8,13 @@
 namespace ql {
 
 struct Camera {
-  glm::vec3 target{0, 0, 0};  // orbit centre
-  float distance = 3;         // eye to target
-  float yaw = 0.6f;           // radians about the up axis
-  float pitch = 0.45f;        // radians above the horizon, within (-pi/2, pi/2)
-  float fovY = 0.7f;          // vertical field of view in radians (perspective)
-  bool orthographic = false;  // orthographic projection (height = the view height at the target)
-  int upAxis = 1;             // 0: +x, 1: +y, 2: +z
+  glm::vec3 target{0, 0, 0};      // orbit centre
+  float distance = 3;             // eye to target
+  float yaw = 0.6f;               // radians about the up axis
+  float pitch = 0.45f;            // radians above the horizon, within (-pi/2, pi/2)
+  float fovY = 0.7f;              // vertical field of view in radians (perspective)
+  bool orthographic = false;      // orthographic projection (height = the view height at the target)
+  int upAxis = 1;                 // 0: +x, 1: +y, 2: +z
   glm::vec3 sceneCenter{0, 0, 0}; // bounding sphere of the scene, for near/far and fit
   float sceneRadius = 1;
 

@@ -50,7 +50,9 @@ OffscreenTarget::OffscreenTarget(const GlFunctions& gl, int width, int height, i
   }
 }
 
-OffscreenTarget::~OffscreenTarget() { release(); }
+OffscreenTarget::~OffscreenTarget() {
+  release();
+}
 
 void OffscreenTarget::release() {
   if (drawFbo_) gl_.DeleteFramebuffers(1, &drawFbo_);

@@ -8,9 +8,9 @@ bool loadGlFunctions(GlFunctions& gl, GlProcLoader loader, std::string* error) {
     return false;
   }
 #define QL_GL_LOAD(UPPER, Name)                                                                                        \
-  gl.Name = reinterpret_cast<PFNGL##UPPER##PROC>(loader("gl" #Name));                                                 \
+  gl.Name = reinterpret_cast<PFNGL##UPPER##PROC>(loader("gl" #Name));                                                  \
   if (!gl.Name) {                                                                                                      \
-    if (error) *error = "OpenGL function gl" #Name " is missing";                                                     \
+    if (error) *error = "OpenGL function gl" #Name " is missing";                                                      \
     return false;                                                                                                      \
   }
   QL_GL_FUNCTIONS(QL_GL_LOAD)

@@ -24,11 +24,13 @@ void writePng(const std::string& path, const Image& image) {
     throw std::runtime_error("cannot write " + path + ": empty or malformed image");
   // Fully opaque images are stored as RGB (a quarter smaller); others keep their alpha channel.
   bool opaque = true;
-  for (size_t i = 3; i < image.rgba.size() && opaque; i += 4) opaque = image.rgba[i] == 255;
+  for (size_t i = 3; i < image.rgba.size() && opaque; i += 4)
+    opaque = image.rgba[i] == 255;
   std::vector<uint8_t> rgb;
   if (opaque) {
     rgb.reserve(image.rgba.size() / 4 * 3);
-    for (size_t i = 0; i < image.rgba.size(); i += 4) rgb.insert(rgb.end(), &image.rgba[i], &image.rgba[i] + 3);
+    for (size_t i = 0; i < image.rgba.size(); i += 4)
+      rgb.insert(rgb.end(), &image.rgba[i], &image.rgba[i] + 3);
   }
   const int channels = opaque ? 3 : 4;
   std::string bytes;
@@ -71,10 +73,12 @@ Image downsample(const Image& src, int factor) {
       for (int j = 0; j < factor; ++j)
         for (int i = 0; i < factor; ++i) {
           const uint8_t* p = src.pixel(x * factor + i, y * factor + j);
-          for (int c = 0; c < 4; ++c) sum[c] += p[c];
+          for (int c = 0; c < 4; ++c)
+            sum[c] += p[c];
         }
       uint8_t* q = dst.pixel(x, y);
-      for (int c = 0; c < 4; ++c) q[c] = uint8_t((sum[c] + count / 2) / count);
+      for (int c = 0; c < 4; ++c)
+        q[c] = uint8_t((sum[c] + count / 2) / count);
     }
   return dst;
 }
@@ -110,7 +114,8 @@ ImageComparison compareImages(const Image& a, const Image& b, int tolerance) {
       const uint8_t* p = a.pixel(x, y);
       const uint8_t* q = b.pixel(x, y);
       int worst = 0;
-      for (int c = 0; c < 4; ++c) worst = std::max(worst, std::abs(int(p[c]) - int(q[c])));
+      for (int c = 0; c < 4; ++c)
+        worst = std::max(worst, std::abs(int(p[c]) - int(q[c])));
       r.maxChannelDifference = std::max(r.maxChannelDifference, worst);
       uint8_t* d = r.diff.pixel(x, y);
       if (worst > tolerance) {

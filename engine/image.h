@@ -35,10 +35,10 @@ void blit(Image& dst, const Image& tile, int x, int y);
 
 struct ImageComparison {
   bool sameSize = false;
-  int maxChannelDifference = 0;    // largest |a - b| over every channel of every pixel
-  int64_t differingPixels = 0;     // pixels with some channel differing by more than the tolerance
-  double differingFraction = 0;    // differingPixels / pixel count
-  Image diff;                      // red where pixels differ beyond the tolerance, dimmed grey elsewhere
+  int maxChannelDifference = 0; // largest |a - b| over every channel of every pixel
+  int64_t differingPixels = 0;  // pixels with some channel differing by more than the tolerance
+  double differingFraction = 0; // differingPixels / pixel count
+  Image diff;                   // red where pixels differ beyond the tolerance, dimmed grey elsewhere
 };
 
 // Compares two images channel by channel with the given tolerance (0..255).

@@ -24,6 +24,8 @@ public:
 std::unique_ptr<OffscreenContext> createOffscreenContext(const std::string& backend, std::string* error);
 
 // Backend names createOffscreenContext accepts.
-inline const char* offscreenBackendNames() { return "osmesa, auto"; }
+inline const char* offscreenBackendNames() {
+  return "osmesa, auto";
+}
 
 } // namespace ql

@@ -59,7 +59,9 @@ const OsmesaLibrary* osmesaLibrary(std::string* error) {
 
 const OsmesaLibrary* g_loaderLibrary = nullptr; // the library the static loader below resolves through
 
-void* osmesaLoader(const char* name) { return g_loaderLibrary ? g_loaderLibrary->getProc(name) : nullptr; }
+void* osmesaLoader(const char* name) {
+  return g_loaderLibrary ? g_loaderLibrary->getProc(name) : nullptr;
+}
 
 class OsmesaContext final : public OffscreenContext {
 public:
@@ -78,8 +80,19 @@ private:
 std::unique_ptr<OffscreenContext> createOsmesa(std::string* error) {
   const OsmesaLibrary* lib = osmesaLibrary(error);
   if (!lib) return nullptr;
-  const int attribs[] = {kOsmesaFormat, kOsmesaRgba, kOsmesaDepthBits, 24, kOsmesaStencilBits, 8, kOsmesaProfile,
-                         kOsmesaCoreProfile, kOsmesaMajor, 3, kOsmesaMinor, 3, 0};
+  const int attribs[] = {kOsmesaFormat,
+                         kOsmesaRgba,
+                         kOsmesaDepthBits,
+                         24,
+                         kOsmesaStencilBits,
+                         8,
+                         kOsmesaProfile,
+                         kOsmesaCoreProfile,
+                         kOsmesaMajor,
+                         3,
+                         kOsmesaMinor,
+                         3,
+                         0};
   OSMesaContextHandle ctx = lib->createAttribs(attribs, nullptr);
   if (!ctx) {
     if (error) *error = "OSMesa could not create an OpenGL 3.3 core context";

@@ -48,7 +48,9 @@ std::vector<float> packSurfaceVertices(const SurfaceGeometry& g) {
   return data;
 }
 
-void Renderer::setSurface(const SurfaceGeometry& g) { setSurface(g, packSurfaceVertices(g)); }
+void Renderer::setSurface(const SurfaceGeometry& g) {
+  setSurface(g, packSurfaceVertices(g));
+}
 
 void Renderer::setSurface(const SurfaceGeometry& g, const std::vector<float>& data) {
   const size_t n = data.size() / 8;
@@ -117,7 +119,8 @@ void Renderer::freeLayer(LayerDraw& d) {
 
 void Renderer::freeOverlay() {
   for (auto* list : {&lines_, &arrows_, &points_}) {
-    for (LayerDraw& d : *list) freeLayer(d);
+    for (LayerDraw& d : *list)
+      freeLayer(d);
     list->clear();
   }
 }

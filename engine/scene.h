@@ -27,12 +27,12 @@ struct SurfaceGeometry {
 // Screen-space thick anti-aliased lines (segments as index pairs), drawn over the surface.
 struct LineLayer {
   std::vector<glm::vec3> positions;
-  std::vector<uint32_t> colors;     // one per position (packColor)
-  std::vector<uint32_t> segments;   // 2 indices per segment
-  float widthPx = 3;                // full width in pixels (times the frame's pixel scale)
-  float outlinePx = 0;              // dark rim inside the width (0: none)
+  std::vector<uint32_t> colors;   // one per position (packColor)
+  std::vector<uint32_t> segments; // 2 indices per segment
+  float widthPx = 3;              // full width in pixels (times the frame's pixel scale)
+  float outlinePx = 0;            // dark rim inside the width (0: none)
   glm::vec4 outlineColor{0.05f, 0.05f, 0.08f, 1};
-  float depthBias = 0;              // world units the line is moved towards the eye, to stay over the surface
+  float depthBias = 0; // world units the line is moved towards the eye, to stay over the surface
   // Appends a polyline with one colour.
   void addPolyline(const std::vector<glm::vec3>& points, uint32_t color);
 };
@@ -65,14 +65,14 @@ struct Overlay {
 enum class Shading { Flat, Smooth };
 
 struct DrawStyle {
-  Shading shading = Shading::Smooth;      // flat (per-triangle normal) or smooth (vertex normals)
-  bool showSurface = true;                // draw the surface
-  bool wireframe = true;                  // quad edges on the surface
-  float wireWidthPx = 1.0f;               // wireframe width in pixels (times pixelScale)
+  Shading shading = Shading::Smooth; // flat (per-triangle normal) or smooth (vertex normals)
+  bool showSurface = true;           // draw the surface
+  bool wireframe = true;             // quad edges on the surface
+  float wireWidthPx = 1.0f;          // wireframe width in pixels (times pixelScale)
   glm::vec4 wireColor{0.12f, 0.13f, 0.16f, 0.45f};
-  glm::vec4 background{1, 1, 1, 1};       // clear colour (straight alpha)
-  bool transparentBackground = false;     // clear to alpha 0 (background ignored)
-  float pixelScale = 1;                   // multiplies every width and radius (HiDPI, screenshot resolution)
+  glm::vec4 background{1, 1, 1, 1};   // clear colour (straight alpha)
+  bool transparentBackground = false; // clear to alpha 0 (background ignored)
+  float pixelScale = 1;               // multiplies every width and radius (HiDPI, screenshot resolution)
 };
 
 } // namespace ql

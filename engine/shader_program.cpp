@@ -39,13 +39,16 @@ ShaderProgram::ShaderProgram(const GlFunctions& gl, const std::string& vert, con
     if (!geom.empty()) shaders.push_back(compile(gl, GL_GEOMETRY_SHADER, geom));
     shaders.push_back(compile(gl, GL_FRAGMENT_SHADER, frag));
   } catch (...) {
-    for (GLuint s : shaders) gl.DeleteShader(s);
+    for (GLuint s : shaders)
+      gl.DeleteShader(s);
     throw;
   }
   program_ = gl.CreateProgram();
-  for (GLuint s : shaders) gl.AttachShader(program_, s);
+  for (GLuint s : shaders)
+    gl.AttachShader(program_, s);
   gl.LinkProgram(program_);
-  for (GLuint s : shaders) gl.DeleteShader(s);
+  for (GLuint s : shaders)
+    gl.DeleteShader(s);
   GLint ok = 0;
   gl.GetProgramiv(program_, GL_LINK_STATUS, &ok);
   if (!ok) {
@@ -62,7 +65,9 @@ ShaderProgram::~ShaderProgram() {
   if (program_) gl_.DeleteProgram(program_);
 }
 
-void ShaderProgram::use() const { gl_.UseProgram(program_); }
+void ShaderProgram::use() const {
+  gl_.UseProgram(program_);
+}
 
 GLint ShaderProgram::location(const char* name) {
   auto it = locations_.find(name);
@@ -72,11 +77,21 @@ GLint ShaderProgram::location(const char* name) {
   return loc;
 }
 
-void ShaderProgram::set(const char* name, int v) { gl_.Uniform1i(location(name), v); }
-void ShaderProgram::set(const char* name, float v) { gl_.Uniform1f(location(name), v); }
-void ShaderProgram::set(const char* name, const glm::vec2& v) { gl_.Uniform2f(location(name), v.x, v.y); }
-void ShaderProgram::set(const char* name, const glm::vec3& v) { gl_.Uniform3f(location(name), v.x, v.y, v.z); }
-void ShaderProgram::set(const char* name, const glm::vec4& v) { gl_.Uniform4f(location(name), v.x, v.y, v.z, v.w); }
+void ShaderProgram::set(const char* name, int v) {
+  gl_.Uniform1i(location(name), v);
+}
+void ShaderProgram::set(const char* name, float v) {
+  gl_.Uniform1f(location(name), v);
+}
+void ShaderProgram::set(const char* name, const glm::vec2& v) {
+  gl_.Uniform2f(location(name), v.x, v.y);
+}
+void ShaderProgram::set(const char* name, const glm::vec3& v) {
+  gl_.Uniform3f(location(name), v.x, v.y, v.z);
+}
+void ShaderProgram::set(const char* name, const glm::vec4& v) {
+  gl_.Uniform4f(location(name), v.x, v.y, v.z, v.w);
+}
 void ShaderProgram::set(const char* name, const glm::mat4& m) {
   gl_.UniformMatrix4fv(location(name), 1, GL_FALSE, glm::value_ptr(m));
 }

@@ -15,6 +15,8 @@ int runRender(const std::vector<std::string>&) {
   return 1;
 }
 
-bool displayAvailable() { return false; }
+bool displayAvailable() {
+  return false;
+}
 
 } // namespace ql

@@ -32,8 +32,8 @@ ql::HeadlessRenderer* sharedRenderer(std::string* error = nullptr);
 ql::Image renderStage(TestMesh& mesh, const ql::StageView& view, int width = 160, int height = 120);
 
 struct GoldenPolicy {
-  int channelTolerance = 24;        // per-channel difference counted as equal
-  double maxDifferingFraction = 0.004;// fraction of pixels allowed beyond the tolerance
+  int channelTolerance = 24;           // per-channel difference counted as equal
+  double maxDifferingFraction = 0.004; // fraction of pixels allowed beyond the tolerance
 };
 
 // Result of comparing an image with a golden file.
@@ -42,7 +42,7 @@ struct GoldenResult {
   bool missing = false;     // no golden file
   bool match = false;
   ql::ImageComparison comparison;
-  std::string message;      // for the test log
+  std::string message; // for the test log
 };
 
 // Compares `actual` with a golden image (no regeneration, no files written).

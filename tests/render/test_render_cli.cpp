@@ -41,7 +41,8 @@ CliRun render(const std::string& args) {
 
 int lines(const std::string& s) {
   int n = 0;
-  for (char c : s) n += c == '\n';
+  for (char c : s)
+    n += c == '\n';
   return n;
 }
 
@@ -117,7 +118,8 @@ TEST(RenderCommand, SavedViewReproducesTheFigure) {
 TEST(RenderCommand, TransparentOptionGivesAlpha) {
   QL_REQUIRE_BINARY();
   fs::path out = workDir() / "transparent.png";
-  ASSERT_EQ(render("default --stage layout --width 80 --height 60 --transparent --out \"" + out.string() + "\"").code, 0);
+  ASSERT_EQ(render("default --stage layout --width 80 --height 60 --transparent --out \"" + out.string() + "\"").code,
+            0);
   ql::Image img = ql::readPng(out.string());
   EXPECT_EQ(img.pixel(0, 0)[3], 0);
   EXPECT_EQ(img.pixel(40, 30)[3], 255);

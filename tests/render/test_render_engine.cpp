@@ -24,7 +24,9 @@ ql::Image renderWith(const ql::ScreenshotOptions& shot, ql::Stage stage = ql::St
   return qlrender::sharedRenderer()->render(mesh.display, scene, camera, style, shot);
 }
 
-bool nearWhite(const uint8_t* p) { return p[0] > 245 && p[1] > 245 && p[2] > 245; }
+bool nearWhite(const uint8_t* p) {
+  return p[0] > 245 && p[1] > 245 && p[2] > 245;
+}
 
 int darkPixels(const ql::Image& img) {
   int n = 0;
@@ -129,10 +131,11 @@ TEST(Screenshot, SupersamplingSmoothsEdges) {
     shot.supersample = supersample;
     shot.msaa = 0;
     shot.transparentBackground = true;
-    ql::Image img = qlrender::sharedRenderer()->render(mesh.display, scene, ql::defaultCamera(mesh.display),
-                                                       ql::DrawStyle(), shot);
+    ql::Image img =
+        qlrender::sharedRenderer()->render(mesh.display, scene, ql::defaultCamera(mesh.display), ql::DrawStyle(), shot);
     int n = 0;
-    for (size_t i = 3; i < img.rgba.size(); i += 4) n += img.rgba[i] > 0 && img.rgba[i] < 255;
+    for (size_t i = 3; i < img.rgba.size(); i += 4)
+      n += img.rgba[i] > 0 && img.rgba[i] < 255;
     return n;
   };
   EXPECT_EQ(partialAlpha(1), 0);
@@ -163,7 +166,8 @@ TEST(Png, WriteIsAtomicAndRoundTrips) {
   EXPECT_EQ(back.height, 2);
   EXPECT_EQ(back.rgba, img.rgba);
   int files = 0;
-  for (auto& e : fs::directory_iterator(dir)) files += e.is_regular_file();
+  for (auto& e : fs::directory_iterator(dir))
+    files += e.is_regular_file();
   EXPECT_EQ(files, 1) << "no temporary file is left behind";
   EXPECT_THROW(ql::writePng((dir / "missing" / "y.png").string(), img), std::runtime_error);
   EXPECT_FALSE(fs::exists(dir / "missing"));
@@ -245,10 +249,12 @@ TEST(Palette, GreedyColoringSeparatesNeighbours) {
   // A wheel: hub 0 joined to a 7-cycle 1..7 (needs 4 colours).
   std::vector<std::vector<int>> adj(8);
   auto join = [&](int a, int b) { adj[size_t(a)].push_back(b), adj[size_t(b)].push_back(a); };
-  for (int i = 1; i <= 7; ++i) join(0, i), join(i, i % 7 + 1);
+  for (int i = 1; i <= 7; ++i)
+    join(0, i), join(i, i % 7 + 1);
   auto color = ql::greedyColoring(adj, 12);
   for (int a = 0; a < 8; ++a)
-    for (int b : adj[size_t(a)]) EXPECT_NE(color[size_t(a)], color[size_t(b)]) << a << "-" << b;
+    for (int b : adj[size_t(a)])
+      EXPECT_NE(color[size_t(a)], color[size_t(b)]) << a << "-" << b;
 }
 
 TEST(Palette, PatchAdjacencyFromFaces) {
@@ -302,8 +308,10 @@ TEST(SceneBuilding, InvalidStepsShowTheirDefects) {
     ql::LayoutCheck check = mesh.pipeline->arrangement(sol.solver.steps[k].selection, true);
     bool badPatch = false, overlap = false;
     for (const ql::LayoutDefect& d : check.defects) {
-      if (d.kind == ql::LayoutDefect::Overlap) overlap = true;
-      else if (d.patch >= 0 && d.patch < int(check.patches.size())) badPatch = true;
+      if (d.kind == ql::LayoutDefect::Overlap)
+        overlap = true;
+      else if (d.patch >= 0 && d.patch < int(check.patches.size()))
+        badPatch = true;
     }
     ql::StageView v;
     v.stage = ql::Stage::Steps;
@@ -313,7 +321,8 @@ TEST(SceneBuilding, InvalidStepsShowTheirDefects) {
     EXPECT_EQ(red, badPatch) << "step " << k;
     // Overlaps add a thick line layer (twice the separatrix width) with the two candidates.
     bool thick = false;
-    for (const ql::LineLayer& l : scene.overlay.lines) thick |= l.widthPx > 1.5f * ql::FigureStyle().separatrixWidth;
+    for (const ql::LineLayer& l : scene.overlay.lines)
+      thick |= l.widthPx > 1.5f * ql::FigureStyle().separatrixWidth;
     EXPECT_EQ(thick, overlap) << "step " << k;
     EXPECT_NE(scene.caption.find("invalid"), std::string::npos) << scene.caption;
     ++checked;

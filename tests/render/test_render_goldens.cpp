@@ -16,7 +16,9 @@ struct GoldenCase {
   ql::Stage stage;
 };
 
-std::string caseName(const GoldenCase& c) { return c.mesh + "_" + ql::stageName(c.stage); }
+std::string caseName(const GoldenCase& c) {
+  return c.mesh + "_" + ql::stageName(c.stage);
+}
 
 class StageGolden : public ::testing::TestWithParam<GoldenCase> {};
 
@@ -38,7 +40,8 @@ TEST_P(StageGolden, MatchesGoldenImage) {
 std::vector<GoldenCase> allCases() {
   std::vector<GoldenCase> cases;
   for (const char* mesh : {"cube3", "torus"})
-    for (int s = 0; s < ql::kStageCount; ++s) cases.push_back({mesh, ql::Stage(s)});
+    for (int s = 0; s < ql::kStageCount; ++s)
+      cases.push_back({mesh, ql::Stage(s)});
   return cases;
 }
 

@@ -113,7 +113,10 @@ TEST_F(ImGuiFrames, FixingsListRemoveUndoRedoClear) {
   fixings.forceIn(3);
   fixings.forceOut(8);
   fixings.forceOut(11);
-  auto draw = [&] { ql::fixingsWidget(fixings, [](int id) { return "candidate " + std::to_string(id); }, &probe); };
+  auto draw = [&] {
+    ql::fixingsWidget(
+        fixings, [](int id) { return "candidate " + std::to_string(id); }, &probe);
+  };
   frame(draw);
   click("remove out 8", draw);
   EXPECT_EQ(fixings.out(), std::vector<int>({11}));

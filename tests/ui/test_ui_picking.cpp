@@ -62,7 +62,8 @@ TEST_F(PickFixture, PicksEachVisiblePortUnderItsArrow) {
 TEST_F(PickFixture, PicksACandidateUnderItsPolyline) {
   const auto& cands = pipeline->candidates().candidates;
   std::vector<int> ids;
-  for (const ql::Candidate& c : cands) ids.push_back(c.id);
+  for (const ql::Candidate& c : cands)
+    ids.push_back(c.id);
   int hits = 0;
   for (const ql::Candidate& c : cands) {
     auto pts = ql::candidatePolyline3d(pipeline->mesh(), pipeline->topology(), c, 2);

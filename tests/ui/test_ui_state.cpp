@@ -92,7 +92,8 @@ TEST(FixingsModel, ForceInOutRemoveWithUndoRedo) {
   f.remove(9);
   EXPECT_FALSE(f.canRedo());
   EXPECT_EQ(f.out(), std::vector<int>({5}));
-  while (f.undo()) {}
+  while (f.undo()) {
+  }
   EXPECT_TRUE(f.in().empty());
   EXPECT_TRUE(f.out().empty());
 }
@@ -184,8 +185,10 @@ TEST(ViewerSettings, LiveInXdgConfigHome) {
   ASSERT_TRUE(ql::saveSettings(s));
   EXPECT_TRUE(fs::exists(dir / "quadlayout" / "settings.txt"));
   EXPECT_EQ(ql::loadSettings().windowWidth, 999);
-  if (old) ::setenv("XDG_CONFIG_HOME", saved.c_str(), 1);
-  else ::unsetenv("XDG_CONFIG_HOME");
+  if (old)
+    ::setenv("XDG_CONFIG_HOME", saved.c_str(), 1);
+  else
+    ::unsetenv("XDG_CONFIG_HOME");
   fs::remove_all(dir);
 }
 

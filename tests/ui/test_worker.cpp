@@ -16,7 +16,9 @@ namespace {
 
 using namespace std::chrono_literals;
 
-ql::Mesh cube(int n) { return ql::makeSubdividedCube(n); }
+ql::Mesh cube(int n) {
+  return ql::makeSubdividedCube(n);
+}
 
 std::shared_ptr<const ql::LoadedMesh> load(ql::ViewerWorker& w, std::function<ql::Mesh()> make) {
   int gen = w.requestLoad("test", std::move(make));
@@ -36,12 +38,23 @@ TEST(JobLane, RunsJobsInKindOrderAndNewestWins) {
   std::mutex m;
   // Block the lane so the following posts queue up.
   lane.post(1, [&](const std::atomic<bool>&) {
-    while (!release.load()) std::this_thread::sleep_for(1ms);
+    while (!release.load())
+      std::this_thread::sleep_for(1ms);
   });
-  while (lane.idle()) std::this_thread::sleep_for(1ms);
-  lane.post(1, [&](const std::atomic<bool>&) { std::lock_guard<std::mutex> l(m); order.push_back(10); });
-  lane.post(1, [&](const std::atomic<bool>&) { std::lock_guard<std::mutex> l(m); order.push_back(11); }); // replaces 10
-  lane.post(0, [&](const std::atomic<bool>&) { std::lock_guard<std::mutex> l(m); order.push_back(0); });
+  while (lane.idle())
+    std::this_thread::sleep_for(1ms);
+  lane.post(1, [&](const std::atomic<bool>&) {
+    std::lock_guard<std::mutex> l(m);
+    order.push_back(10);
+  });
+  lane.post(1, [&](const std::atomic<bool>&) {
+    std::lock_guard<std::mutex> l(m);
+    order.push_back(11);
+  }); // replaces 10
+  lane.post(0, [&](const std::atomic<bool>&) {
+    std::lock_guard<std::mutex> l(m);
+    order.push_back(0);
+  });
   release = true;
   lane.waitIdle();
   EXPECT_EQ(order, std::vector<int>({0, 11}));
@@ -55,10 +68,12 @@ TEST(JobLane, CancelReachesOnlyTheRunningJobOfThatKind) {
   lane.post(1, [&](const std::atomic<bool>& cancel) {
     started = true;
     auto t0 = std::chrono::steady_clock::now();
-    while (!cancel.load() && std::chrono::steady_clock::now() - t0 < 10s) std::this_thread::sleep_for(1ms);
+    while (!cancel.load() && std::chrono::steady_clock::now() - t0 < 10s)
+      std::this_thread::sleep_for(1ms);
     if (cancel.load()) ++cancelledSeen;
   });
-  while (!started.load()) std::this_thread::sleep_for(1ms);
+  while (!started.load())
+    std::this_thread::sleep_for(1ms);
   lane.cancelRunning(0); // wrong kind: ignored
   std::this_thread::sleep_for(20ms);
   EXPECT_EQ(cancelledSeen.load(), 0);
@@ -77,9 +92,11 @@ TEST(JobLane, DestructorStopsARunningJob) {
     std::atomic<bool> started{false};
     lane.post(0, [&](const std::atomic<bool>& cancel) {
       started = true;
-      while (!cancel.load()) std::this_thread::sleep_for(1ms);
+      while (!cancel.load())
+        std::this_thread::sleep_for(1ms);
     });
-    while (!started.load()) std::this_thread::sleep_for(1ms);
+    while (!started.load())
+      std::this_thread::sleep_for(1ms);
   }
   EXPECT_LT(std::chrono::steady_clock::now() - t0, 5s);
 }
@@ -217,7 +234,8 @@ TEST(ViewerWorker, CancelsAndRestartsALongRealSolve) {
   ASSERT_TRUE(mesh);
   w.requestSolve(mesh, ql::SolveRequest());
   auto t0 = std::chrono::steady_clock::now();
-  while (!w.solving() && std::chrono::steady_clock::now() - t0 < 5s) std::this_thread::sleep_for(1ms);
+  while (!w.solving() && std::chrono::steady_clock::now() - t0 < 5s)
+    std::this_thread::sleep_for(1ms);
   std::this_thread::sleep_for(300ms);
   if (!w.solving()) GTEST_SKIP() << "the solve finished in under 0.3 s: nothing to cancel";
   // Restart with another alpha while it runs: the running solve is cancelled, the new one starts.
