@@ -75,8 +75,10 @@ std::string buildReport(const LayoutPipeline& pl, const LayoutSolution* sol, con
     w.milli("energy", r.energy);
     w.value("valid", best ? best->valid : false);
     w.endObject();
-  } else {
+  } else if (t.irregularVertices.empty()) {
     w.value("status", "nothing to lay out: the mesh has no irregular vertex");
+  } else {
+    w.value("status", "stages only: not solved");
   }
 
   w.beginObject("timings_ms");

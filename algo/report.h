@@ -13,7 +13,7 @@ struct ReportInfo {
   double totalMs = 0;      // wall time of the whole run
 };
 
-// Builds the report; `solution` may be null (nothing solved: no irregular vertex).
+// Builds the report; `solution` may be null (nothing solved: no irregular vertex, or --stages-only).
 std::string buildReport(const LayoutPipeline& pipeline, const LayoutSolution* solution, const SolverOptions& options,
                         const ReportInfo& info);
 

@@ -24,7 +24,7 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 const std::vector<OptionSpec> kSolveOptions = {
     {"alpha", true},      {"max-wid", true},   {"out", true},        {"solver", true},
     {"time-limit", true}, {"node-limit", true}, {"ties", true},      {"force-in", true},
-    {"force-out", true},  {"plain-nogood", false}, {"no-timings", false}, {"help", false}};
+    {"force-out", true},  {"plain-nogood", false}, {"no-timings", false}, {"stages-only", false}, {"help", false}};
 
 // Seconds a solve may take unless --time-limit says otherwise: then the incumbent and its gap are reported.
 constexpr double kDefaultTimeLimit = 60;
@@ -36,6 +36,7 @@ struct SolveSettings {
   SolverOptions solver;
   std::string outDir;
   bool timings = true;
+  bool stagesOnly = false;
 };
 
 SolveSettings readSettings(const ParsedArgs& a) {
@@ -61,6 +62,7 @@ SolveSettings readSettings(const ParsedArgs& a) {
   if (a.has("force-out")) s.solver.forceOut = parseIdList("force-out", a.get("force-out"));
   if (a.has("plain-nogood")) s.solver.useDefectCuts = false;
   s.timings = !a.has("no-timings");
+  s.stagesOnly = a.has("stages-only");
   s.outDir = a.get("out");
   return s;
 }
@@ -102,6 +104,7 @@ void printSolveHelp() {
       "  --force-out K,L    candidate ids that must not be in the layout\n"
       "  --out DIR          also write report.json, candidates.json, initial_separatrices.obj,\n"
       "                     base_complex.obj, patches.txt, separatrices.obj, bip.lp and tie_K/ into DIR\n"
+      "  --stages-only      stop after the stages (topology, initial separatrices, STAs): no solve\n"
       "  --no-timings       write all timings as 0, so that reports are byte-identical between runs\n"
       "                     (a solve stopped by --time-limit depends on the machine's speed; --node-limit does not)\n");
 }
@@ -127,8 +130,9 @@ int runSolve(const std::vector<std::string>& args) {
   info.loadMs = msSince(t0);
   LayoutPipeline pl(mesh, s.candidates);
   checkFixings(pl, s.solver);
-  if (pl.topology().irregularVertices.empty()) {
-    std::fprintf(stderr, "quadlayout: %s has no irregular vertex: nothing to lay out\n", info.file.c_str());
+  if (pl.topology().irregularVertices.empty() || s.stagesOnly) {
+    if (pl.topology().irregularVertices.empty())
+      std::fprintf(stderr, "quadlayout: %s has no irregular vertex: nothing to lay out\n", info.file.c_str());
     info.totalMs = msSince(tStart);
     std::string report = buildReport(pl, nullptr, s.solver, info);
     if (!s.outDir.empty()) writeRunFiles(s.outDir, pl, nullptr, s.solver, report);

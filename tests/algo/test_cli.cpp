@@ -204,3 +204,12 @@ TEST(Cli, TableHasThePaperColumnsAndOneRowPerMesh) {
   for (std::string line; std::getline(in, line);) rows += line.rfind("| default", 0) == 0;
   EXPECT_EQ(rows, 2);
 }
+
+TEST(Cli, StagesOnlyReportsTheStagesWithoutSolving) {
+  TempDir tmp;
+  RunResult r = run("solve default --stages-only", tmp);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("stages only"), std::string::npos);
+  EXPECT_NE(r.out.find("\"candidates\""), std::string::npos);
+  EXPECT_EQ(r.out.find("\"solver\""), std::string::npos);
+}
