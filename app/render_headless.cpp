@@ -1,5 +1,6 @@
 #include "app/render_headless.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace ql {
@@ -34,8 +35,10 @@ Camera portCamera(const LayoutPipeline& pipeline, const MeshDisplay& display, in
     points.insert(points.end(), q, q + 4);
   }
   if (points.empty() || !(glm::length(normal) > 0)) return c;
+  const float wholeMesh = c.distance;
   c.setDirection(normal);
   c.fitPoints(points, aspect, 1.8f);
+  c.distance = std::max(c.distance, 0.45f * wholeMesh); // keep some of the surroundings around small STAs
   c.sceneCenter = display.geometry.center();
   c.sceneRadius = display.geometry.radius();
   return c;

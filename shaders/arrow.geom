@@ -26,14 +26,15 @@ void main() {
   float headHalf = 2.6 * uHalfWidth + 1.0;
   vec2 sb = s1 - dir * headLen;
   vec4 pb = mix(p0, p1, 1.0 - headLen / len);
-  fColor = gColor[0];
-  gl_Position = toClip(s0 - nrm * uHalfWidth, p0); EmitVertex();
-  gl_Position = toClip(s0 + nrm * uHalfWidth, p0); EmitVertex();
-  gl_Position = toClip(sb - nrm * uHalfWidth, pb); EmitVertex();
-  gl_Position = toClip(sb + nrm * uHalfWidth, pb); EmitVertex();
+  // Outputs are undefined after EmitVertex: every vertex writes all of them.
+  vec4 c = gColor[0];
+  fColor = c; gl_Position = toClip(s0 - nrm * uHalfWidth, p0); EmitVertex();
+  fColor = c; gl_Position = toClip(s0 + nrm * uHalfWidth, p0); EmitVertex();
+  fColor = c; gl_Position = toClip(sb - nrm * uHalfWidth, pb); EmitVertex();
+  fColor = c; gl_Position = toClip(sb + nrm * uHalfWidth, pb); EmitVertex();
   EndPrimitive();
-  gl_Position = toClip(sb - nrm * headHalf, pb); EmitVertex();
-  gl_Position = toClip(sb + nrm * headHalf, pb); EmitVertex();
-  gl_Position = toClip(s1, p1); EmitVertex();
+  fColor = c; gl_Position = toClip(sb - nrm * headHalf, pb); EmitVertex();
+  fColor = c; gl_Position = toClip(sb + nrm * headHalf, pb); EmitVertex();
+  fColor = c; gl_Position = toClip(s1, p1); EmitVertex();
   EndPrimitive();
 }

@@ -24,10 +24,10 @@ void main() {
   vec2 dir = len > 1e-4 ? d / len : vec2(1.0, 0.0);
   vec2 nrm = vec2(-dir.y, dir.x);
   float r = uHalfWidth + 1.0;
-  fLength = len;
-  fColor = gColor[0]; fLocal = vec2(-r, -r); gl_Position = toClip(s0 - dir * r - nrm * r, p0); EmitVertex();
-  fColor = gColor[0]; fLocal = vec2(-r, r);  gl_Position = toClip(s0 - dir * r + nrm * r, p0); EmitVertex();
-  fColor = gColor[1]; fLocal = vec2(len + r, -r); gl_Position = toClip(s1 + dir * r - nrm * r, p1); EmitVertex();
-  fColor = gColor[1]; fLocal = vec2(len + r, r);  gl_Position = toClip(s1 + dir * r + nrm * r, p1); EmitVertex();
+  // Outputs are undefined after EmitVertex: every vertex writes all of them.
+  fLength = len; fColor = gColor[0]; fLocal = vec2(-r, -r); gl_Position = toClip(s0 - dir * r - nrm * r, p0); EmitVertex();
+  fLength = len; fColor = gColor[0]; fLocal = vec2(-r, r);  gl_Position = toClip(s0 - dir * r + nrm * r, p0); EmitVertex();
+  fLength = len; fColor = gColor[1]; fLocal = vec2(len + r, -r); gl_Position = toClip(s1 + dir * r - nrm * r, p1); EmitVertex();
+  fLength = len; fColor = gColor[1]; fLocal = vec2(len + r, r);  gl_Position = toClip(s1 + dir * r + nrm * r, p1); EmitVertex();
   EndPrimitive();
 }

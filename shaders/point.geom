@@ -12,10 +12,11 @@ void main() {
   if (p.w <= 0.0) return;
   float r = uRadius + 1.0;
   vec2 px = 2.0 * r / uViewport * p.w;
-  fColor = gColor[0];
-  fLocal = vec2(-r, -r); gl_Position = p + vec4(-px.x, -px.y, 0.0, 0.0); EmitVertex();
-  fLocal = vec2(r, -r);  gl_Position = p + vec4(px.x, -px.y, 0.0, 0.0);  EmitVertex();
-  fLocal = vec2(-r, r);  gl_Position = p + vec4(-px.x, px.y, 0.0, 0.0);  EmitVertex();
-  fLocal = vec2(r, r);   gl_Position = p + vec4(px.x, px.y, 0.0, 0.0);   EmitVertex();
+  // Outputs are undefined after EmitVertex: every vertex writes all of them.
+  vec4 c = gColor[0];
+  fColor = c; fLocal = vec2(-r, -r); gl_Position = p + vec4(-px.x, -px.y, 0.0, 0.0); EmitVertex();
+  fColor = c; fLocal = vec2(r, -r);  gl_Position = p + vec4(px.x, -px.y, 0.0, 0.0);  EmitVertex();
+  fColor = c; fLocal = vec2(-r, r);  gl_Position = p + vec4(-px.x, px.y, 0.0, 0.0);  EmitVertex();
+  fColor = c; fLocal = vec2(r, r);   gl_Position = p + vec4(px.x, px.y, 0.0, 0.0);   EmitVertex();
   EndPrimitive();
 }

@@ -8,6 +8,10 @@ out=${2:?usage: gui_smoke.sh QUADLAYOUT_BINARY OUT_DIR}
 mkdir -p "$out"
 rm -f "$out/smoke.png" "$out/window.png"
 export XDG_CONFIG_HOME="$out/config" # never touch the user's settings
+# In sanitizer builds: libglvnd unloads the GL driver before LeakSanitizer runs, so the driver's own leaks show up
+# as "<unknown module>" and cannot be suppressed by name. Leak checking is therefore off for this one process
+# (memory errors are still caught); our code's leaks are checked by the render and ui tests. Harmless otherwise.
+export LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}detect_leaks=0"
 run_viewer() {
   timeout -k 10 180 "$bin" view default --smoke-test "$out/smoke.png" --capture-window "$out/window.png" --timeout 120
 }
