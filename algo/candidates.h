@@ -114,8 +114,8 @@ void setAlpha(CandidateSet& set, int64_t alphaMilli);
 // Energy in thousandths of a candidate with the given extents.
 inline int64_t candidateEnergy(int X, int Y, int64_t alphaMilli) { return 1000 * int64_t(X) + alphaMilli * int64_t(Y); }
 
-// The vertex at each chart position of a candidate's polyline pieces' endpoints, for display:
-// the geodesic in 3D, sampled with `samplesPerPiece` points per face piece (bilinear in each face).
+// The candidate's geodesic in 3D, for display and export: v0, then the end of each piece, with
+// `samplesPerPiece` points per face piece (bilinear in each face).
 std::vector<OpenMesh::Vec3d> candidatePolyline3d(const Mesh& mesh, const QuadTopology& topo, const Candidate& c,
                                                  int samplesPerPiece = 1);
 
