@@ -190,7 +190,8 @@ int ViewerWorker::requestSolve(std::shared_ptr<const LoadedMesh> mesh, const Sol
         notifyProgress();
       };
       auto solution = std::make_shared<const LayoutSolution>(mesh->pipeline->solve(request.alphaMilli, o));
-      out.cancelled = solution->solver.status == SolverStatus::Cancelled || cancel.load();
+      // Cancelled means the search was cut short; a solve that finished before the cancel arrived is complete.
+      out.cancelled = solution->solver.status == SolverStatus::Cancelled;
       out.solution = solution; // when cancelled: the best layout found so far (may have no ties)
     } catch (const std::exception& e) {
       out.error = e.what();
