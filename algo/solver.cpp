@@ -116,6 +116,9 @@ int CutPool::add(SelectionCut cut) {
     emptyS_.push_back(k);
   else
     bySFirst_[cut.S.front()].push_back(k);
+  for (int id : cut.S) inS_[id].push_back(k);
+  for (int id : cut.C) inC_[id].push_back(k);
+  if (cut.S.size() + cut.C.size() <= 1) tiny_.push_back(k);
   cuts_.push_back(std::move(cut));
   return k;
 }

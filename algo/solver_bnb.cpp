@@ -20,6 +20,7 @@
 #include "algo/error.h"
 #include "algo/matching.h"
 #include "algo/solver.h"
+#include "algo/solver_cycle_search.h"
 #include "algo/solver_internal.h"
 #include "algo/solver_relaxation.h"
 
@@ -28,6 +29,7 @@ namespace detail {
 namespace {
 
 constexpr int64_t kInf = INT64_MAX / 4;
+constexpr int kSearchChecks = 8; // oracle calls per slice of the cycle-exchange search
 
 // ceil(x / 4) for x >= 0: reduced costs are scaled by 4.
 int64_t quarterUp(int64_t x) { return (x + 3) / 4; }
@@ -134,6 +136,7 @@ private:
   std::vector<int64_t> altOf_;           // per candidate: its `alt` in the selection being looked at
   std::vector<std::vector<int>> ofPort_; // port -> candidate ids
   std::vector<int64_t> portMark_;        // scratch: ports of the cuts counted in a bound
+  std::vector<int> implied_;             // scratch: queue of propagate()
   int64_t markStamp_ = 0;
   bool haveIncumbent_ = false;
   std::vector<int> incumbent_;
@@ -141,6 +144,8 @@ private:
   bool optimal_ = false; // an optimum is proven; now collecting ties
   int64_t optimum_ = 0;
   bool tiesFull_ = false;
+  std::unique_ptr<CycleExchangeSearch> search_; // improves the incumbent now and then (null without one)
+  int64_t nextSearch_ = 0;                       // node count at which the next slice of it runs
 
   void push(Node node) {
     heap_.push_back(std::move(node));
@@ -157,23 +162,38 @@ private:
   void unmark(const Node& node);
   // Sets fixState_ from a chain of fixings.
   void loadFixings(const FixLink* link);
+  // Adds to fixState_ what the fixings imply: a candidate in puts the others at its ports out; a port left with
+  // one usable candidate puts it in; a pooled cut with one member undecided and every other member on its
+  // violating side puts that member the other way. Only selections that are no perfect matching or violate a
+  // pooled cut are lost. False when no such selection is left (a port with no usable candidate, a violated cut).
+  bool propagate();
+  // Sets fixState_ = fixState_[id] = v for an undecided candidate and queues it for propagate().
+  void imply(int id, char v);
   // Minimum-weight perfect matching under fixState_ (its reduced costs in rc4_).
   MatchingResult relax();
   // Makes an evaluated node from the last relaxation; false when a violated pooled cut cannot be broken under
   // the fixings (no valid selection below the node).
   bool evaluate(MatchingResult r, std::shared_ptr<const FixLink> fix, Node& node);
-  // Examines an evaluated node's matching: pool, oracle, then ties or branching.
-  void examine(const Node& node);
+  // Examines an evaluated node's matching: pool, oracle, then ties or branching. Returns the branching made
+  // (null when none).
+  std::shared_ptr<Branching> examine(const Node& node);
+  // A slice of the cycle-exchange search for a better incumbent.
+  void improveIncumbent();
+  // Evaluates the next child of a generator into `child` (false when infeasible); advances gen.next.
+  bool nextChild(Node& gen, Node& child);
   // The children of a branching on (S, C) below `node`, with their lower bounds; `poolIndex` names the cut when it
   // is pooled (-1 otherwise).
   std::shared_ptr<Branching> plan(const Node& node, const std::vector<int>& S, const std::vector<int>& C,
                                   int poolIndex) const;
   // Pushes the generator of a planned branching (nothing when it has no children).
   void push(std::shared_ptr<Branching> b);
+  // A generator heap entry for a planned branching (gen null when it has no children).
+  Node generator(std::shared_ptr<Branching> b);
   // Branches on the violated cut with the fewest children (the first on ties).
-  void branchOnBest(const Node& node, const std::vector<const SelectionCut*>& cuts, const std::vector<int>& poolIndex);
+  std::shared_ptr<Branching> branchOnBest(const Node& node, const std::vector<const SelectionCut*>& cuts,
+                                          const std::vector<int>& poolIndex);
   // Lawler-Murty on the whole selection, with the members named by `cuts` first.
-  void branchOnSelection(const Node& node, const std::vector<SelectionCut>& cuts);
+  std::shared_ptr<Branching> branchOnSelection(const Node& node, const std::vector<SelectionCut>& cuts);
   void reportProgress(bool force);
   void finish(Stop stop);
 };
@@ -205,6 +225,65 @@ void BranchAndBound::loadFixings(const FixLink* link) {
     for (int i = 0; i < link->outCount; ++i) set((*link->outList)[i], 2);
     if (link->extra >= 0) set(link->extra, link->extraIn ? 1 : 2);
   }
+}
+
+void BranchAndBound::imply(int id, char v) {
+  fixState_[id] = v;
+  touched_.push_back(id);
+  implied_.push_back(id);
+}
+
+bool BranchAndBound::propagate() {
+  implied_.assign(touched_.begin(), touched_.end());
+  // 1: the undecided member was put the other way; 0: nothing to do; -1: violated by the fixings.
+  auto settleCut = [&](int k) {
+    const SelectionCut& cut = pool_.cuts()[k];
+    int open = -1, numOpen = 0;
+    char way = 0;
+    for (int id : cut.S) {
+      if (fixState_[id] == 2) return 0;
+      if (fixState_[id] == 0 && ++numOpen == 1) open = id, way = 2;
+    }
+    for (int id : cut.C) {
+      if (fixState_[id] == 1) return 0;
+      if (fixState_[id] == 0 && ++numOpen == 1) open = id, way = 1;
+    }
+    if (numOpen == 0) return -1;
+    if (numOpen > 1) return 0;
+    imply(open, way);
+    return 1;
+  };
+  // False when a port has no usable candidate; puts the only usable one in.
+  auto settlePort = [&](int port) {
+    int usable = -1, numUsable = 0;
+    for (int e : ofPort_[port]) {
+      if (fixState_[e] == 1) return true;
+      if (fixState_[e] == 0 && ++numUsable == 1) usable = e;
+    }
+    if (numUsable == 0) return false;
+    if (numUsable == 1) imply(usable, 1);
+    return true;
+  };
+  for (int k : pool_.tiny())
+    if (settleCut(k) < 0) return false;
+  for (size_t q = 0; q < implied_.size(); ++q) {
+    const int id = implied_[q];
+    const MatchingEdge& c = problem_.candidates[id];
+    if (fixState_[id] == 1) {
+      for (int port : {c.a, c.b})
+        for (int e : ofPort_[port]) {
+          if (e == id) continue;
+          if (fixState_[e] == 1) return false; // two candidates in at one port
+          if (fixState_[e] == 0) imply(e, 2);
+        }
+    } else if (!settlePort(c.a) || !settlePort(c.b)) {
+      return false;
+    }
+    // Only a member on the violating side brings a cut closer to forcing its last member.
+    for (int k : fixState_[id] == 1 ? pool_.withInS(id) : pool_.withInC(id))
+      if (settleCut(k) < 0) return false;
+  }
+  return true;
 }
 
 MatchingResult BranchAndBound::relax() {
@@ -248,6 +327,9 @@ bool BranchAndBound::evaluate(MatchingResult r, std::shared_ptr<const FixLink> f
   std::vector<int> violated = pool_.violated(node.matching, member_);
   const int64_t stamp = markStamp_++;
   bool breakable = true;
+  // Each violated cut's least breaking cost; a cut that cannot be broken leaves nothing below the node.
+  std::vector<BoundCut> costs;
+  costs.reserve(violated.size());
   for (int k : violated) {
     const SelectionCut& cut = pool_.cuts()[k];
     int64_t cost = kInf;
@@ -258,6 +340,13 @@ bool BranchAndBound::evaluate(MatchingResult r, std::shared_ptr<const FixLink> f
       breakable = false;
       break;
     }
+    costs.push_back({k, cost});
+  }
+  // Count a set of pairwise apart cuts, dearest first (then in pool order: deterministic).
+  std::stable_sort(costs.begin(), costs.end(), [](const BoundCut& x, const BoundCut& y) { return x.cost4 > y.cost4; });
+  for (const BoundCut& bc : costs) {
+    if (!breakable || bc.cost4 == 0) break;
+    const SelectionCut& cut = pool_.cuts()[bc.cut];
     bool apart = true;
     auto visit = [&](int port) {
       if (portMark_[port] == stamp) apart = false;
@@ -272,8 +361,8 @@ bool BranchAndBound::evaluate(MatchingResult r, std::shared_ptr<const FixLink> f
     if (!apart) continue;
     for (auto* ids : {&cut.S, &cut.C})
       for (int id : *ids) portMark_[problem_.candidates[id].a] = portMark_[problem_.candidates[id].b] = stamp;
-    node.boundCuts.push_back({k, cost});
-    node.boundCuts4 += cost;
+    node.boundCuts.push_back(bc);
+    node.boundCuts4 += bc.cost4;
   }
   unmark(node);
   node.bound = node.weight + quarterUp(node.boundCuts4);
@@ -313,17 +402,23 @@ std::shared_ptr<Branching> BranchAndBound::plan(const Node& node, const std::vec
   return b;
 }
 
-void BranchAndBound::push(std::shared_ptr<Branching> b) {
-  if (b->queue.empty()) return; // every matching of the node violates the cut: nothing is left
+Node BranchAndBound::generator(std::shared_ptr<Branching> b) {
   Node gen;
+  if (!b || b->queue.empty()) return gen; // every matching of the node violates the cut: nothing is left
   gen.bound = b->queue.front().first;
   gen.order = nextOrder_++;
   gen.gen = std::move(b);
-  push(std::move(gen));
+  return gen;
 }
 
-void BranchAndBound::branchOnBest(const Node& node, const std::vector<const SelectionCut*>& cuts,
-                                  const std::vector<int>& poolIndex) {
+void BranchAndBound::push(std::shared_ptr<Branching> b) {
+  Node gen = generator(std::move(b));
+  if (gen.gen) push(std::move(gen));
+}
+
+std::shared_ptr<Branching> BranchAndBound::branchOnBest(const Node& node,
+                                                        const std::vector<const SelectionCut*>& cuts,
+                                                        const std::vector<int>& poolIndex) {
   // The fewest children (members not yet fixed), the first on ties. (Measured on fandisk_bommes_quad: preferring
   // the cut whose least child bound is highest explores 50% more nodes.)
   size_t best = 0;
@@ -337,10 +432,11 @@ void BranchAndBound::branchOnBest(const Node& node, const std::vector<const Sele
       bestCost = cost;
     }
   }
-  push(plan(node, cuts[best]->S, cuts[best]->C, poolIndex[best]));
+  return plan(node, cuts[best]->S, cuts[best]->C, poolIndex[best]);
 }
 
-void BranchAndBound::branchOnSelection(const Node& node, const std::vector<SelectionCut>& cuts) {
+std::shared_ptr<Branching> BranchAndBound::branchOnSelection(const Node& node,
+                                                             const std::vector<SelectionCut>& cuts) {
   std::vector<int> ordered;
   std::vector<char> taken(n_, 0);
   for (const SelectionCut& cut : cuts)
@@ -351,10 +447,10 @@ void BranchAndBound::branchOnSelection(const Node& node, const std::vector<Selec
       }
   for (int s : node.matching)
     if (!taken[s]) ordered.push_back(s);
-  push(plan(node, ordered, {}, -1));
+  return plan(node, ordered, {}, -1);
 }
 
-void BranchAndBound::examine(const Node& node) {
+std::shared_ptr<Branching> BranchAndBound::examine(const Node& node) {
   const std::vector<int>& sel = node.matching;
   mark(node);
   struct Unmark {
@@ -375,8 +471,7 @@ void BranchAndBound::examine(const Node& node) {
     step.fromPool = true;
     step.cuts = {pool_.cuts()[violated.front()]};
     recordStep(options_, result_, std::move(step));
-    branchOnBest(node, cuts, violated);
-    return;
+    return branchOnBest(node, cuts, violated);
   }
 
   SelectionCheck check = oracle_(sel);
@@ -396,10 +491,9 @@ void BranchAndBound::examine(const Node& node) {
     result_.ties.push_back(sel);
     if (int(result_.ties.size()) >= options_.maxTies) {
       tiesFull_ = true;
-      return;
+      return nullptr;
     }
-    branchOnSelection(node, {});
-    return;
+    return branchOnSelection(node, {});
   }
 
   // Pool the oracle's cuts; branch on the best violated one.
@@ -416,10 +510,36 @@ void BranchAndBound::examine(const Node& node) {
   std::vector<const SelectionCut*> cuts;
   for (const SelectionCut& cut : normalized)
     if (violates(cut, member_)) cuts.push_back(&cut);
-  if (!cuts.empty())
-    branchOnBest(node, cuts, std::vector<int>(cuts.size(), -1));
-  else
-    branchOnSelection(node, normalized);
+  if (!cuts.empty()) return branchOnBest(node, cuts, std::vector<int>(cuts.size(), -1));
+  return branchOnSelection(node, normalized);
+}
+
+bool BranchAndBound::nextChild(Node& gen, Node& child) {
+  const Branching& b = *gen.gen;
+  const int64_t lowerBound = b.queue[gen.next].first;
+  auto link = b.child(b.queue[gen.next].second);
+  ++gen.next;
+  if (gen.next < int(b.queue.size())) gen.bound = b.queue[gen.next].first;
+  loadFixings(link.get());
+  if (!propagate()) return false;
+  MatchingResult r = relax();
+  if (!r.feasible || !evaluate(std::move(r), std::move(link), child)) return false;
+  // The child's valid selections also lie below the generator: its bound is at least the generator's.
+  child.bound = std::max(child.bound, lowerBound);
+  return true;
+}
+
+
+void BranchAndBound::improveIncumbent() {
+  // The search's cuts enter the pool; a better layout becomes the incumbent (reported, and returned at a limit).
+  int64_t checks = 0;
+  if (search_->run(oracle_, pool_, kSearchChecks, checks) && search_->energy() < incumbentEnergy_) {
+    incumbent_ = search_->selection();
+    incumbentEnergy_ = search_->energy();
+  }
+  result_.validityChecks += checks;
+  result_.M += checks;
+  if (search_->exhausted()) search_.reset();
 }
 
 void BranchAndBound::reportProgress(bool force) {
@@ -459,6 +579,10 @@ SolverResult BranchAndBound::run() {
     incumbent_ = options_.incumbent;
     std::sort(incumbent_.begin(), incumbent_.end());
     incumbentEnergy_ = selectionEnergy(problem_, incumbent_);
+    if (options_.improveEvery > 0) {
+      search_ = std::make_unique<CycleExchangeSearch>(problem_, options_, incumbent_);
+      nextSearch_ = options_.improveEvery; // not at once: most easy problems are solved before
+    }
   }
 
   loadFixings(root.get());
@@ -470,8 +594,12 @@ SolverResult BranchAndBound::run() {
     result_.cutPool = pool_.cuts();
     return std::move(result_);
   }
+  // What the fixings and the pooled cuts imply, then the root relaxation under it.
   Node rootNode;
-  if (evaluate(std::move(r), root, rootNode)) push(std::move(rootNode));
+  if (propagate()) {
+    r = relax();
+    if (r.feasible && evaluate(std::move(r), root, rootNode)) push(std::move(rootNode));
+  }
   reportProgress(true);
 
   Stop stop = Stop::None;
@@ -492,25 +620,16 @@ SolverResult BranchAndBound::run() {
       break;
     }
     Node node = pop();
+    Node ready; // an evaluated node to examine now
     if (node.gen) {
       // Yield the generator's next child and evaluate it.
-      auto gen = node.gen;
-      const int64_t lowerBound = gen->queue[node.next].first;
-      auto link = gen->child(gen->queue[node.next].second);
-      if (node.next + 1 < int(gen->queue.size())) {
-        ++node.next;
-        node.bound = gen->queue[node.next].first;
-        push(std::move(node));
-      }
-      loadFixings(link.get());
-      MatchingResult cr = relax();
       Node child;
-      if (!cr.feasible || !evaluate(std::move(cr), std::move(link), child)) {
+      const bool feasible = nextChild(node, child);
+      if (node.next < int(node.gen->queue.size())) push(std::move(node));
+      if (!feasible) {
         ++result_.nodes;
         continue;
       }
-      // The child's valid selections also lie below the generator: its bound is at least the generator's.
-      child.bound = std::max(child.bound, lowerBound);
       const bool later = (!heap_.empty() && ComesAfter()(child, heap_.front())) ||
                          (optimal_ && child.bound > optimum_) ||
                          (!optimal_ && haveIncumbent_ && child.bound > incumbentEnergy_);
@@ -518,12 +637,21 @@ SolverResult BranchAndBound::run() {
         push(std::move(child));
         continue;
       }
-      ++result_.nodes;
-      examine(child);
+      ready = std::move(child);
     } else {
       loadFixings(node.fix.get());
-      ++result_.nodes;
-      examine(node);
+      // Cuts pooled since the node was evaluated may leave nothing below it.
+      if (!propagate()) {
+        ++result_.nodes;
+        continue;
+      }
+      ready = std::move(node);
+    }
+    ++result_.nodes;
+    push(examine(ready));
+    if (!optimal_ && search_ && result_.nodes >= nextSearch_) {
+      nextSearch_ = result_.nodes + options_.improveEvery;
+      improveIncumbent();
     }
     reportProgress(false);
   }

@@ -36,18 +36,25 @@ bool respectsFixings(const std::vector<int>& selection, const SolverOptions& opt
 // A set of cuts, kept in insertion order, with a fast test of which pooled cuts a selection violates.
 class CutPool {
 public:
-  explicit CutPool(int numCandidates) : bySFirst_(numCandidates) {}
+  explicit CutPool(int numCandidates) : bySFirst_(numCandidates), inS_(numCandidates), inC_(numCandidates) {}
   // Adds a cut (normalized first); returns its index, or -1 when it is a duplicate or never violated.
   int add(SelectionCut cut);
   const std::vector<SelectionCut>& cuts() const { return cuts_; }
   // Indices of the pooled cuts violated by a selection given as a membership flag per candidate, ascending.
   std::vector<int> violated(const std::vector<int>& selection, const std::vector<char>& member) const;
+  // Indices of the pooled cuts that hold a candidate in S / in C, ascending.
+  const std::vector<int>& withInS(int id) const { return inS_[id]; }
+  const std::vector<int>& withInC(int id) const { return inC_[id]; }
+  // Indices of the pooled cuts with at most one member (they fix that member for the whole problem).
+  const std::vector<int>& tiny() const { return tiny_; }
 
 private:
   std::vector<SelectionCut> cuts_;
   std::map<std::pair<std::vector<int>, std::vector<int>>, int> index_;
   std::vector<std::vector<int>> bySFirst_; // candidate -> cuts whose smallest S member it is
   std::vector<int> emptyS_;                // cuts with an empty S (violated when no C member is selected)
+  std::vector<std::vector<int>> inS_, inC_; // candidate -> cuts that hold it in S / in C
+  std::vector<int> tiny_;                  // cuts with |S| + |C| <= 1
 };
 
 // True when the selection (membership flags) holds all of S and none of C.

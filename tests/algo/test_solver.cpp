@@ -19,6 +19,7 @@
 #include "algo/error.h"
 #include "algo/matching.h"
 #include "algo/solver.h"
+#include "random_problems.h"
 
 namespace {
 
@@ -30,107 +31,7 @@ using ql::SolverOptions;
 using ql::SolverResult;
 using ql::SolverStatus;
 using Selection = std::vector<int>;
-
-// Every perfect matching of the problem (candidate ids ascending), by recursion on the lowest free port.
-std::vector<Selection> allPerfectMatchings(const LayoutProblem& p) {
-  std::vector<Selection> out;
-  std::vector<char> used(p.numPorts, 0);
-  Selection cur;
-  struct Rec {
-    const LayoutProblem& p;
-    std::vector<char>& used;
-    Selection& cur;
-    std::vector<Selection>& out;
-    void go() {
-      int v = 0;
-      while (v < p.numPorts && used[v]) ++v;
-      if (v == p.numPorts) {
-        Selection s = cur;
-        std::sort(s.begin(), s.end());
-        out.push_back(s);
-        return;
-      }
-      for (int id = 0; id < int(p.candidates.size()); ++id) {
-        const auto& c = p.candidates[id];
-        int u = c.a == v ? c.b : c.b == v ? c.a : -1;
-        if (u < 0 || used[u]) continue;
-        used[v] = used[u] = 1;
-        cur.push_back(id);
-        go();
-        cur.pop_back();
-        used[v] = used[u] = 0;
-      }
-    }
-  } rec{p, used, cur, out};
-  rec.go();
-  return out;
-}
-
-int64_t energyOf(const LayoutProblem& p, const Selection& s) {
-  int64_t e = 0;
-  for (int id : s) e += p.candidates[id].weight;
-  return e;
-}
-
-bool contains(const Selection& sel, int id) { return std::binary_search(sel.begin(), sel.end(), id); }
-
-// A random problem: a planted perfect matching (sometimes) plus random candidates, small weights (many ties).
-LayoutProblem randomProblem(std::mt19937& rng, int ports, int extra, bool planted, int maxWeight) {
-  LayoutProblem p;
-  p.numPorts = ports;
-  std::uniform_int_distribution<int64_t> w(1, maxWeight);
-  if (planted) {
-    std::vector<int> perm(ports);
-    for (int i = 0; i < ports; ++i) perm[i] = i;
-    std::shuffle(perm.begin(), perm.end(), rng);
-    for (int i = 0; i + 1 < ports; i += 2) p.candidates.push_back({perm[i], perm[i + 1], w(rng)});
-  }
-  std::uniform_int_distribution<int> port(0, ports - 1);
-  while (int(p.candidates.size()) < (planted ? ports / 2 : 0) + extra) {
-    int a = port(rng), b = port(rng);
-    if (a != b) p.candidates.push_back({a, b, w(rng)});
-  }
-  // Shuffle the candidate order so that the planted matching is not candidates 0..k-1.
-  std::shuffle(p.candidates.begin(), p.candidates.end(), rng);
-  return p;
-}
-
-// A validity rule: a selection is invalid when it holds a forbidden subset; the oracle reports the subsets it
-// holds as cuts (cutMode 0), only the first (1), or none at all (2: the solver must fall back to a no-good).
-struct ForbiddenSubsets {
-  std::vector<Selection> forbidden;
-  int cutMode = 0;
-  bool valid(const Selection& sel) const {
-    for (const auto& f : forbidden)
-      if (std::all_of(f.begin(), f.end(), [&](int id) { return contains(sel, id); })) return false;
-    return true;
-  }
-  SelectionCheck check(const Selection& sel) const {
-    SelectionCheck c;
-    c.valid = true;
-    for (const auto& f : forbidden)
-      if (std::all_of(f.begin(), f.end(), [&](int id) { return contains(sel, id); })) {
-        c.valid = false;
-        if (cutMode == 0 || (cutMode == 1 && c.cuts.empty())) c.cuts.push_back({f, {}});
-      }
-    return c;
-  }
-};
-
-// Forbidden subsets drawn from the problem's perfect matchings (so that they do hit), 1 to 3 members each.
-ForbiddenSubsets randomForbidden(std::mt19937& rng, const std::vector<Selection>& matchings, int count) {
-  ForbiddenSubsets f;
-  if (matchings.empty()) return f;
-  for (int k = 0; k < count; ++k) {
-    Selection m = matchings[rng() % matchings.size()];
-    std::shuffle(m.begin(), m.end(), rng);
-    int size = 1 + int(rng() % std::min<size_t>(3, m.size()));
-    Selection s(m.begin(), m.begin() + size);
-    std::sort(s.begin(), s.end());
-    f.forbidden.push_back(s);
-  }
-  return f;
-}
+using namespace ql::testing;
 
 // Brute-force reference: the optimal energy and all valid optimal selections (ascending), given a validity rule
 // and fixings.
