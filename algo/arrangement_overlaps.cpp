@@ -62,15 +62,20 @@ bool chordKeyLess(const ChordKey& x, const ChordKey& y) {
   return x.candidate < y.candidate;
 }
 
-// Appends every pair of distinct candidates within each run of equal keys of a sorted, de-duplicated list.
-void pairsOfChordRuns(const std::vector<ChordKey>& v, std::vector<std::pair<int, int>>& out) {
+// The candidate sets (ascending, two or more members) of each run of equal keys of a sorted list.
+template <class T, class Same, class CandidateOf>
+void groupsOfRuns(const std::vector<T>& v, Same same, CandidateOf candidateOf, std::vector<std::vector<int>>& groups) {
   for (size_t i = 0; i < v.size();) {
     size_t k = i + 1;
-    while (k < v.size() && sameKey(v[i], v[k]))
+    while (k < v.size() && same(v[i], v[k]))
       ++k;
-    for (size_t x = i; x < k; ++x)
-      for (size_t y = x + 1; y < k; ++y)
-        out.emplace_back(v[x].candidate, v[y].candidate);
+    if (k - i >= 2) {
+      std::vector<int> g;
+      for (size_t x = i; x < k; ++x) g.push_back(candidateOf(v[x]));
+      std::sort(g.begin(), g.end());
+      g.erase(std::unique(g.begin(), g.end()), g.end());
+      if (g.size() >= 2) groups.push_back(std::move(g));
+    }
     i = k;
   }
 }
@@ -108,25 +113,24 @@ std::vector<std::pair<int, int>> findOverlapPairs(const QuadTopology& topo, cons
       chords.push_back(k);
     }
   }
-  std::vector<std::pair<int, int>> out;
+  // Candidates sharing a piece form a group; two polylines that run together share the same group along many
+  // pieces, so groups are de-duplicated before their pairs are listed (penguin_catmullclark_L2: 210k pairs).
+  std::vector<std::vector<int>> groups;
   std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  for (size_t i = 0; i < edges.size();) {
-    size_t k = i + 1;
-    while (k < edges.size() && edges[k].first == edges[i].first)
-      ++k;
-    for (size_t x = i; x < k; ++x)
-      for (size_t y = x + 1; y < k; ++y)
-        out.emplace_back(edges[x].second, edges[y].second);
-    i = k;
-  }
+  groupsOfRuns(
+      edges, [](const auto& x, const auto& y) { return x.first == y.first; }, [](const auto& x) { return x.second; },
+      groups);
   std::vector<std::pair<int32_t, int32_t>>().swap(edges);
   std::sort(chords.begin(), chords.end(), chordKeyLess);
-  chords.erase(
-      std::unique(chords.begin(), chords.end(),
-                  [](const ChordKey& x, const ChordKey& y) { return sameKey(x, y) && x.candidate == y.candidate; }),
-      chords.end());
-  pairsOfChordRuns(chords, out);
+  groupsOfRuns(chords, sameKey, [](const ChordKey& x) { return x.candidate; }, groups);
+  std::vector<ChordKey>().swap(chords);
+  std::sort(groups.begin(), groups.end());
+  groups.erase(std::unique(groups.begin(), groups.end()), groups.end());
+  std::vector<std::pair<int, int>> out;
+  for (const std::vector<int>& g : groups)
+    for (size_t x = 0; x < g.size(); ++x)
+      for (size_t y = x + 1; y < g.size(); ++y)
+        out.emplace_back(g[x], g[y]);
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;

@@ -21,10 +21,10 @@ CycleExchangeSearch::CycleExchangeSearch(const LayoutProblem& problem, const Sol
   std::sort(current_.begin(), current_.end());
   QL_ASSERT(isPerfect(problem, current_), "the cycle search starts from a selection that is no perfect matching");
   energy_ = selectionEnergy(problem, current_);
-  list();
 }
 
 void CycleExchangeSearch::list() {
+  listed_ = true;
   moves_.clear();
   next_ = 0;
   const auto& cand = problem_.candidates;
@@ -103,6 +103,7 @@ void CycleExchangeSearch::list() {
 }
 
 bool CycleExchangeSearch::run(const SelectionOracle& oracle, CutPool& pool, int maxChecks, int64_t& checks) {
+  if (!listed_) list(); // on the first slice: most solves end before one
   int spent = 0;
   std::vector<int> trial;
   while (next_ < moves_.size() && spent < maxChecks) {

@@ -31,7 +31,7 @@ public:
   // oracle calls to `checks`. Returns true when the selection improved.
   bool run(const SelectionOracle& oracle, CutPool& pool, int maxChecks, int64_t& checks);
 
-  bool exhausted() const { return next_ >= moves_.size(); }     // every listed exchange was tried
+  bool exhausted() const { return listed_ && next_ >= moves_.size(); } // every listed exchange was tried
   const std::vector<int>& selection() const { return current_; } // ascending candidate ids, always valid
   int64_t energy() const { return energy_; }
 
@@ -50,6 +50,7 @@ private:
   int64_t energy_ = 0;
   std::vector<Move> moves_;
   size_t next_ = 0;
+  bool listed_ = false;
   std::vector<char> member_; // scratch: membership of the selection being tried
 };
 
