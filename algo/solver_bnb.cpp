@@ -108,10 +108,13 @@ public:
       : problem_(problem), oracle_(oracle), options_(options), control_(options), n_(int(problem.candidates.size())),
         pool_(n_), relaxation_(problem.numPorts, problem.candidates), fixState_(n_, 0), member_(n_, 0),
         altOf_(n_, kInf),
-        ofPort_(problem.numPorts), portMark_(problem.numPorts, -1) {
+        ofPort_(problem.numPorts), portMark_(problem.numPorts, -1), freeAt_(problem.numPorts, 0),
+        inAt_(problem.numPorts, 0) {
     for (int id = 0; id < n_; ++id) {
       ofPort_[problem.candidates[id].a].push_back(id);
       ofPort_[problem.candidates[id].b].push_back(id);
+      ++freeAt_[problem.candidates[id].a];
+      ++freeAt_[problem.candidates[id].b];
     }
   }
 
@@ -137,6 +140,7 @@ private:
   std::vector<std::vector<int>> ofPort_; // port -> candidate ids
   std::vector<int64_t> portMark_;        // scratch: ports of the cuts counted in a bound
   std::vector<int> implied_;             // scratch: queue of propagate()
+  std::vector<int> freeAt_, inAt_;       // per port: candidates with fixState_ 0 / 1
   int64_t markStamp_ = 0;
   bool haveIncumbent_ = false;
   std::vector<int> incumbent_;
@@ -167,8 +171,10 @@ private:
   // violating side puts that member the other way. Only selections that are no perfect matching or violate a
   // pooled cut are lost. False when no such selection is left (a port with no usable candidate, a violated cut).
   bool propagate();
-  // Sets fixState_ = fixState_[id] = v for an undecided candidate and queues it for propagate().
+  // Sets fixState_[id] = v for an undecided candidate and queues it for propagate().
   void imply(int id, char v);
+  // Sets fixState_[id] = v (from 0, or back to 0) and keeps freeAt_ / inAt_ up to date.
+  void setState(int id, char v);
   // Minimum-weight perfect matching under fixState_ (its reduced costs in rc4_).
   MatchingResult relax();
   // Makes an evaluated node from the last relaxation; false when a violated pooled cut cannot be broken under
@@ -212,13 +218,24 @@ void BranchAndBound::unmark(const Node& node) {
   }
 }
 
+void BranchAndBound::setState(int id, char v) {
+  const int a = problem_.candidates[id].a, b = problem_.candidates[id].b;
+  const int step = v == 0 ? 1 : -1; // from or to undecided
+  const char counted = v == 0 ? fixState_[id] : v;
+  freeAt_[a] += step;
+  freeAt_[b] += step;
+  if (counted == 1) inAt_[a] -= step, inAt_[b] -= step;
+  fixState_[id] = v;
+}
+
 void BranchAndBound::loadFixings(const FixLink* link) {
-  for (int id : touched_) fixState_[id] = 0;
+  for (int id : touched_) setState(id, 0);
   touched_.clear();
   auto set = [&](int id, char v) {
-    if (fixState_[id] == 0) touched_.push_back(id);
     QL_ASSERT(fixState_[id] == 0 || fixState_[id] == v, "contradicting fixings of candidate " + std::to_string(id));
-    fixState_[id] = v;
+    if (fixState_[id] != 0) return;
+    touched_.push_back(id);
+    setState(id, v);
   };
   for (; link; link = link->parent.get()) {
     for (int i = 0; i < link->inCount; ++i) set((*link->inList)[i], 1);
@@ -228,7 +245,7 @@ void BranchAndBound::loadFixings(const FixLink* link) {
 }
 
 void BranchAndBound::imply(int id, char v) {
-  fixState_[id] = v;
+  setState(id, v);
   touched_.push_back(id);
   implied_.push_back(id);
 }
@@ -255,13 +272,14 @@ bool BranchAndBound::propagate() {
   };
   // False when a port has no usable candidate; puts the only usable one in.
   auto settlePort = [&](int port) {
-    int usable = -1, numUsable = 0;
-    for (int e : ofPort_[port]) {
-      if (fixState_[e] == 1) return true;
-      if (fixState_[e] == 0 && ++numUsable == 1) usable = e;
-    }
-    if (numUsable == 0) return false;
-    if (numUsable == 1) imply(usable, 1);
+    if (inAt_[port] > 0) return true;
+    if (freeAt_[port] == 0) return false;
+    if (freeAt_[port] == 1)
+      for (int e : ofPort_[port])
+        if (fixState_[e] == 0) {
+          imply(e, 1);
+          break;
+        }
     return true;
   };
   for (int k : pool_.tiny())
