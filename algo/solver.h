@@ -51,6 +51,8 @@ struct SolverStep {
   int64_t bound = 0;               // its energy
   bool valid = false;              // it is a quad layout
   bool fromPool = false;           // rejected by a pooled cut without building the arrangement
+  bool fromSearch = false;         // not a node: a better incumbent found by the cycle-exchange search (valid;
+                                   // bound is its energy)
   std::vector<SelectionCut> cuts;  // the defects found (overlaps, bad patches)
 };
 

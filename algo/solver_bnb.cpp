@@ -554,6 +554,13 @@ void BranchAndBound::improveIncumbent() {
   if (search_->run(oracle_, pool_, kSearchChecks, checks) && search_->energy() < incumbentEnergy_) {
     incumbent_ = search_->selection();
     incumbentEnergy_ = search_->energy();
+    SolverStep step;
+    step.fromSearch = true;
+    step.valid = true;
+    step.bound = incumbentEnergy_;
+    if (options_.recordSteps) step.selection = incumbent_;
+    recordStep(options_, result_, std::move(step));
+    reportProgress(true);
   }
   result_.validityChecks += checks;
   result_.M += checks;

@@ -430,8 +430,9 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
     if (k >= int(steps.size()))
       throw InputError("step " + std::to_string(view.step) + " out of range 0.." + std::to_string(steps.size() - 1));
     const SolverStep& s = steps[size_t(k)];
-    std::snprintf(buf, sizeof buf, "step %d of %d: bound %.3f%s, ", k, int(steps.size()), double(s.bound) / 1000.0,
-                  s.fromPool ? " (rejected by a pooled cut)" : "");
+    std::snprintf(buf, sizeof buf, "step %d of %d: %s %.3f%s, ", k, int(steps.size()),
+                  s.fromSearch ? "incumbent" : "bound", double(s.bound) / 1000.0,
+                  s.fromPool ? " (rejected by a pooled cut)" : s.fromSearch ? " (cycle-exchange search)" : "");
     b.scene.caption = buf;
     b.addArrangement(pipe.arrangement(s.selection, true), true);
     break;

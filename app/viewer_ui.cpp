@@ -71,8 +71,9 @@ void ViewerApp::drawLeftPanel() {
     const int k = nav_.step();
     if (k >= 0 && k < int(solution_->solver.steps.size())) {
       const SolverStep& st = solution_->solver.steps[size_t(k)];
-      std::snprintf(buf, sizeof buf, "bound %.3f, %s%s", double(st.bound) / 1000.0, st.valid ? "valid" : "invalid",
-                    st.fromPool ? " (pooled cut)" : "");
+      std::snprintf(buf, sizeof buf, "%s %.3f, %s%s", st.fromSearch ? "incumbent" : "bound", double(st.bound) / 1000.0,
+                    st.valid ? "valid" : "invalid",
+                    st.fromPool ? " (pooled cut)" : st.fromSearch ? " (cycle-exchange search)" : "");
       info.stepText = buf;
     }
     if (nav_.tie() < int(solution_->ties.size())) {

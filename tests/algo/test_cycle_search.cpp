@@ -201,11 +201,17 @@ TEST(CycleSearch, ImprovesTheIncumbentWhenTheSearchStopsAtANodeLimit) {
   o.incumbent = start;
   o.nodeLimit = 4;
   o.improveEvery = 1;
+  o.recordSteps = true;
   auto res = ql::solveLayout(p, oracle, o);
   ASSERT_EQ(res.status, SolverStatus::LimitReached) << res.failure;
   EXPECT_LT(res.energy, energyOf(p, start)) << "the search improved the incumbent";
   EXPECT_TRUE(contains(res.best, keep)) << "and it is valid";
   EXPECT_EQ(res.energy, energyOf(p, res.best));
+  // The improvement is recorded as a step for the viewer.
+  auto found = std::find_if(res.steps.begin(), res.steps.end(), [&](const ql::SolverStep& st) {
+    return st.fromSearch && st.valid && st.selection == res.best && st.bound == res.energy;
+  });
+  EXPECT_TRUE(found != res.steps.end());
   EXPECT_EQ(res.gap, res.energy - std::stoll(res.failure.substr(res.failure.find("least open bound ") + 17)));
   o.improveEvery = 0;
   auto plain = ql::solveLayout(p, oracle, o);
