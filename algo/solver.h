@@ -66,7 +66,7 @@ struct SolverOptions {
   std::vector<SelectionCut> initialCuts; // cuts known before solving (overlap pairs)
   bool useDefectCuts = true;       // glpk mode: add the oracle's cuts (true) or only Eqn. 4 no-goods (false)
   std::vector<int> incumbent;      // a valid selection known up front (the base complex), may be empty
-  int64_t improveEvery = 256;      // bnb: popped nodes between two slices of the cycle-exchange search that
+  int64_t improveEvery = 1024;     // bnb: popped nodes between two slices of the cycle-exchange search that
                                    // improves the incumbent (solver_cycle_search.h); 0: never
   const std::atomic<bool>* cancel = nullptr;          // set to stop the solve (checked between steps)
   std::function<void(const SolverProgress&)> progress; // called now and then from the solving thread

@@ -29,7 +29,7 @@ namespace detail {
 namespace {
 
 constexpr int64_t kInf = INT64_MAX / 4;
-constexpr int kSearchChecks = 8; // oracle calls per slice of the cycle-exchange search
+constexpr int kSearchChecks = 32; // oracle calls per slice of the cycle-exchange search
 
 // ceil(x / 4) for x >= 0: reduced costs are scaled by 4.
 int64_t quarterUp(int64_t x) { return (x + 3) / 4; }
