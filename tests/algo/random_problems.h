@@ -114,5 +114,14 @@ inline ForbiddenSubsets randomForbidden(std::mt19937& rng, const std::vector<Sel
   return f;
 }
 
+// The valid selection of greatest energy (the first such), empty when none is valid.
+inline Selection heaviestValid(const ql::LayoutProblem& p, const std::vector<Selection>& matchings,
+                               const ForbiddenSubsets& rule) {
+  Selection best;
+  for (const auto& m : matchings)
+    if (rule.valid(m) && (best.empty() || energyOf(p, m) > energyOf(p, best))) best = m;
+  return best;
+}
+
 } // namespace testing
 } // namespace ql

@@ -73,9 +73,7 @@ TEST(CycleSearch, EndsInALocalOptimumOfValidSelections) {
     auto p = randomProblem(rng, ports, int(ports + rng() % (2 * ports)), true, trial % 2 ? 4 : 30);
     auto matchings = allPerfectMatchings(p);
     auto rule = randomForbidden(rng, matchings, int(rng() % 5));
-    Selection start;
-    for (const auto& m : matchings)
-      if (rule.valid(m) && (start.empty() || energyOf(p, m) > energyOf(p, start))) start = m;
+    const Selection start = heaviestValid(p, matchings, rule);
     if (start.empty()) continue;
     ++trials;
     ql::detail::CycleSearchOptions so;
@@ -154,9 +152,7 @@ TEST(CycleSearch, BranchAndBoundWithTheSearchAfterEveryNodeMatchesBruteForce) {
     auto p = randomProblem(rng, ports, int(ports + rng() % (2 * ports)), true, trial % 2 ? 3 : 25);
     auto matchings = allPerfectMatchings(p);
     auto rule = randomForbidden(rng, matchings, int(rng() % 6));
-    Selection start;
-    for (const auto& m : matchings)
-      if (rule.valid(m) && (start.empty() || energyOf(p, m) > energyOf(p, start))) start = m;
+    const Selection start = heaviestValid(p, matchings, rule);
     if (start.empty()) continue;
     std::set<Selection> optima;
     int64_t best = energyOf(p, start);

@@ -366,9 +366,7 @@ TEST(Solver, IncumbentPrunesButTheOptimumIsStillFound) {
     auto ref = reference(p, matchings, [&](const Selection& s) { return rule.valid(s); });
     if (!ref.feasible) continue;
     // The heaviest valid selection as the incumbent.
-    Selection inc;
-    for (const auto& m : matchings)
-      if (rule.valid(m) && (inc.empty() || energyOf(p, m) > energyOf(p, inc))) inc = m;
+    const Selection inc = heaviestValid(p, matchings, rule);
     SolverOptions o;
     o.maxTies = 1000;
     o.incumbent = inc;
