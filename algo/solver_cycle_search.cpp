@@ -40,14 +40,15 @@ void CycleExchangeSearch::list() {
   // x to a new port w, w's mate to x', ... until a candidate closes back to s. Every port of the cycle is > s.
   std::vector<char> onPath(problem_.numPorts, 0);
   std::vector<int> out, in;
-  int64_t listed = 0;
+  int64_t listed = 0, visits = 0;
   struct Frame {
     int port;        // the end of the path, reached through a member of the selection
     int64_t gain;    // weights out minus weights in so far
     size_t next;     // next index into ofPort_[port]
   };
   std::vector<Frame> stack;
-  for (int s = 0; s < problem_.numPorts && listed < searchOptions_.maxListed; ++s) {
+  auto full = [&] { return listed >= searchOptions_.maxListed || visits >= searchOptions_.maxVisits; };
+  for (int s = 0; s < problem_.numPorts && !full(); ++s) {
     const int first = mate[s];
     const int x0 = other(first, s);
     if (x0 < s || fixed_[first] == 1) continue;
@@ -55,7 +56,7 @@ void CycleExchangeSearch::list() {
     out.assign(1, first);
     in.clear();
     stack.assign(1, Frame{x0, cand[first].weight, 0});
-    while (!stack.empty() && listed < searchOptions_.maxListed) {
+    while (!stack.empty() && !full()) {
       Frame& f = stack.back();
       if (f.next >= ofPort_[f.port].size()) {
         // Backtrack: drop the frame's member and the candidate that led to it.
@@ -69,6 +70,7 @@ void CycleExchangeSearch::list() {
         continue;
       }
       const int e = ofPort_[f.port][f.next++];
+      ++visits;
       if (inSel[e] || fixed_[e] == 2) continue;
       const int w = other(e, f.port);
       const int64_t gain = f.gain - cand[e].weight;

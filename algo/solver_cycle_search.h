@@ -18,6 +18,7 @@ namespace detail {
 struct CycleSearchOptions {
   int maxOut = 5;                  // candidates leaving the selection per exchange (cycle length 2 x maxOut)
   int64_t maxListed = 200000;      // cap on the exchanges listed per round
+  int64_t maxVisits = 20000000;    // cap on the candidates looked at while listing one round (dense port graphs)
 };
 
 class CycleExchangeSearch {

@@ -145,6 +145,26 @@ TEST(CycleSearch, FindsTheOneExchangeToTheOptimum) {
   }
 }
 
+TEST(CycleSearch, CappedListingStillEndsWithValidSelections) {
+  std::mt19937 rng(13);
+  for (int trial = 0; trial < 50; ++trial) {
+    auto p = randomProblem(rng, 12, 30, true, 30);
+    auto matchings = allPerfectMatchings(p);
+    auto rule = randomForbidden(rng, matchings, 4);
+    const Selection start = heaviestValid(p, matchings, rule);
+    if (start.empty()) continue;
+    ql::detail::CycleSearchOptions so;
+    so.maxVisits = 1 + int(rng() % 20); // a few candidates looked at per round
+    CycleExchangeSearch search(p, SolverOptions(), start, so);
+    CutPool pool(int(p.candidates.size()));
+    int64_t checks = 0;
+    runToTheEnd(search, rule, pool, checks);
+    EXPECT_TRUE(search.exhausted());
+    EXPECT_TRUE(rule.valid(search.selection())) << "trial " << trial;
+    EXPECT_EQ(search.energy(), energyOf(p, search.selection()));
+  }
+}
+
 TEST(CycleSearch, BranchAndBoundWithTheSearchAfterEveryNodeMatchesBruteForce) {
   std::mt19937 rng(5150);
   for (int trial = 0; trial < 150; ++trial) {
