@@ -551,7 +551,8 @@ bool BranchAndBound::nextChild(Node& gen, Node& child) {
 void BranchAndBound::improveIncumbent() {
   // The search's cuts enter the pool; a better layout becomes the incumbent (reported, and returned at a limit).
   int64_t checks = 0;
-  if (search_->run(oracle_, pool_, kSearchChecks, checks) && search_->energy() < incumbentEnergy_) {
+  auto stop = [this] { return control_.cancelled() || control_.timeUp(); }; // a slice may take many oracle calls
+  if (search_->run(oracle_, pool_, kSearchChecks, checks, stop) && search_->energy() < incumbentEnergy_) {
     incumbent_ = search_->selection();
     incumbentEnergy_ = search_->energy();
     SolverStep step;

@@ -23,7 +23,7 @@ CycleExchangeSearch::CycleExchangeSearch(const LayoutProblem& problem, const Sol
   energy_ = selectionEnergy(problem, current_);
 }
 
-void CycleExchangeSearch::list() {
+void CycleExchangeSearch::list(const std::function<bool()>& stop) {
   listed_ = true;
   moves_.clear();
   next_ = 0;
@@ -47,7 +47,11 @@ void CycleExchangeSearch::list() {
     size_t next;     // next index into ofPort_[port]
   };
   std::vector<Frame> stack;
-  auto full = [&] { return listed >= searchOptions_.maxListed || visits >= searchOptions_.maxVisits; };
+  bool stopped = false; // asked now and then: a listing may take a while
+  auto full = [&] {
+    if (stop && !stopped && (visits & 0xffff) == 0xffff) stopped = stop();
+    return stopped || listed >= searchOptions_.maxListed || visits >= searchOptions_.maxVisits;
+  };
   for (int s = 0; s < problem_.numPorts && !full(); ++s) {
     const int first = mate[s];
     const int x0 = other(first, s);
@@ -104,11 +108,12 @@ void CycleExchangeSearch::list() {
   std::stable_sort(moves_.begin(), moves_.end(), [](const Move& a, const Move& b) { return a.gain > b.gain; });
 }
 
-bool CycleExchangeSearch::run(const SelectionOracle& oracle, CutPool& pool, int maxChecks, int64_t& checks) {
-  if (!listed_) list(); // on the first slice: most solves end before one
+bool CycleExchangeSearch::run(const SelectionOracle& oracle, CutPool& pool, int maxChecks, int64_t& checks,
+                              const std::function<bool()>& stop) {
+  if (!listed_) list(stop); // on the first slice: most solves end before one
   int spent = 0;
   std::vector<int> trial;
-  while (next_ < moves_.size() && spent < maxChecks) {
+  while (next_ < moves_.size() && spent < maxChecks && !(stop && stop())) {
     const Move& m = moves_[next_++];
     trial.clear();
     for (int id : current_)
@@ -128,7 +133,7 @@ bool CycleExchangeSearch::run(const SelectionOracle& oracle, CutPool& pool, int 
     }
     current_ = trial;
     energy_ -= m.gain;
-    list();
+    list(stop);
     return true;
   }
   return false;

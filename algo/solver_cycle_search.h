@@ -7,6 +7,7 @@
 // that gives a quad layout; then lists again. Resumable in slices of oracle calls, deterministic.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "algo/solver.h"
@@ -27,10 +28,11 @@ public:
   CycleExchangeSearch(const LayoutProblem& problem, const SolverOptions& options, std::vector<int> start,
                       const CycleSearchOptions& searchOptions = {});
 
-  // Tries exchanges until one improves the selection, `maxChecks` oracle calls are spent, or none is left. The
-  // oracle's cuts go into `pool` (and exchanges violating pooled cuts are skipped without a call). Adds the
-  // oracle calls to `checks`. Returns true when the selection improved.
-  bool run(const SelectionOracle& oracle, CutPool& pool, int maxChecks, int64_t& checks);
+  // Tries exchanges until one improves the selection, `maxChecks` oracle calls are spent, none is left, or `stop`
+  // (when given) says so before a call. The oracle's cuts go into `pool` (and exchanges violating pooled cuts are
+  // skipped without a call). Adds the oracle calls to `checks`. Returns true when the selection improved.
+  bool run(const SelectionOracle& oracle, CutPool& pool, int maxChecks, int64_t& checks,
+           const std::function<bool()>& stop = {});
 
   bool exhausted() const { return listed_ && next_ >= moves_.size(); } // every listed exchange was tried
   const std::vector<int>& selection() const { return current_; } // ascending candidate ids, always valid
@@ -41,7 +43,7 @@ private:
     int64_t gain = 0;
     std::vector<int> out, in; // candidates leaving / entering the selection
   };
-  void list(); // lists the improving exchanges of current_ into moves_
+  void list(const std::function<bool()>& stop); // lists the improving exchanges of current_ into moves_
 
   const LayoutProblem& problem_;
   CycleSearchOptions searchOptions_;

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <thread>
 #include <map>
 #include <random>
 #include <set>
@@ -122,7 +125,9 @@ TEST(CycleSearch, KeepsTheFixingsAndSkipsPooledCuts) {
     for (const auto& s : asked) {
       EXPECT_TRUE(contains(s, o.forceIn[0])) << "trial " << trial;
       for (int id : o.forceOut) EXPECT_FALSE(contains(s, id)) << "trial " << trial;
-      if (x != y) EXPECT_FALSE(contains(s, x) && contains(s, y)) << "trial " << trial << ": a pooled cut was asked";
+      if (x != y) {
+        EXPECT_FALSE(contains(s, x) && contains(s, y)) << "trial " << trial << ": a pooled cut was asked";
+      }
     }
   }
 }
@@ -141,7 +146,9 @@ TEST(CycleSearch, FindsTheOneExchangeToTheOptimum) {
     int64_t checks = 0;
     runToTheEnd(search, ForbiddenSubsets(), pool, checks);
     EXPECT_EQ(search.energy(), maxOut == 3 ? 3 : 30) << "maxOut " << maxOut;
-    if (maxOut == 3) EXPECT_EQ(search.selection(), (Selection{3, 4, 5}));
+    if (maxOut == 3) {
+      EXPECT_EQ(search.selection(), (Selection{3, 4, 5}));
+    }
   }
 }
 
@@ -233,6 +240,49 @@ TEST(CycleSearch, ImprovesTheIncumbentWhenTheSearchStopsAtANodeLimit) {
   auto plain = ql::solveLayout(p, oracle, o);
   ASSERT_EQ(plain.status, SolverStatus::LimitReached);
   EXPECT_EQ(plain.energy, energyOf(p, start)) << "without the search the incumbent stays";
+}
+
+TEST(CycleSearch, CancelStopsWithin50MillisecondsDuringASlice) {
+  // Slow oracle calls (3 ms) and a slice after every node: a slice of 32 calls would take ~100 ms, but the cancel
+  // is honoured between two calls.
+  LayoutProblem p;
+  p.numPorts = 12;
+  for (int a = 0; a < 12; ++a)
+    for (int b = a + 1; b < 12; ++b) p.candidates.push_back({a, b, int64_t(1 + (a * 7 + b * 13) % 40)});
+  auto matchings = allPerfectMatchings(p);
+  Selection start = *std::max_element(matchings.begin(), matchings.end(), [&](const Selection& a, const Selection& b) {
+    return energyOf(p, a) < energyOf(p, b);
+  });
+  std::atomic<int> calls{0};
+  auto slow = [&](const Selection& s) {
+    ++calls;
+    std::this_thread::sleep_for(std::chrono::milliseconds(3));
+    (void)s;
+    return SelectionCheck{false, {}}; // nothing better is ever valid: the search keeps asking
+  };
+  std::atomic<bool> cancel{false};
+  SolverOptions o;
+  o.incumbent = start;
+  o.improveEvery = 1;
+  o.cancel = &cancel;
+  ql::SolverResult res;
+  std::atomic<bool> done{false};
+  std::thread worker([&] {
+    res = ql::solveLayout(p, slow, o);
+    done = true;
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(60));
+  EXPECT_FALSE(done.load()) << "the solve ended before the cancel";
+  auto t0 = std::chrono::steady_clock::now();
+  cancel = true;
+  while (!done.load() && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5))
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  worker.join();
+  EXPECT_LT(ms, 50.0);
+  EXPECT_EQ(res.status, SolverStatus::Cancelled);
+  EXPECT_EQ(res.energy, energyOf(p, start)) << "the incumbent is kept";
+  EXPECT_GT(calls.load(), 10);
 }
 
 } // namespace
