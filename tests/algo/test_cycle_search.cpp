@@ -243,7 +243,7 @@ TEST(CycleSearch, ImprovesTheIncumbentWhenTheSearchStopsAtANodeLimit) {
 }
 
 TEST(CycleSearch, CancelStopsWithin50MillisecondsDuringASlice) {
-  // Slow oracle calls (3 ms) and a slice after every node: a slice of 32 calls would take ~100 ms, but the cancel
+  // Slow oracle calls (5 ms) and a slice after every node: a slice of 32 calls would take 160 ms, but the cancel
   // is honoured between two calls.
   LayoutProblem p;
   p.numPorts = 12;
@@ -256,7 +256,7 @@ TEST(CycleSearch, CancelStopsWithin50MillisecondsDuringASlice) {
   std::atomic<int> calls{0};
   auto slow = [&](const Selection& s) {
     ++calls;
-    std::this_thread::sleep_for(std::chrono::milliseconds(3));
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
     (void)s;
     return SelectionCheck{false, {}}; // nothing better is ever valid: the search keeps asking
   };
