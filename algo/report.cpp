@@ -60,6 +60,7 @@ std::string buildReport(const LayoutPipeline& pl, const LayoutSolution* sol, con
     w.value("nodes", r.nodes);
     w.value("validity_checks", r.validityChecks);
     w.value("M", r.M);
+    w.value("incumbent_improvements", r.improvements);
     w.value("optimal", r.status == SolverStatus::Optimal);
     w.milli("gap", r.gap);
     w.value("ties", int(r.ties.size()));

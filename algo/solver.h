@@ -85,6 +85,7 @@ struct SolverResult {
   int64_t nodes = 0;                    // nodes popped / BIP solves
   int64_t validityChecks = 0;           // oracle calls
   int64_t M = 0;                        // selections checked until the optimum was proven (paper's Table 1)
+  int64_t improvements = 0;             // bnb: better incumbents found by the cycle-exchange search
   std::vector<SelectionCut> cutPool;    // every cut known at the end (initial ones included)
   std::vector<SolverStep> steps;        // when recordSteps
 };

@@ -555,6 +555,7 @@ void BranchAndBound::improveIncumbent() {
   if (search_->run(oracle_, pool_, kSearchChecks, checks, stop) && search_->energy() < incumbentEnergy_) {
     incumbent_ = search_->selection();
     incumbentEnergy_ = search_->energy();
+    ++result_.improvements;
     SolverStep step;
     step.fromSearch = true;
     step.valid = true;

@@ -132,7 +132,8 @@ TEST(Cli, SolveReportHasTheDocumentedFields) {
                           "\"separatrices\"", "\"patches\"", "\"energy\"", "\"candidates\"", "\"count\"", "\"wid0\"",
                           "\"wid_pos\"", "\"sta_left\"", "\"sta_right\"", "\"timings_ms\"", "\"load\"", "\"topology\"",
                           "\"sta\"", "\"total\"", "\"solver\"", "\"method\"", "\"alpha\"", "\"relaxations\"",
-                          "\"nodes\"", "\"validity_checks\"", "\"M\"", "\"optimal\"", "\"gap\"", "\"ties\"",
+                          "\"nodes\"", "\"validity_checks\"", "\"M\"", "\"incumbent_improvements\"",
+                          "\"optimal\"", "\"gap\"", "\"ties\"",
                           "\"status\"", "\"layout\"", "\"crossings\"", "\"valid\"", "\"solve\"", "\"validate\""})
     EXPECT_NE(r.out.find(key), std::string::npos) << key;
   EXPECT_EQ(r.out.front(), '{');

@@ -235,6 +235,9 @@ TEST(CycleSearch, ImprovesTheIncumbentWhenTheSearchStopsAtANodeLimit) {
     return st.fromSearch && st.valid && st.selection == res.best && st.bound == res.energy;
   });
   EXPECT_TRUE(found != res.steps.end());
+  EXPECT_GE(res.improvements, 1);
+  EXPECT_EQ(res.improvements, std::count_if(res.steps.begin(), res.steps.end(),
+                                            [](const ql::SolverStep& st) { return st.fromSearch; }));
   EXPECT_EQ(res.gap, res.energy - std::stoll(res.failure.substr(res.failure.find("least open bound ") + 17)));
   o.improveEvery = 0;
   auto plain = ql::solveLayout(p, oracle, o);
