@@ -2,6 +2,9 @@
 // enumeration of their perfect matchings, and validity rules made of forbidden subsets.
 #pragma once
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <thread>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -121,6 +124,27 @@ inline Selection heaviestValid(const ql::LayoutProblem& p, const std::vector<Sel
   for (const auto& m : matchings)
     if (rule.valid(m) && (best.empty() || energyOf(p, m) > energyOf(p, best))) best = m;
   return best;
+}
+
+// Solves on a thread, sets `cancel` after `afterMs` milliseconds, and returns how long the solve took to end after
+// the cancel (it is waited for 5 s at most, then joined); `endedEarly` says whether it ended before the cancel.
+inline double cancelLatencyMs(const ql::LayoutProblem& p, const ql::SelectionOracle& oracle, ql::SolverOptions o,
+                              std::atomic<bool>& cancel, int afterMs, ql::SolverResult& res, bool& endedEarly) {
+  o.cancel = &cancel;
+  std::atomic<bool> done{false};
+  std::thread worker([&] {
+    res = ql::solveLayout(p, oracle, o);
+    done = true;
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(afterMs));
+  endedEarly = done.load();
+  auto t0 = std::chrono::steady_clock::now();
+  cancel = true;
+  while (!done.load() && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5))
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  worker.join();
+  return ms;
 }
 
 } // namespace testing

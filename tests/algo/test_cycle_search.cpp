@@ -267,21 +267,10 @@ TEST(CycleSearch, CancelStopsWithin50MillisecondsDuringASlice) {
   SolverOptions o;
   o.incumbent = start;
   o.improveEvery = 1;
-  o.cancel = &cancel;
   ql::SolverResult res;
-  std::atomic<bool> done{false};
-  std::thread worker([&] {
-    res = ql::solveLayout(p, slow, o);
-    done = true;
-  });
-  std::this_thread::sleep_for(std::chrono::milliseconds(60));
-  EXPECT_FALSE(done.load()) << "the solve ended before the cancel";
-  auto t0 = std::chrono::steady_clock::now();
-  cancel = true;
-  while (!done.load() && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5))
-    std::this_thread::sleep_for(std::chrono::microseconds(200));
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  worker.join();
+  bool endedEarly = false;
+  const double ms = cancelLatencyMs(p, slow, o, cancel, 60, res, endedEarly);
+  EXPECT_FALSE(endedEarly) << "the solve ended before the cancel";
   EXPECT_LT(ms, 50.0);
   EXPECT_EQ(res.status, SolverStatus::Cancelled);
   EXPECT_EQ(res.energy, energyOf(p, start)) << "the incumbent is kept";

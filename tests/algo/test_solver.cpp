@@ -439,21 +439,10 @@ TEST(Solver, CancelStopsWithin50Milliseconds) {
     std::atomic<bool> cancel{false};
     SolverOptions o;
     o.method = m;
-    o.cancel = &cancel;
     SolverResult res;
-    std::atomic<bool> done{false};
-    std::thread worker([&] {
-      res = ql::solveLayout(p, never, o);
-      done = true;
-    });
-    std::this_thread::sleep_for(std::chrono::milliseconds(40));
-    EXPECT_FALSE(done.load()) << "the solve ended before the cancel";
-    auto t0 = std::chrono::steady_clock::now();
-    cancel = true;
-    while (!done.load() && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5))
-      std::this_thread::sleep_for(std::chrono::microseconds(200));
-    double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    worker.join();
+    bool endedEarly = false;
+    const double ms = cancelLatencyMs(p, never, o, cancel, 40, res, endedEarly);
+    EXPECT_FALSE(endedEarly) << "the solve ended before the cancel";
     EXPECT_LT(ms, 50.0) << ql::toString(m);
     EXPECT_EQ(res.status, SolverStatus::Cancelled) << ql::toString(m);
     EXPECT_GT(res.validityChecks, 0);
