@@ -274,7 +274,8 @@ TEST(CycleSearch, CancelStopsWithin50MillisecondsDuringASlice) {
   EXPECT_LT(ms, 50.0);
   EXPECT_EQ(res.status, SolverStatus::Cancelled);
   EXPECT_EQ(res.energy, energyOf(p, start)) << "the incumbent is kept";
-  EXPECT_GT(calls.load(), 10);
+  EXPECT_GT(res.validityChecks, res.nodes) << "the search was running (the tree asks once per node at most)";
+  EXPECT_EQ(res.validityChecks, calls.load());
 }
 
 } // namespace
