@@ -120,8 +120,16 @@ bool CycleExchangeSearch::run(const SelectionOracle& oracle, CutPool& pool, int 
       if (std::find(m.out.begin(), m.out.end(), id) == m.out.end()) trial.push_back(id);
     trial.insert(trial.end(), m.in.begin(), m.in.end());
     std::sort(trial.begin(), trial.end());
+    // The current selection is valid, so it breaks no pooled cut: only cuts with an entering candidate in S or a
+    // leaving one in C can be broken by the trial.
     for (int id : trial) member_[id] = 1;
-    const bool rejected = !pool.violated(trial, member_).empty();
+    bool rejected = false;
+    for (int id : m.in)
+      for (int k : pool.withInS(id))
+        rejected = rejected || violates(pool.cuts()[k], member_);
+    for (int id : m.out)
+      for (int k : pool.withInC(id))
+        rejected = rejected || violates(pool.cuts()[k], member_);
     for (int id : trial) member_[id] = 0;
     if (rejected) continue;
     ++spent;

@@ -24,7 +24,8 @@ struct CycleSearchOptions {
 
 class CycleExchangeSearch {
 public:
-  // `start` is a valid selection that respects the fixings of `options`.
+  // `start` is a valid selection that respects the fixings of `options` (so it breaks no valid cut: exchanges are
+  // checked against the pool only through the cuts they can newly break).
   CycleExchangeSearch(const LayoutProblem& problem, const SolverOptions& options, std::vector<int> start,
                       const CycleSearchOptions& searchOptions = {});
 

@@ -114,10 +114,12 @@ TEST(CycleSearch, KeepsTheFixingsAndSkipsPooledCuts) {
     o.forceIn = {start[0]};
     for (int id = 0; id < int(p.candidates.size()); ++id)
       if (!contains(start, id) && o.forceOut.size() < 3) o.forceOut.push_back(id);
-    // A pooled cut forbids a random pair; the oracle accepts everything.
+    // A pooled cut forbids a random pair that the start does not hold (the start is valid); the oracle accepts
+    // everything.
     CutPool pool(int(p.candidates.size()));
     const int x = int(rng() % p.candidates.size()), y = int(rng() % p.candidates.size());
-    if (x != y) pool.add({{x, y}, {}});
+    const bool cut = x != y && !(contains(start, x) && contains(start, y));
+    if (cut) pool.add({{x, y}, {}});
     CycleExchangeSearch search(p, o, start);
     std::vector<Selection> asked;
     int64_t checks = 0;
@@ -125,7 +127,7 @@ TEST(CycleSearch, KeepsTheFixingsAndSkipsPooledCuts) {
     for (const auto& s : asked) {
       EXPECT_TRUE(contains(s, o.forceIn[0])) << "trial " << trial;
       for (int id : o.forceOut) EXPECT_FALSE(contains(s, id)) << "trial " << trial;
-      if (x != y) {
+      if (cut) {
         EXPECT_FALSE(contains(s, x) && contains(s, y)) << "trial " << trial << ": a pooled cut was asked";
       }
     }
