@@ -360,10 +360,12 @@ bool BranchAndBound::evaluate(MatchingResult r, std::shared_ptr<const FixLink> f
     }
     costs.push_back({k, cost});
   }
-  // Count a set of pairwise apart cuts, dearest first (then in pool order: deterministic).
+  // Count a set of pairwise apart cuts, dearest first (then in pool order: deterministic); an unbreakable cut
+  // leaves nothing to count.
+  if (!breakable) costs.clear();
   std::stable_sort(costs.begin(), costs.end(), [](const BoundCut& x, const BoundCut& y) { return x.cost4 > y.cost4; });
   for (const BoundCut& bc : costs) {
-    if (!breakable || bc.cost4 == 0) break;
+    if (bc.cost4 == 0) break; // the rest add nothing and would only block others
     const SelectionCut& cut = pool_.cuts()[bc.cut];
     bool apart = true;
     auto visit = [&](int port) {

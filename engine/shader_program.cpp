@@ -9,6 +9,16 @@
 namespace ql {
 namespace {
 
+// The info log of a shader or a program (getIv / getLog: the matching glGet*iv and glGet*InfoLog).
+template <class GetIv, class GetLog>
+std::string infoLog(GetIv getIv, GetLog getLog, GLuint object) {
+  GLint len = 0;
+  getIv(object, GL_INFO_LOG_LENGTH, &len);
+  std::vector<char> log(size_t(len > 1 ? len : 1), '\0');
+  getLog(object, GLsizei(log.size()), nullptr, log.data());
+  return std::string(log.data());
+}
+
 GLuint compile(const GlFunctions& gl, GLenum type, const std::string& name) {
   const std::string& text = shaderSource(name);
   GLuint shader = gl.CreateShader(type);
@@ -18,12 +28,9 @@ GLuint compile(const GlFunctions& gl, GLenum type, const std::string& name) {
   GLint ok = 0;
   gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
   if (!ok) {
-    GLint len = 0;
-    gl.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &len);
-    std::vector<char> log(size_t(len > 1 ? len : 1), '\0');
-    gl.GetShaderInfoLog(shader, GLsizei(log.size()), nullptr, log.data());
+    const std::string log = infoLog(gl.GetShaderiv, gl.GetShaderInfoLog, shader);
     gl.DeleteShader(shader);
-    throw std::runtime_error("shader " + name + " does not compile: " + std::string(log.data()));
+    throw std::runtime_error("shader " + name + " does not compile: " + log);
   }
   return shader;
 }
@@ -52,12 +59,9 @@ ShaderProgram::ShaderProgram(const GlFunctions& gl, const std::string& vert, con
   GLint ok = 0;
   gl.GetProgramiv(program_, GL_LINK_STATUS, &ok);
   if (!ok) {
-    GLint len = 0;
-    gl.GetProgramiv(program_, GL_INFO_LOG_LENGTH, &len);
-    std::vector<char> log(size_t(len > 1 ? len : 1), '\0');
-    gl.GetProgramInfoLog(program_, GLsizei(log.size()), nullptr, log.data());
+    const std::string log = infoLog(gl.GetProgramiv, gl.GetProgramInfoLog, program_);
     gl.DeleteProgram(program_);
-    throw std::runtime_error("program " + vert + "+" + frag + " does not link: " + std::string(log.data()));
+    throw std::runtime_error("program " + vert + "+" + frag + " does not link: " + log);
   }
 }
 
