@@ -49,6 +49,7 @@ struct FixLink {
 // out; child |S| + j fixes all of S in, C[0..j) out and C[j] in. S and C hold only members not yet fixed.
 struct Branching {
   std::shared_ptr<const FixLink> parent;
+  int64_t parentOrder = -1; // the branched node: its relaxation's state starts the children's
   std::shared_ptr<const std::vector<int>> S, C;
   std::vector<std::pair<int64_t, int>> queue; // (lower bound, child index) of the children to make, ascending
 
@@ -319,6 +320,7 @@ bool BranchAndBound::evaluate(MatchingResult r, std::shared_ptr<const FixLink> f
   node.matching = std::move(r.edges);
   node.alt.resize(node.matching.size());
   rcOwner_ = node.order;
+  relaxation_.remember(node.order); // its children's relaxations start from this one's state
   // To drop s = uv, a matching must cover u and v by other usable edges: one u-v edge, or one at each end.
   for (size_t i = 0; i < node.matching.size(); ++i) {
     const int s = node.matching[i];
@@ -393,6 +395,7 @@ std::shared_ptr<Branching> BranchAndBound::plan(const Node& node, const std::vec
                                                 int poolIndex) const {
   auto b = std::make_shared<Branching>();
   b->parent = node.fix;
+  b->parentOrder = node.order;
   auto freeS = std::make_shared<std::vector<int>>();
   auto freeC = std::make_shared<std::vector<int>>();
   for (int s : S)
@@ -542,6 +545,7 @@ bool BranchAndBound::nextChild(Node& gen, Node& child) {
   if (gen.next < int(b.queue.size())) gen.bound = b.queue[gen.next].first;
   loadFixings(link.get());
   if (!propagate()) return false;
+  relaxation_.startFrom(b.parentOrder);
   MatchingResult r = relax();
   if (!r.feasible || !evaluate(std::move(r), std::move(link), child)) return false;
   // The child's valid selections also lie below the generator: its bound is at least the generator's.

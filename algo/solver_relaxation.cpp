@@ -3,11 +3,13 @@
 
 #include <algorithm>
 #include <string>
+#include <unordered_map>
 
 #include <lemon/matching.h>
 #include <lemon/smart_graph.h>
 
 #include "algo/error.h"
+#include "algo/matching_warm.h"
 
 namespace ql {
 
@@ -42,8 +44,16 @@ struct MatchingRelaxation::Impl {
   bool usable = true;                // big fits comfortably in int64 (else solve() falls back to rebuilding)
   std::vector<int> adjStart, adj;    // node -> incident edge ids
   std::vector<int> stamp;            // scratch for blossom membership
+  WarmFractionalMatching warm;       // tried first: integral on most relaxations, and far cheaper than a rerun
+  std::vector<char> usableEdge;      // scratch: the edges the fixings leave usable
+  Stats stats;
+  // Kept states: a ring of snapshots, and the slot of each key.
+  std::vector<WarmFractionalMatching::Snapshot> ring;
+  std::vector<int64_t> ringKey;
+  std::unordered_map<int64_t, int> slotOf;
+  size_t ringNext = 0;
 
-  Impl(int n, const std::vector<MatchingEdge>& e) : numNodes(n), edges(e) {
+  Impl(int n, const std::vector<MatchingEdge>& e) : numNodes(n), edges(e), warm(n, e) {
     int64_t total = 0;
     for (const MatchingEdge& x : e) {
       const int64_t a = x.weight < 0 ? -x.weight : x.weight;
@@ -77,6 +87,36 @@ MatchingRelaxation::MatchingRelaxation(int numNodes, const std::vector<MatchingE
 
 MatchingRelaxation::~MatchingRelaxation() = default;
 
+void MatchingRelaxation::remember(int64_t key) {
+  Impl& d = *impl_;
+  if (d.ring.empty()) {
+    // About 8 MB of snapshots (20 bytes per node each), at least 16 and at most 4096 of them.
+    const size_t perSnapshot = 20 * size_t(std::max(1, d.numNodes));
+    const size_t count = std::max<size_t>(16, std::min<size_t>(65536, (size_t(64) << 20) / perSnapshot));
+    d.ring.resize(count);
+    d.ringKey.assign(count, -1);
+  }
+  const size_t slot = d.ringNext;
+  d.ringNext = (d.ringNext + 1) % d.ring.size();
+  if (d.ringKey[slot] >= 0) d.slotOf.erase(d.ringKey[slot]);
+  d.warm.save(d.ring[slot]);
+  d.ringKey[slot] = key;
+  d.slotOf[key] = int(slot);
+}
+
+void MatchingRelaxation::startFrom(int64_t key) {
+  Impl& d = *impl_;
+  auto it = d.slotOf.find(key);
+  if (it != d.slotOf.end()) d.warm.load(d.ring[it->second]);
+  else ++d.stats.misses;
+}
+
+MatchingRelaxation::Stats MatchingRelaxation::stats() const {
+  Stats s = impl_->stats;
+  s.augmentations = impl_->warm.augmentations();
+  return s;
+}
+
 MatchingResult MatchingRelaxation::solve(const std::vector<char>& fixState, std::vector<int64_t>* reducedCost4) {
   Impl& d = *impl_;
   const int m = int(d.edges.size());
@@ -103,6 +143,23 @@ MatchingResult MatchingRelaxation::solve(const std::vector<char>& fixState, std:
     result.feasible = true;
     if (reducedCost4) reducedCost4->assign(m, -1);
     return result;
+  }
+  // The warm fractional matching first; LEMON's integral one when its optimum has an odd cycle.
+  d.usableEdge.resize(m);
+  for (int i = 0; i < m; ++i) {
+    const MatchingEdge& e = d.edges[i];
+    d.usableEdge[i] = fixState[i] == 1 || (fixState[i] == 0 && !covered[e.a] && !covered[e.b]);
+  }
+  switch (d.warm.solve(d.usableEdge, result, reducedCost4)) {
+  case WarmFractionalMatching::Outcome::Integral:
+    ++d.stats.warm;
+    return result;
+  case WarmFractionalMatching::Outcome::Infeasible:
+    ++d.stats.warm;
+    return MatchingResult();
+  case WarmFractionalMatching::Outcome::OddCycle:
+    ++d.stats.integral;
+    break;
   }
   for (int i = 0; i < m; ++i) {
     const int64_t w = d.edges[i].weight;

@@ -16,12 +16,14 @@ MatchingResult minWeightPerfectMatchingWithDuals(int numNodes, const std::vector
                                                  const std::vector<char>* allowed, const std::vector<int>* forced,
                                                  std::vector<int64_t>* reducedCost4);
 
-// The same relaxation solved again and again on one graph under changing fixings: the LEMON graph and algorithm
-// are built once and a fixing is applied as a weight (forced: a bonus, forbidden: a penalty, both larger than
-// twice the total weight, so that a matching honouring the fixings wins whenever one exists). Measured (CPU,
-// without reduced costs) against rebuilding the compacted graph per call: 0.11 against 0.15 ms on 112 nodes /
-// 381 edges, 5.3 against 6.0 ms on 2000 / 10000; a branch-and-bound node on fandisk_bommes_quad went from 0.14
-// to 0.095 ms. Keeps a reference to `edges` (they must outlive it). Not thread-safe (one per solve).
+// The same relaxation solved again and again on one graph under changing fixings. Each solve first asks the warm
+// fractional matching (matching_warm.h), started from the state of the last solve or of a remembered one (a
+// branch-and-bound child from its parent's): a few augmenting paths instead of a solve from scratch. Only when the
+// fractional optimum has an odd cycle does LEMON solve the integral problem; its graph and algorithm are built
+// once and a fixing is applied as a weight (forced: a bonus, forbidden: a penalty, both larger than twice the
+// total weight, so that a matching honouring the fixings wins whenever one exists). Measured on bunny_qf_1k
+// (136 ports, 376 candidates, 10 s): 64% of the solves answered warm, 5 augmenting paths each; 62.7k -> 91k
+// branch-and-bound nodes in 10 s. Keeps a reference to `edges` (they must outlive it). Not thread-safe.
 class MatchingRelaxation {
 public:
   MatchingRelaxation(int numNodes, const std::vector<MatchingEdge>& edges);
@@ -32,6 +34,21 @@ public:
   // Solves under fixState (per edge: 0 free, 1 forced, 2 forbidden); reducedCost4 as in
   // minWeightPerfectMatchingWithDuals (optional).
   MatchingResult solve(const std::vector<char>& fixState, std::vector<int64_t>* reducedCost4);
+
+  // Keeps the state of the last solve under `key` (a few thousand are kept, the oldest dropped first); startFrom
+  // makes the next solve start from the state kept under `key`, when it is still kept. Only speed depends on it:
+  // the weight and feasibility of a solve do not (which optimal matching comes out may).
+  void remember(int64_t key);
+  void startFrom(int64_t key);
+
+  // How the solves were answered: by the warm fractional matching (integral, or no perfect matching at all), or
+  // by LEMON's integral matching (the fractional optimum had an odd cycle).
+  struct Stats {
+    int64_t warm = 0, integral = 0;
+    int64_t augmentations = 0; // shortest augmenting paths of the warm matching
+    int64_t misses = 0;        // startFrom calls whose state was no longer kept
+  };
+  Stats stats() const;
 
 private:
   struct Impl;

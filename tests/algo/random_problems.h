@@ -3,6 +3,7 @@
 #pragma once
 #include <algorithm>
 #include <atomic>
+#include <functional>
 #include <chrono>
 #include <thread>
 #include <cstdint>
@@ -129,7 +130,8 @@ inline Selection heaviestValid(const ql::LayoutProblem& p, const std::vector<Sel
 // Solves on a thread, sets `cancel` after `afterMs` milliseconds, and returns how long the solve took to end after
 // the cancel (it is waited for 5 s at most, then joined); `endedEarly` says whether it ended before the cancel.
 inline double cancelLatencyMs(const ql::LayoutProblem& p, const ql::SelectionOracle& oracle, ql::SolverOptions o,
-                              std::atomic<bool>& cancel, int afterMs, ql::SolverResult& res, bool& endedEarly) {
+                              std::atomic<bool>& cancel, int afterMs, ql::SolverResult& res, bool& endedEarly,
+                              const std::function<bool()>& ready = {}) {
   o.cancel = &cancel;
   std::atomic<bool> done{false};
   std::thread worker([&] {
@@ -137,6 +139,9 @@ inline double cancelLatencyMs(const ql::LayoutProblem& p, const ql::SelectionOra
     done = true;
   });
   std::this_thread::sleep_for(std::chrono::milliseconds(afterMs));
+  // On a loaded machine the solve may not have reached the state the test cancels in yet: wait for it.
+  for (int i = 0; ready && !ready() && !done.load() && i < 5000; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   endedEarly = done.load();
   auto t0 = std::chrono::steady_clock::now();
   cancel = true;

@@ -271,7 +271,8 @@ TEST(CycleSearch, CancelStopsWithin50MillisecondsDuringASlice) {
   o.improveEvery = 1;
   ql::SolverResult res;
   bool endedEarly = false;
-  const double ms = cancelLatencyMs(p, slow, o, cancel, 60, res, endedEarly);
+  // Cancel once the search is running (its calls follow the root's one), not after a fixed time only.
+  const double ms = cancelLatencyMs(p, slow, o, cancel, 60, res, endedEarly, [&] { return calls.load() >= 3; });
   EXPECT_FALSE(endedEarly) << "the solve ended before the cancel";
   EXPECT_LT(ms, 50.0);
   EXPECT_EQ(res.status, SolverStatus::Cancelled);

@@ -9,6 +9,7 @@
 
 #include "algo/error.h"
 #include "algo/matching.h"
+#include "algo/matching_warm.h"
 #include "algo/solver_relaxation.h"
 
 namespace {
@@ -272,6 +273,107 @@ TEST(Matching, ReusedRelaxationAgreesWithTheStatelessMatching) {
   }
   EXPECT_GT(feasible, 300);
   EXPECT_GT(solves - feasible, 300);
+}
+
+TEST(Matching, WarmFractionalMatchingIsExactWhenItAnswers) {
+  // One warm matching per graph, solved under a sequence of random usable sets (and now and then from a saved
+  // state): when it answers Integral the matching is optimal (brute force) and its reduced costs bound every
+  // matching; Infeasible only when no perfect matching exists. All three outcomes must occur.
+  std::mt19937 rng(8642);
+  int integral = 0, infeasible = 0, odd = 0;
+  for (int graph = 0; graph < 250; ++graph) {
+    const int n = 2 * std::uniform_int_distribution<int>(1, 5)(rng);
+    const int m = std::uniform_int_distribution<int>(n, 4 * n)(rng);
+    auto edges = randomEdges(rng, n, m, graph % 2 ? 5 : 90);
+    ql::WarmFractionalMatching warm(n, edges);
+    ql::WarmFractionalMatching::Snapshot saved;
+    bool haveSaved = false;
+    for (int round = 0; round < 12; ++round) {
+      std::vector<char> usable(m, 1);
+      for (auto& u : usable) u = std::uniform_int_distribution<int>(0, 4)(rng) != 0;
+      if (haveSaved && round % 3 == 0) warm.load(saved);
+      MatchingResult r;
+      std::vector<int64_t> rc;
+      const auto outcome = warm.solve(usable, r, &rc);
+      if (round % 4 == 1) warm.save(saved), haveSaved = true;
+      const int64_t best = bruteForce(n, edges, usable, {});
+      if (outcome == ql::WarmFractionalMatching::Outcome::Infeasible) {
+        ++infeasible;
+        EXPECT_EQ(best, kNone) << "graph " << graph << " round " << round;
+        continue;
+      }
+      if (outcome == ql::WarmFractionalMatching::Outcome::OddCycle) {
+        ++odd;
+        continue;
+      }
+      ++integral;
+      ASSERT_NE(best, kNone);
+      EXPECT_EQ(r.weight, best) << "graph " << graph << " round " << round;
+      expectConsistent(n, edges, usable, {}, r);
+      std::vector<char> used(n, 0);
+      std::vector<int> cur;
+      std::vector<std::vector<int>> all;
+      allMatchings(n, edges, usable, used, cur, all);
+      for (const auto& mm : all) {
+        int64_t w = 0, sum = 0;
+        for (int id : mm) {
+          w += edges[id].weight;
+          ASSERT_GE(rc[id], 0);
+          sum += rc[id];
+        }
+        EXPECT_GE(w, r.weight + (sum + 3) / 4);
+      }
+      for (int id = 0; id < m; ++id)
+        if (!usable[id]) {
+          EXPECT_EQ(rc[id], -1);
+        }
+    }
+  }
+  EXPECT_GT(integral, 1000);
+  EXPECT_GT(infeasible, 100);
+  EXPECT_GT(odd, 20);
+}
+
+TEST(Matching, RelaxationStartedFromKeptStatesAgreesWithTheStatelessMatching) {
+  // The branch-and-bound's use: remember a solve under a key, start later solves from it. Same weights and
+  // feasibility as the stateless matching, on graphs large enough for both the warm answer and LEMON's.
+  std::mt19937 rng(97531);
+  int64_t solves = 0;
+  ql::MatchingRelaxation::Stats total;
+  for (int graph = 0; graph < 40; ++graph) {
+    const int n = 2 * std::uniform_int_distribution<int>(6, 30)(rng);
+    const int m = std::uniform_int_distribution<int>(2 * n, 5 * n)(rng);
+    auto edges = randomEdges(rng, n, m, 1000);
+    ql::MatchingRelaxation relaxation(n, edges);
+    for (int round = 0; round < 30; ++round) {
+      std::vector<char> fix(m, 0);
+      for (auto& f : fix) {
+        const int r = std::uniform_int_distribution<int>(0, 19)(rng);
+        f = r == 0 ? 1 : r <= 3 ? 2 : 0;
+      }
+      std::vector<char> allowed(m, 1);
+      std::vector<int> forced;
+      for (int i = 0; i < m; ++i) {
+        if (fix[i] == 2) allowed[i] = 0;
+        if (fix[i] == 1) forced.push_back(i);
+      }
+      if (round > 0) relaxation.startFrom(std::uniform_int_distribution<int>(0, round - 1)(rng));
+      auto r = relaxation.solve(fix, nullptr);
+      relaxation.remember(round);
+      auto expected = ql::minWeightPerfectMatching(n, edges, &allowed, &forced);
+      ++solves;
+      ASSERT_EQ(r.feasible, expected.feasible) << "graph " << graph << " round " << round;
+      if (!r.feasible) continue;
+      EXPECT_EQ(r.weight, expected.weight) << "graph " << graph << " round " << round;
+      expectConsistent(n, edges, allowed, forced, r);
+    }
+    const auto st = relaxation.stats();
+    total.warm += st.warm;
+    total.integral += st.integral;
+  }
+  EXPECT_LE(total.warm + total.integral, solves); // forced edges sharing a node are refused before either
+  EXPECT_GT(total.warm, 100) << "the warm matching answers most solves";
+  EXPECT_GT(total.integral, 5) << "odd cycles send some solves to LEMON";
 }
 
 TEST(Matching, ParallelEdgesPickTheLighter) {

@@ -1,0 +1,185 @@
+// WarmFractionalMatching: shortest augmenting paths on the bipartite double cover, repaired between solves.
+#include "algo/matching_warm.h"
+
+#include <algorithm>
+#include <climits>
+#include <functional>
+#include <queue>
+#include <utility>
+
+#include "algo/error.h"
+
+namespace ql {
+
+WarmFractionalMatching::WarmFractionalMatching(int numNodes, const std::vector<MatchingEdge>& edges)
+    : n_(numNodes), edges_(edges) {
+  adjStart_.assign(n_ + 1, 0);
+  for (const MatchingEdge& e : edges) ++adjStart_[e.a + 1], ++adjStart_[e.b + 1];
+  for (int v = 0; v < n_; ++v) adjStart_[v + 1] += adjStart_[v];
+  adj_.resize(2 * edges.size());
+  std::vector<int> fill(adjStart_.begin(), adjStart_.end() - 1);
+  for (size_t i = 0; i < edges.size(); ++i) {
+    adj_[fill[edges[i].a]++] = int(i);
+    adj_[fill[edges[i].b]++] = int(i);
+  }
+  matchLeft_.assign(n_, -1);
+  matchRight_.assign(n_, -1);
+  potLeft_.assign(n_, 0);
+  potRight_.assign(n_, 0);
+  distLeft_.assign(n_, 0);
+  distRight_.assign(n_, 0);
+  predRight_.assign(n_, -1);
+  stampLeft_.assign(n_, 0);
+  stampRight_.assign(n_, 0);
+  doneRight_.assign(n_, 0);
+}
+
+void WarmFractionalMatching::unmatchLeft(int left) {
+  const int e = matchLeft_[left];
+  if (e < 0) return;
+  matchRight_[other(e, left)] = -1;
+  matchLeft_[left] = -1;
+}
+
+bool WarmFractionalMatching::augment(int source, const std::vector<char>& usable) {
+  ++augmentations_;
+  if (++stamp_ == INT_MAX) {
+    std::fill(stampLeft_.begin(), stampLeft_.end(), 0);
+    std::fill(stampRight_.begin(), stampRight_.end(), 0);
+    std::fill(doneRight_.begin(), doneRight_.end(), 0);
+    stamp_ = 1;
+  }
+  seenLeft_.clear();
+  seenRight_.clear();
+  // Right nodes by tentative distance; a popped entry is final when its distance is still current.
+  using Entry = std::pair<int64_t, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+  auto scan = [&](int left, int64_t d) {
+    stampLeft_[left] = stamp_;
+    distLeft_[left] = d;
+    seenLeft_.push_back(left);
+    for (int k = adjStart_[left]; k < adjStart_[left + 1]; ++k) {
+      const int e = adj_[k];
+      if (!usable[e] || e == matchLeft_[left]) continue;
+      const int right = other(e, left);
+      const int64_t rc = reduced(e, left);
+      QL_ASSERT(rc >= 0, "warm matching: negative reduced cost on edge " + std::to_string(e));
+      const int64_t nd = d + rc;
+      if (stampRight_[right] != stamp_) {
+        stampRight_[right] = stamp_;
+        seenRight_.push_back(right);
+      } else if (distRight_[right] <= nd) {
+        continue;
+      }
+      distRight_[right] = nd;
+      predRight_[right] = e;
+      heap.emplace(nd, right);
+    }
+  };
+  auto done = [&](int right) { return doneRight_[right] == stamp_; };
+  scan(source, 0);
+  int target = -1;
+  int64_t reach = 0;
+  while (!heap.empty()) {
+    const auto [d, right] = heap.top();
+    heap.pop();
+    if (done(right) || d != distRight_[right]) continue;
+    doneRight_[right] = stamp_; // final: later entries for it are stale
+    if (matchRight_[right] < 0) {
+      target = right;
+      reach = d;
+      break;
+    }
+    scan(other(matchRight_[right], right), d);
+  }
+  if (target < 0) return false;
+  // Potentials: every node reached closer than the target moves by (reach - its distance); reduced costs stay
+  // >= 0 and the path becomes tight.
+  for (int left : seenLeft_)
+    if (distLeft_[left] < reach) potLeft_[left] += reach - distLeft_[left];
+  for (int right : seenRight_)
+    if (done(right) && distRight_[right] < reach) potRight_[right] -= reach - distRight_[right];
+  // Flip the path from the target back to the source.
+  for (int right = target;;) {
+    const int e = predRight_[right];
+    const int left = other(e, right);
+    const int before = matchLeft_[left];
+    matchLeft_[left] = e;
+    matchRight_[right] = e;
+    if (left == source) break;
+    right = other(before, left);
+  }
+  return true;
+}
+
+void WarmFractionalMatching::save(Snapshot& out) const {
+  out.matchLeft = matchLeft_;
+  out.potLeft = potLeft_;
+  out.potRight = potRight_;
+}
+
+void WarmFractionalMatching::load(const Snapshot& in) {
+  QL_ASSERT(int(in.matchLeft.size()) == n_, "warm matching: snapshot of another graph");
+  matchLeft_ = in.matchLeft;
+  potLeft_ = in.potLeft;
+  potRight_ = in.potRight;
+  std::fill(matchRight_.begin(), matchRight_.end(), -1);
+  for (int left = 0; left < n_; ++left)
+    if (matchLeft_[left] >= 0) matchRight_[other(matchLeft_[left], left)] = matchLeft_[left];
+}
+
+WarmFractionalMatching::Outcome WarmFractionalMatching::solve(const std::vector<char>& usable, MatchingResult& result,
+                                                             std::vector<int64_t>* reducedCost4) {
+  const int m = int(edges_.size());
+  QL_ASSERT(int(usable.size()) == m, "warm matching: usable flags size");
+  result = MatchingResult();
+  // Repairs: drop matched arcs that are no longer usable (or not tight: never after a solve of this graph); a left node with a usable arc below zero reduced cost
+  // lowers its potential to the least one and gives up its (now loose) matched arc.
+  for (int left = 0; left < n_; ++left) {
+    if (matchLeft_[left] >= 0 && (!usable[matchLeft_[left]] || reduced(matchLeft_[left], left) != 0))
+      unmatchLeft(left);
+    int64_t least = 0;
+    for (int k = adjStart_[left]; k < adjStart_[left + 1]; ++k)
+      if (usable[adj_[k]]) least = std::min(least, reduced(adj_[k], left));
+    if (least < 0) {
+      potLeft_[left] += least;
+      unmatchLeft(left);
+    }
+  }
+  for (int left = 0; left < n_; ++left)
+    if (matchLeft_[left] < 0 && !augment(left, usable)) return Outcome::Infeasible;
+
+  // Cycles of the double cover's matching, read as a permutation of the nodes.
+  std::vector<char> onCycle(n_, 0);
+  std::vector<int> cycle;
+  for (int start = 0; start < n_; ++start) {
+    if (onCycle[start]) continue;
+    cycle.clear();
+    for (int v = start; !onCycle[v]; v = other(matchLeft_[v], v)) {
+      onCycle[v] = 1;
+      cycle.push_back(v);
+    }
+    if (cycle.size() % 2 == 1) return Outcome::OddCycle;
+    // Even: the arcs at positions 0, 2, 4, ... (from the least node) are a matching of the cycle's nodes. A
+    // 2-cycle over two parallel edges keeps the arc of `start`, the lighter or equal one.
+    for (size_t i = 0; i < cycle.size(); i += 2) result.edges.push_back(matchLeft_[cycle[i]]);
+  }
+  std::sort(result.edges.begin(), result.edges.end());
+  int64_t dual = 0;
+  for (int v = 0; v < n_; ++v) dual += potLeft_[v] + potRight_[v];
+  for (int e : result.edges) result.weight += edges_[e].weight;
+  // The double cover's optimum is twice the fractional one; the half taken must reach it.
+  QL_ASSERT(2 * result.weight == dual, "warm matching: the rounded matching does not reach the fractional optimum");
+  result.feasible = true;
+  if (reducedCost4) {
+    std::vector<int64_t>& rc = *reducedCost4;
+    rc.assign(m, -1);
+    // With y_v = (left + right potential) / 2: rc(uv) = w - y_u - y_v = (arc u->v + arc v->u) / 2.
+    for (int e = 0; e < m; ++e)
+      if (usable[e]) rc[e] = 2 * (reduced(e, edges_[e].a) + reduced(e, edges_[e].b));
+    for (int e : result.edges) QL_ASSERT(rc[e] == 0, "warm matching: matched edge with positive reduced cost");
+  }
+  return Outcome::Integral;
+}
+
+} // namespace ql
