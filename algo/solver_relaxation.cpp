@@ -89,16 +89,20 @@ MatchingRelaxation::~MatchingRelaxation() = default;
 
 void MatchingRelaxation::remember(int64_t key) {
   Impl& d = *impl_;
-  if (d.ring.empty()) {
-    // About 8 MB of snapshots (20 bytes per node each), at least 16 and at most 4096 of them.
-    const size_t perSnapshot = 20 * size_t(std::max(1, d.numNodes));
-    const size_t count = std::max<size_t>(16, std::min<size_t>(65536, (size_t(64) << 20) / perSnapshot));
-    d.ring.resize(count);
-    d.ringKey.assign(count, -1);
+  // About 64 MB of snapshots at most (20 bytes per node each), at least 16 and at most 65536 of them; the ring
+  // grows as it is used (a small solve allocates little).
+  const size_t perSnapshot = 20 * size_t(std::max(1, d.numNodes));
+  const size_t capacity = std::max<size_t>(16, std::min<size_t>(65536, (size_t(64) << 20) / perSnapshot));
+  size_t slot;
+  if (d.ring.size() < capacity) {
+    slot = d.ring.size();
+    d.ring.emplace_back();
+    d.ringKey.push_back(-1);
+  } else {
+    slot = d.ringNext;
+    d.ringNext = (d.ringNext + 1) % capacity;
+    d.slotOf.erase(d.ringKey[slot]);
   }
-  const size_t slot = d.ringNext;
-  d.ringNext = (d.ringNext + 1) % d.ring.size();
-  if (d.ringKey[slot] >= 0) d.slotOf.erase(d.ringKey[slot]);
   d.warm.save(d.ring[slot]);
   d.ringKey[slot] = key;
   d.slotOf[key] = int(slot);

@@ -1,6 +1,7 @@
 // bench_solver: our branch-and-bound against the paper's GLPK no-good loop on the same meshes, in one run, plus
 // the whole pipeline after loading and a re-solve for a new alpha with the candidates reused.
-// Each solve has a time limit (environment QL_BENCH_TIME_LIMIT, seconds, default 60).
+// Each solve has a time limit (environment QL_BENCH_TIME_LIMIT, seconds, default 60). Solves shorter than 200 ms
+// are repeated and averaged, for both solvers alike; "pipeline" is the first (cold) solve after the stages.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -26,6 +27,26 @@ double timeLimit() {
   return s ? std::atof(s) : 60.0;
 }
 
+// Solves until at least `minMs` have passed (at least once) and returns the last solution, with the mean wall
+// time per solve (ms) and the mean of the solver's own time (solveMs) in `meanSolveMs`: one cold run of a
+// sub-millisecond solve measures page faults and first allocations more than the solver.
+ql::LayoutSolution timedSolve(const ql::LayoutPipeline& pl, int64_t alphaMilli, const ql::SolverOptions& o,
+                              double minMs, double& meanMs, double& meanSolveMs) {
+  ql::LayoutSolution sol;
+  double total = 0, solveTotal = 0;
+  int runs = 0;
+  do {
+    const auto t0 = std::chrono::steady_clock::now();
+    sol = pl.solve(alphaMilli, o);
+    total += msSince(t0);
+    solveTotal += sol.solveMs;
+    ++runs;
+  } while (total < minMs);
+  meanMs = total / runs;
+  meanSolveMs = solveTotal / runs;
+  return sol;
+}
+
 struct Case {
   std::string name;
   std::shared_ptr<const ql::Mesh> mesh;
@@ -39,17 +60,18 @@ void benchSolver(benchmark::State& state, const Case* c) {
     ql::SolverOptions o;
     o.timeLimitSeconds = timeLimit();
     o.maxTies = 1;
+    constexpr double kMinMs = 200; // repeat solves faster than this (same for both solvers)
+    double bnbMs = 0, bnbSolveMs = 0, resolveMs = 0, resolveSolveMs = 0, glpkMs = 0, glpkSolveMs = 0;
+    // The pipeline's first solve, alone: what a user waits for after loading.
     t0 = std::chrono::steady_clock::now();
-    ql::LayoutSolution ours = pl.solve(1000, o);
-    const double bnbMs = msSince(t0);
-    t0 = std::chrono::steady_clock::now();
-    ql::LayoutSolution again = pl.solve(2000, o);
-    const double resolveMs = msSince(t0);
+    ql::LayoutSolution first = pl.solve(1000, o);
+    const double firstMs = msSince(t0);
+    ql::LayoutSolution ours = timedSolve(pl, 1000, o, kMinMs, bnbMs, bnbSolveMs);
+    ql::LayoutSolution again = timedSolve(pl, 2000, o, kMinMs, resolveMs, resolveSolveMs);
     ql::SolverOptions g = o;
     g.method = ql::SolverMethod::GlpkNoGood;
-    t0 = std::chrono::steady_clock::now();
-    ql::LayoutSolution ref = pl.solve(1000, g);
-    const double glpkMs = msSince(t0);
+    ql::LayoutSolution ref = timedSolve(pl, 1000, g, kMinMs, glpkMs, glpkSolveMs);
+    (void)again;
     const bool bothOptimal =
         ours.solver.status == ql::SolverStatus::Optimal && ref.solver.status == ql::SolverStatus::Optimal;
     state.counters["faces"] = double(c->mesh->n_faces());
@@ -57,11 +79,16 @@ void benchSolver(benchmark::State& state, const Case* c) {
     state.counters["stages_ms"] = stagesMs;
     state.counters["bnb_ms"] = bnbMs;
     state.counters["bnb_optimal"] = ours.solver.status == ql::SolverStatus::Optimal;
-    state.counters["pipeline_ms"] = stagesMs + ours.solveMs + ours.validateMs;
+    state.counters["pipeline_ms"] = stagesMs + first.solveMs + first.validateMs;
+    state.counters["first_solve_ms"] = firstMs;
     state.counters["resolve_alpha2_ms"] = resolveMs;
     state.counters["glpk_ms"] = glpkMs;
     state.counters["glpk_optimal"] = ref.solver.status == ql::SolverStatus::Optimal;
     state.counters["glpk_over_bnb"] = bnbMs > 0 ? glpkMs / bnbMs : 0;
+    // The solvers alone (without the full arrangement of the result, which both then build the same way).
+    state.counters["bnb_solve_ms"] = bnbSolveMs;
+    state.counters["glpk_solve_ms"] = glpkSolveMs;
+    state.counters["glpk_over_bnb_solve"] = bnbSolveMs > 0 ? glpkSolveMs / bnbSolveMs : 0;
     state.counters["same_energy"] = bothOptimal ? double(ours.solver.energy == ref.solver.energy) : -1;
     state.counters["N2"] = ours.best() ? double(ours.best()->patches.size()) : 0;
     state.counters["bnb_M"] = double(ours.solver.M);
