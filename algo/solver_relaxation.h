@@ -35,7 +35,7 @@ public:
   // minWeightPerfectMatchingWithDuals (optional).
   MatchingResult solve(const std::vector<char>& fixState, std::vector<int64_t>* reducedCost4);
 
-  // Keeps the state of the last solve under `key` (a few thousand are kept, the oldest dropped first); startFrom
+  // Keeps the state of the last solve under `key` (up to about 64 MB of them, the oldest dropped first); startFrom
   // makes the next solve start from the state kept under `key`, when it is still kept. Only speed depends on it:
   // the weight and feasibility of a solve do not (which optimal matching comes out may).
   void remember(int64_t key);

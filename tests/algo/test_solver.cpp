@@ -407,6 +407,36 @@ TEST(Solver, PooledCutsRejectSelectionsWithoutTheOracle) {
   }
 }
 
+TEST(Solver, PropagationSettlesForcedChainsBeforeAnyRelaxation) {
+  // Ports 0..5. Forcing e0 = (0,1) in and the cut "not e0 and e1 together" leave port 2 only e3 = (2,4); then
+  // port 4 loses e2 = (4,5) and port 5 keeps only e4 = (3,5). Propagation settles all of it, so the first and
+  // only relaxation after the check of the user's fixings is the optimum {e0, e3, e4}; without it the cheapest
+  // matching with e0, {e0, e1, e2}, would come first and be rejected by the pool.
+  LayoutProblem p;
+  p.numPorts = 6;
+  p.candidates = {{0, 1, 1}, {2, 3, 1}, {4, 5, 1}, {2, 4, 5}, {3, 5, 5}, {0, 2, 1}};
+  SolverOptions o;
+  o.forceIn = {0};
+  o.initialCuts = {{{0, 1}, {}}};
+  o.recordSteps = true;
+  o.improveEvery = 0;
+  auto valid = [](const Selection&) { return SelectionCheck{true, {}}; };
+  auto res = ql::solveLayout(p, valid, o);
+  ASSERT_EQ(res.status, SolverStatus::Optimal);
+  EXPECT_EQ(res.best, (Selection{0, 3, 4}));
+  EXPECT_EQ(res.energy, 11);
+  EXPECT_EQ(res.relaxations, 2); // the fixings' own check (a perfect matching exists), then the root
+  ASSERT_EQ(res.steps.size(), 1u);
+  EXPECT_FALSE(res.steps[0].fromPool);
+
+  // One more cut, "not e3 and e4 together", leaves nothing: found by propagation alone, with no root relaxation.
+  o.initialCuts.push_back({{3, 4}, {}});
+  auto none = ql::solveLayout(p, valid, o);
+  EXPECT_EQ(none.status, SolverStatus::Infeasible) << none.failure;
+  EXPECT_EQ(none.relaxations, 1); // the fixings' own check only
+  EXPECT_TRUE(none.steps.empty());
+}
+
 TEST(Solver, OracleCutsAreReusedFromThePool) {
   // Forbidding candidate x alone: once the oracle reported {x}, every later matching with x is rejected by the pool.
   auto p = completeGraph(8);
