@@ -51,8 +51,9 @@ struct SolverStep {
   int64_t bound = 0;               // its energy
   bool valid = false;              // it is a quad layout
   bool fromPool = false;           // rejected by a pooled cut without building the arrangement
-  bool fromSearch = false;         // not a node: a better incumbent found by the cycle-exchange search (valid;
-                                   // bound is its energy)
+  bool fromSearch = false;         // not a node: a better incumbent found by a search (valid; bound is its
+                                   // energy): the cycle-exchange search, or
+  bool fromNeighbourhood = false;  // the neighbourhood search (solver_neighbourhood.h)
   std::vector<SelectionCut> cuts;  // the defects found (overlaps, bad patches)
 };
 
@@ -66,8 +67,9 @@ struct SolverOptions {
   std::vector<SelectionCut> initialCuts; // cuts known before solving (overlap pairs)
   bool useDefectCuts = true;       // glpk mode: add the oracle's cuts (true) or only Eqn. 4 no-goods (false)
   std::vector<int> incumbent;      // a valid selection known up front (the base complex), may be empty
-  int64_t improveEvery = 1024;     // bnb: popped nodes between two slices of the cycle-exchange search that
-                                   // improves the incumbent (solver_cycle_search.h); 0: never
+  int64_t improveEvery = 1024;     // bnb: popped nodes between two slices of the searches that improve the
+                                   // incumbent (the cycle-exchange search, then the neighbourhood search:
+                                   // solver_cycle_search.h, solver_neighbourhood.h); 0: never
   const std::atomic<bool>* cancel = nullptr;          // set to stop the solve (checked between steps)
   std::function<void(const SolverProgress&)> progress; // called now and then from the solving thread
   bool recordSteps = false;        // keep a SolverStep per examined selection
@@ -85,7 +87,7 @@ struct SolverResult {
   int64_t nodes = 0;                    // nodes popped / BIP solves
   int64_t validityChecks = 0;           // oracle calls
   int64_t M = 0;                        // selections checked until the optimum was proven (paper's Table 1)
-  int64_t improvements = 0;             // bnb: better incumbents found by the cycle-exchange search
+  int64_t improvements = 0;             // bnb: better incumbents found by the searches
   std::vector<SelectionCut> cutPool;    // every cut known at the end (initial ones included)
   std::vector<SolverStep> steps;        // when recordSteps
 };

@@ -22,6 +22,7 @@
 #include "algo/solver.h"
 #include "algo/solver_cycle_search.h"
 #include "algo/solver_internal.h"
+#include "algo/solver_neighbourhood.h"
 #include "algo/solver_relaxation.h"
 
 namespace ql {
@@ -30,6 +31,7 @@ namespace {
 
 constexpr int64_t kInf = INT64_MAX / 4;
 constexpr int kSearchChecks = 32; // oracle calls per slice of the cycle-exchange search
+constexpr int64_t kNeighbourhoodChecks = 48;// oracle calls per slice of the neighbourhood search (about)
 
 // ceil(x / 4) for x >= 0: reduced costs are scaled by 4.
 int64_t quarterUp(int64_t x) { return (x + 3) / 4; }
@@ -150,7 +152,9 @@ private:
   int64_t optimum_ = 0;
   bool tiesFull_ = false;
   std::unique_ptr<CycleExchangeSearch> search_; // improves the incumbent now and then (null without one)
-  int64_t nextSearch_ = 0;                       // node count at which the next slice of it runs
+  std::unique_ptr<NeighbourhoodSearch> lns_;     // takes over when the cycle search is exhausted (null: none)
+  int64_t nextSearch_ = 0;                       // node count at which the next slice of them runs
+  int64_t treeChecks_ = 0, treeChecksAtSlice_ = 0; // oracle calls of the tree itself: all, and at the last slice
 
   void push(Node node) {
     heap_.push_back(std::move(node));
@@ -499,6 +503,7 @@ std::shared_ptr<Branching> BranchAndBound::examine(const Node& node) {
 
   SelectionCheck check = oracle_(sel);
   ++result_.validityChecks;
+  ++treeChecks_;
   if (!optimal_) ++result_.M;
   step.valid = check.valid;
   step.cuts = check.cuts;
@@ -555,24 +560,49 @@ bool BranchAndBound::nextChild(Node& gen, Node& child) {
 
 
 void BranchAndBound::improveIncumbent() {
-  // The search's cuts enter the pool; a better layout becomes the incumbent (reported, and returned at a limit).
-  int64_t checks = 0;
-  auto stop = [this] { return control_.cancelled() || control_.timeUp(); }; // a slice may take many oracle calls
-  if (search_->run(oracle_, pool_, kSearchChecks, checks, stop) && search_->energy() < incumbentEnergy_) {
-    incumbent_ = search_->selection();
-    incumbentEnergy_ = search_->energy();
+  // The searches' cuts enter the pool; a better layout becomes the incumbent (reported, and returned at a limit).
+  auto better = [&](std::vector<int> selection, int64_t energy, bool neighbourhood) {
+    incumbent_ = std::move(selection);
+    incumbentEnergy_ = energy;
     ++result_.improvements;
     SolverStep step;
     step.fromSearch = true;
+    step.fromNeighbourhood = neighbourhood;
     step.valid = true;
     step.bound = incumbentEnergy_;
     if (options_.recordSteps) step.selection = incumbent_;
     recordStep(options_, result_, std::move(step));
     reportProgress(true);
+  };
+  if (search_) {
+    int64_t checks = 0;
+    auto stop = [this] { return control_.cancelled() || control_.timeUp(); }; // a slice may take many oracle calls
+    if (search_->run(oracle_, pool_, kSearchChecks, checks, stop) && search_->energy() < incumbentEnergy_)
+      better(search_->selection(), search_->energy(), false);
+    result_.validityChecks += checks;
+    result_.M += checks;
+    if (search_->exhausted()) search_.reset();
   }
-  result_.validityChecks += checks;
-  result_.M += checks;
-  if (search_->exhausted()) search_.reset();
+  // Neighbourhoods, about a quarter of the work: their sub-solves' nodes up to improveEvery / 4 per slice, and
+  // oracle calls up to kNeighbourhoodChecks plus those of the tree since the last slice (on large meshes one call
+  // costs as much as hundreds of nodes, and the tree mostly rejects its matchings by pooled cuts).
+  int64_t budget = std::max<int64_t>(1, options_.improveEvery / 2);
+  int64_t checksLeft = kNeighbourhoodChecks + (treeChecks_ - treeChecksAtSlice_);
+  while (lns_ && !lns_->exhausted() && budget > 0 && checksLeft > 0 && !control_.cancelled() && !control_.timeUp()) {
+    const double seconds = options_.timeLimitSeconds >= 0 ? control_.remainingMs() / 1000.0 : -1.0;
+    NeighbourhoodResult r = lns_->run(incumbent_, oracle_, pool_.cuts(), seconds);
+    for (SelectionCut& cut : r.cuts) pool_.add(std::move(cut));
+    result_.validityChecks += r.validityChecks;
+    result_.M += r.validityChecks;
+    budget -= std::max<int64_t>(1, r.nodes);
+    checksLeft -= r.validityChecks;
+    if (r.improved) {
+      better(std::move(r.selection), r.energy, true);
+      // Exchanges of short cycles may pay again from the new incumbent.
+      search_ = std::make_unique<CycleExchangeSearch>(problem_, options_, incumbent_);
+    }
+  }
+  treeChecksAtSlice_ = treeChecks_;
 }
 
 void BranchAndBound::reportProgress(bool force) {
@@ -614,6 +644,7 @@ SolverResult BranchAndBound::run() {
     incumbentEnergy_ = selectionEnergy(problem_, incumbent_);
     if (options_.improveEvery > 0) {
       search_ = std::make_unique<CycleExchangeSearch>(problem_, options_, incumbent_);
+      lns_ = std::make_unique<NeighbourhoodSearch>(problem_, options_);
       nextSearch_ = options_.improveEvery; // not at once: most easy problems are solved before
     }
   }
@@ -682,7 +713,7 @@ SolverResult BranchAndBound::run() {
     }
     ++result_.nodes;
     push(examine(ready));
-    if (!optimal_ && search_ && result_.nodes >= nextSearch_) {
+    if (!optimal_ && (search_ || (lns_ && !lns_->exhausted())) && result_.nodes >= nextSearch_) {
       nextSearch_ = result_.nodes + options_.improveEvery;
       improveIncumbent();
     }

@@ -432,7 +432,10 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
     const SolverStep& s = steps[size_t(k)];
     std::snprintf(buf, sizeof buf, "step %d of %d: %s %.3f%s, ", k, int(steps.size()),
                   s.fromSearch ? "incumbent" : "bound", double(s.bound) / 1000.0,
-                  s.fromPool ? " (rejected by a pooled cut)" : s.fromSearch ? " (cycle-exchange search)" : "");
+                  s.fromPool                ? " (rejected by a pooled cut)"
+                  : s.fromNeighbourhood     ? " (neighbourhood search)"
+                  : s.fromSearch            ? " (cycle-exchange search)"
+                                            : "");
     b.scene.caption = buf;
     b.addArrangement(pipe.arrangement(s.selection, true), true);
     break;

@@ -1,0 +1,164 @@
+// The neighbourhood search (solver_neighbourhood.h): what it frees, that what it returns is valid and cheaper,
+// that it finds exchanges the cycle search cannot, and the branch-and-bound with it against brute force.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+#include "algo/solver.h"
+#include "algo/solver_cycle_search.h"
+#include "algo/solver_internal.h"
+#include "algo/solver_neighbourhood.h"
+#include "random_problems.h"
+
+namespace {
+
+using ql::LayoutProblem;
+using ql::SelectionCheck;
+using ql::SolverOptions;
+using ql::SolverStatus;
+using ql::detail::NeighbourhoodOptions;
+using ql::detail::NeighbourhoodSearch;
+using namespace ql::testing;
+
+// Ports 0..2k-1 on a ring: the start pairs (0,1), (2,3), ... (weight 10 each); the alternative pairs (1,2), (3,4),
+// ..., (2k-1,0) (weight 5 each). The two differ by one alternating cycle of k candidates out and k in.
+LayoutProblem ring(int k) {
+  LayoutProblem p;
+  p.numPorts = 2 * k;
+  for (int i = 0; i < k; ++i) p.candidates.push_back({2 * i, 2 * i + 1, 10});
+  for (int i = 0; i < k; ++i) p.candidates.push_back({2 * i + 1, (2 * i + 2) % (2 * k), 5});
+  return p;
+}
+
+TEST(NeighbourhoodSearch, FreesTheNearestPortsAndTheirPartners) {
+  // Ring of 8 pairs; from port 0 the 3 nearest by energy are 0, 15 (weight 5) and 1 (weight 10); their partners in
+  // the start selection are 1, 14 and 0.
+  auto p = ring(8);
+  SolverOptions o;
+  NeighbourhoodSearch lns(p, o);
+  Selection start;
+  for (int i = 0; i < 8; ++i) start.push_back(i);
+  EXPECT_EQ(lns.neighbourhood(0, 3, start), (std::vector<int>{0, 1, 14, 15}));
+  EXPECT_EQ(lns.neighbourhood(0, 1, start), (std::vector<int>{0, 1}));
+  EXPECT_EQ(lns.neighbourhood(6, 100, start).size(), 16u) << "a size beyond the ports frees them all";
+}
+
+TEST(NeighbourhoodSearch, FindsALongExchangeThatTheCycleSearchCannot) {
+  // Only the start and the alternative are valid: the alternative differs by one cycle of 7 candidates out, beyond
+  // the cycle search's 5; a neighbourhood that frees every port finds it.
+  auto p = ring(7);
+  Selection start, alternative;
+  for (int i = 0; i < 7; ++i) start.push_back(i), alternative.push_back(7 + i);
+  auto oracle = [&](const Selection& s) { return SelectionCheck{s == start || s == alternative, {}}; };
+  SolverOptions o;
+  ql::detail::CutPool pool(int(p.candidates.size()));
+  ql::detail::CycleExchangeSearch cycles(p, o, start);
+  int64_t checks = 0;
+  while (!cycles.exhausted() && cycles.run(oracle, pool, 100, checks)) {
+  }
+  EXPECT_EQ(cycles.selection(), start) << "the cycle search has no exchange of 7";
+
+  NeighbourhoodOptions no;
+  no.firstSize = 4;
+  no.maxSize = 16;
+  NeighbourhoodSearch lns(p, o, no);
+  bool found = false;
+  while (!lns.exhausted() && !found) {
+    auto r = lns.run(start, oracle, {}, -1);
+    if (r.improved) {
+      EXPECT_EQ(r.selection, alternative);
+      EXPECT_EQ(r.energy, 35);
+      found = true;
+    }
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST(NeighbourhoodSearch, ReturnsOnlyCheaperValidSelectionsThatKeepTheFixings) {
+  std::mt19937 rng(4321);
+  int improvements = 0, optimaReached = 0, problems = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    auto p = randomProblem(rng, 2 * int(3 + rng() % 4), int(6 + rng() % 12), true, 9);
+    auto matchings = allPerfectMatchings(p);
+    auto rule = randomForbidden(rng, matchings, int(1 + rng() % 6));
+    Selection start = heaviestValid(p, matchings, rule);
+    if (start.empty()) continue;
+    SolverOptions o;
+    if (trial % 3 == 0) o.forceIn = {start[rng() % start.size()]};
+    int64_t best = energyOf(p, start);
+    for (const auto& m : matchings)
+      if (rule.valid(m) && std::all_of(o.forceIn.begin(), o.forceIn.end(), [&](int id) { return contains(m, id); }))
+        best = std::min(best, energyOf(p, m));
+    ++problems;
+    auto oracle = [&](const Selection& s) { return rule.check(s); };
+    NeighbourhoodOptions no;
+    no.firstSize = 2;
+    no.maxSize = 16; // up to every port: the last round solves the whole problem
+    no.nodeLimit = 100000;
+    NeighbourhoodSearch lns(p, o, no);
+    Selection current = start;
+    std::vector<ql::SelectionCut> pool;
+    while (!lns.exhausted()) {
+      auto r = lns.run(current, oracle, pool, -1);
+      pool.insert(pool.end(), r.cuts.begin(), r.cuts.end());
+      if (!r.improved) continue;
+      ++improvements;
+      ASSERT_TRUE(rule.valid(r.selection)) << "trial " << trial;
+      ASSERT_LT(r.energy, energyOf(p, current)) << "trial " << trial;
+      EXPECT_EQ(r.energy, energyOf(p, r.selection));
+      for (int id : o.forceIn) EXPECT_TRUE(contains(r.selection, id)) << "trial " << trial;
+      EXPECT_TRUE(std::find(matchings.begin(), matchings.end(), r.selection) != matchings.end());
+      current = r.selection;
+    }
+    // The last round frees every port with an unlimited sub-solve: what is left is the optimum.
+    EXPECT_EQ(energyOf(p, current), best) << "trial " << trial;
+    optimaReached += energyOf(p, current) == best;
+  }
+  EXPECT_GT(problems, 120);
+  EXPECT_GT(improvements, 40);
+  EXPECT_EQ(optimaReached, problems);
+}
+
+TEST(NeighbourhoodSearch, BranchAndBoundWithBothSearchesMatchesBruteForce) {
+  // Searches after every node: the optimum and every tie as by brute force.
+  std::mt19937 rng(2718);
+  int checked = 0, improved = 0, fromNeighbourhood = 0;
+  for (int trial = 0; trial < 250; ++trial) {
+    auto p = randomProblem(rng, 2 * int(3 + rng() % 4), int(6 + rng() % 14), true, 4);
+    auto matchings = allPerfectMatchings(p);
+    auto rule = randomForbidden(rng, matchings, int(1 + rng() % 8));
+    Selection start = heaviestValid(p, matchings, rule);
+    if (start.empty()) continue;
+    int64_t best = -1;
+    std::vector<Selection> ties;
+    for (const auto& m : matchings) {
+      if (!rule.valid(m)) continue;
+      const int64_t e = energyOf(p, m);
+      if (best < 0 || e < best) best = e, ties.clear();
+      if (e == best) ties.push_back(m);
+    }
+    std::sort(ties.begin(), ties.end());
+    SolverOptions o;
+    o.incumbent = start;
+    o.improveEvery = 1;
+    o.maxTies = 1000;
+    o.recordSteps = true;
+    auto res = ql::solveLayout(p, [&](const Selection& s) { return rule.check(s); }, o);
+    ASSERT_EQ(res.status, SolverStatus::Optimal) << "trial " << trial;
+    EXPECT_EQ(res.energy, best) << "trial " << trial;
+    auto got = res.ties;
+    std::sort(got.begin(), got.end());
+    EXPECT_EQ(got, ties) << "trial " << trial;
+    ++checked;
+    improved += res.improvements > 0;
+    fromNeighbourhood += std::count_if(res.steps.begin(), res.steps.end(),
+                                       [](const ql::SolverStep& st) { return st.fromNeighbourhood; });
+  }
+  EXPECT_GT(checked, 100);
+  EXPECT_GT(improved, 10);
+  EXPECT_GT(fromNeighbourhood, 3) << "the neighbourhood search improved some incumbents";
+}
+
+} // namespace
