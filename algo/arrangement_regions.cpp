@@ -27,6 +27,17 @@ int cornerIndexOf(const QuadTopology& t, int f, int h) {
 
 const Rat kHalf(1, 2);
 
+// regionOfCell_ of a dirty face: the face itself is not a cell, its cells have ids of their own.
+const int kSplitFace = -2;
+
+// 1 - s without a gcd: (d - n) / d is reduced when n / d is.
+Rat oneMinus(const Rat& s) {
+  Rat r;
+  r.n = s.d - s.n;
+  r.d = s.d;
+  return r;
+}
+
 } // namespace
 
 RegionFinder::RegionFinder(const Built& built) : b_(built) {
@@ -59,7 +70,7 @@ RegionFinder::RegionFinder(const Built& built) : b_(built) {
   }
   regionOfCell_.assign(t.numFaces + total, -1);
   for (const DirtyFace& df : dirty_)
-    regionOfCell_[df.face] = -2; // the face itself is not a cell
+    regionOfCell_[df.face] = kSplitFace;
   regionOfCycle_.assign(b_.cycles.size(), -1);
   for (const Touch& tc : b_.touches)
     addTouch(tc);
@@ -192,40 +203,114 @@ int RegionFinder::cellOf(const DirtyFace& df, const std::vector<int8_t>& s) cons
   return -1;
 }
 
+namespace {
+
+// A boundary point of the unit square as its side (0..3) and its parameter t in [0, 1) along that side: the
+// perimeter parameter side + t, ordered without arithmetic.
+struct SidePos {
+  int side = 0;
+  Rat t;
+};
+
+bool sidePosLess(const SidePos& a, const SidePos& b) {
+  return a.side != b.side ? a.side < b.side : a.t < b.t;
+}
+
+bool sameSidePos(const SidePos& a, const SidePos& b) {
+  return a.side == b.side && a.t == b.t; // reduced rationals: equal values have equal terms
+}
+
+// The side position of a boundary point (the same split as perimeterParam).
+SidePos sidePos(const FacePoint& p, int face) {
+  const Rat zero(0), one(1);
+  if (p.v == zero && p.u < one) return {0, p.u};
+  if (p.u == one && p.v < one) return {1, p.v};
+  if (p.v == one && p.u > zero) return {2, oneMinus(p.u)};
+  QL_ASSERT(p.u == zero, "chord end of face " + std::to_string(face) + " is not on the face boundary");
+  return {3, oneMinus(p.v)};
+}
+
+// (lo + hi) / 2 with a single reduction.
+Rat midpoint(const Rat& lo, const Rat& hi) {
+  return Rat::fromWide((__int128)lo.n * hi.d + (__int128)hi.n * lo.d, (__int128)2 * lo.d * hi.d);
+}
+
+} // namespace
+
+std::vector<std::pair<int, int>> RegionFinder::buildIntervals(DirtyFace& df) {
+  std::vector<SidePos> bounds;
+  for (int k = 0; k < 4; ++k)
+    bounds.push_back(SidePos{k, Rat(0)}); // every side starts an interval
+  for (int ci : df.chords) {
+    bounds.push_back(sidePos(b_.chords[ci].a, df.face));
+    bounds.push_back(sidePos(b_.chords[ci].b, df.face));
+  }
+  std::sort(bounds.begin(), bounds.end(), sidePosLess);
+  bounds.erase(std::unique(bounds.begin(), bounds.end(), sameSidePos), bounds.end());
+  const int nb = int(bounds.size());
+  df.intervals.resize(nb);
+  for (int k = 0; k < nb; ++k) {
+    Interval& iv = df.intervals[k];
+    const bool sameSide = k + 1 < nb && bounds[k + 1].side == bounds[k].side;
+    iv.side = bounds[k].side;
+    iv.lo = bounds[k].t;
+    iv.mid = midpoint(iv.lo, sameSide ? bounds[k + 1].t : Rat(1));
+    iv.corner = sign(iv.lo) == 0 ? iv.side : -1;
+  }
+  for (int k = nb - 1; k >= 0; --k)
+    df.firstOfSide[df.intervals[k].side] = k;
+  df.firstOfSide[4] = nb;
+  std::vector<std::pair<int, int>> ends; // per chord: the intervals starting at its two ends
+  for (int ci : df.chords) {
+    auto at = [&](const FacePoint& p) {
+      return int(std::lower_bound(bounds.begin(), bounds.end(), sidePos(p, df.face), sidePosLess) - bounds.begin());
+    };
+    ends.emplace_back(at(b_.chords[ci].a), at(b_.chords[ci].b));
+    QL_ASSERT(ends.back().first != ends.back().second,
+              "chord of face " + std::to_string(df.face) + " with both ends at one point");
+  }
+  return ends;
+}
+
 void RegionFinder::buildDirty(DirtyFace& df) {
+  const QuadTopology& t = *b_.topo;
   auto getCell = [&](const std::vector<int8_t>& s) {
     int c = cellOf(df, s);
     if (c >= 0) return c;
     df.cells.push_back(s);
     return int(df.cells.size()) - 1;
   };
-  for (int k = 0; k < 4; ++k)
-    df.bounds.push_back(Rat(k));
-  for (int ci : df.chords) {
-    df.bounds.push_back(perimeterParam(b_.chords[ci].a));
-    df.bounds.push_back(perimeterParam(b_.chords[ci].b));
-  }
-  std::sort(df.bounds.begin(), df.bounds.end());
-  df.bounds.erase(std::unique(df.bounds.begin(), df.bounds.end()), df.bounds.end());
-  const int nb = int(df.bounds.size());
-  for (int k = 0; k < nb; ++k) {
-    Rat hi = k + 1 < nb ? df.bounds[k + 1] : Rat(4);
-    Rat mid = (df.bounds[k] + hi) * kHalf;
-    int side = int(mid.n / mid.d);
-    df.subCell.push_back(getCell(signs(df, sidePoint(side, mid - Rat(side)), -1, 0)));
+  int h = t.faceHalfedge[df.face];
+  for (int k = 0; k < 4; ++k, h = t.next[h])
+    df.halfedges[k] = h;
+  const std::vector<std::pair<int, int>> ends = buildIntervals(df);
+  // The sign of chord a -> b on the boundary: the boundary runs counter-clockwise, so the intervals from a round to b
+  // lie on its right (-1), the others on its left (+1). No chord meets the inside of an interval.
+  std::vector<int8_t> s(df.chords.size());
+  for (int k = 0; k < int(df.intervals.size()); ++k) {
+    for (size_t i = 0; i < ends.size(); ++i) {
+      const int a = ends[i].first, b = ends[i].second;
+      const bool right = a < b ? (k >= a && k < b) : (k >= a || k < b);
+      s[i] = int8_t(right ? -1 : 1);
+    }
+    df.intervals[k].cell = getCell(s);
   }
   for (int i = 0; i < int(df.chords.size()); ++i) {
     const ChordRec& c = b_.chords[df.chords[i]];
+    // The nodes inside the chord cut it into portions.
+    const std::vector<NodeHit>& hs = b_.hits[c.poly];
+    auto it = std::lower_bound(hs.begin(), hs.end(), c.piece,
+                               [](const NodeHit& x, int piece) { return x.pos.piece < piece; });
     std::vector<Rat> cuts{Rat(0)};
-    for (const NodeHit& h : b_.hits[c.poly])
-      if (h.pos.piece == c.piece && sign(h.pos.s) > 0) cuts.push_back(h.pos.s);
+    for (; it != hs.end() && it->pos.piece == c.piece; ++it)
+      if (sign(it->pos.s) > 0) cuts.push_back(it->pos.s);
     cuts.push_back(Rat(1));
     for (size_t k = 0; k + 1 < cuts.size(); ++k) {
       Portion p;
       p.chord = i;
       p.s0 = cuts[k];
       p.s1 = cuts[k + 1];
-      Rat mid = (p.s0 + p.s1) * kHalf;
+      Rat mid = midpoint(p.s0, p.s1);
       FacePoint m = along(c.a, c.b, mid);
       p.left = getCell(signs(df, m, i, 1));
       p.right = getCell(signs(df, m, i, -1));
@@ -235,13 +320,27 @@ void RegionFinder::buildDirty(DirtyFace& df) {
   }
 }
 
-int RegionFinder::cellAtBoundary(int face, int side, const Rat& s) const {
-  int d = dirtyOf_[face];
-  if (d < 0) return face;
+int RegionFinder::sideIndex(const DirtyFace& df, int h) const {
+  for (int k = 0; k < 4; ++k)
+    if (df.halfedges[k] == h) return k;
+  throw InternalError("halfedge " + std::to_string(h) + " is not on face " + std::to_string(df.face));
+}
+
+int RegionFinder::intervalAt(const DirtyFace& df, int side, const Rat& s) const {
+  QL_ASSERT(sign(s) > 0 && s.n < s.d,
+            "boundary parameter " + s.str() + " of face " + std::to_string(df.face) + " is not inside a side");
+  // The last interval of the side starting at or before s; the first one starts at 0 < s.
+  auto first = df.intervals.begin() + df.firstOfSide[side], last = df.intervals.begin() + df.firstOfSide[side + 1];
+  auto it = std::upper_bound(first, last, s, [](const Rat& x, const Interval& iv) { return x < iv.lo; }) - 1;
+  QL_ASSERT(it->lo != s, "boundary point of face " + std::to_string(df.face) + " is a chord end, in no cell");
+  return int(it - df.intervals.begin());
+}
+
+int RegionFinder::cellInside(int h, const Rat& s) const {
+  const int f = b_.topo->face[h], d = dirtyOf_[f];
+  if (d < 0) return f; // a clean face is one cell
   const DirtyFace& df = dirty_[d];
-  int c = cellOf(df, signs(df, sidePoint(side, s), -1, 0));
-  QL_ASSERT(c >= 0, "boundary point of face " + std::to_string(face) + " in no cell");
-  return b_.topo->numFaces + df.base + c;
+  return b_.topo->numFaces + df.base + df.intervals[intervalAt(df, sideIndex(df, h), s)].cell;
 }
 
 int RegionFinder::leftCellOfDart(int dart) const {
@@ -254,11 +353,7 @@ int RegionFinder::leftCellOfDart(int dart) const {
   Rat mid = (h0.pos.s + s1) * kHalf;
   const bool forward = (dart & 1) == 0;
   const PolylinePiece& pc = b_.piece(poly, piece);
-  if (pc.isEdge()) {
-    int h = forward ? pc.halfedge : (pc.halfedge ^ 1);
-    int f = t.face[h];
-    return cellAtBoundary(f, cornerIndexOf(t, f, h), forward ? mid : Rat(1) - mid);
-  }
+  if (pc.isEdge()) return forward ? cellInside(pc.halfedge, mid) : cellInside(pc.halfedge ^ 1, oneMinus(mid));
   const int rec = b_.pieceRec[poly][piece];
   const DirtyFace& df = dirty_[dirtyOf_[pc.face]];
   int own = int(std::find(df.chords.begin(), df.chords.end(), rec) - df.chords.begin());
@@ -278,25 +373,25 @@ void RegionFinder::addCycle(RegionInfo& r, int dart) {
   }
 }
 
-void RegionFinder::sideOf(RegionInfo& r, int face, int side, const Rat& s, std::vector<int>& stack, int region) {
+void RegionFinder::sideOf(RegionInfo& r, int h, const Rat& s, int region) {
   const QuadTopology& t = *b_.topo;
-  const int hk = t.faceCorner(face, side);
-  const int run = runOf_[hk / 2];
+  const int run = runOf_[h / 2];
   if (run >= 0) {
     const RunRec& rr = b_.runs[run];
-    if (rr.halfedge == hk)
+    if (rr.halfedge == h)
       addCycle(r, 2 * b_.arcAt(rr.poly, PolyPos{rr.piece, s}));
     else
-      addCycle(r, 2 * b_.arcAt(rr.poly, PolyPos{rr.piece, Rat(1) - s}) + 1);
+      addCycle(r, 2 * b_.arcAt(rr.poly, PolyPos{rr.piece, oneMinus(s)}) + 1);
     return;
   }
-  const int g = t.face[hk ^ 1];
+  const int g = t.face[h ^ 1];
   if (g < 0) return; // mesh boundary
-  const int cell = cellAtBoundary(g, cornerIndexOf(t, g, hk ^ 1), Rat(1) - s);
+  // Across a plain mesh edge: a clean face is its own cell (no look-up in dirtyOf_).
+  const int cell = regionOfCell_[g] == kSplitFace ? cellInside(h ^ 1, oneMinus(s)) : g;
   ++r.edgeSides;
   if (regionOfCell_[cell] < 0) {
     regionOfCell_[cell] = region;
-    stack.push_back(cell);
+    stack_.push_back(cell);
   } else {
     QL_ASSERT(regionOfCell_[cell] == region, "cell " + std::to_string(cell) + " in two regions");
   }
@@ -315,58 +410,54 @@ void RegionFinder::corner(RegionInfo& r, int v, int region) {
     ++r.interiorVertices;
 }
 
+void RegionFinder::joinBridges(RegionInfo& r, int cell, int region) {
+  for (auto it = std::lower_bound(bridgeOfCell_.begin(), bridgeOfCell_.end(), std::make_pair(cell, -1));
+       it != bridgeOfCell_.end() && it->first == cell; ++it) {
+    const auto& br = bridges_[it->second];
+    if (br.first == cell) ++r.bridges; // each bridge counted once, from its first cell
+    const int other = br.first == cell ? br.second : br.first;
+    if (regionOfCell_[other] < 0) {
+      regionOfCell_[other] = region;
+      stack_.push_back(other);
+    }
+  }
+}
+
 void RegionFinder::flood(int cell) {
   const QuadTopology& t = *b_.topo;
   const int region = int(regions_.size());
   regions_.emplace_back();
-  std::vector<int> stack{cell};
+  stack_.assign(1, cell);
   regionOfCell_[cell] = region;
-  while (!stack.empty()) {
-    const int c = stack.back();
-    stack.pop_back();
+  while (!stack_.empty()) {
+    const int c = stack_.back();
+    stack_.pop_back();
     RegionInfo& r = regions_[region];
     ++r.cells;
-    for (auto it = std::lower_bound(bridgeOfCell_.begin(), bridgeOfCell_.end(), std::make_pair(c, -1));
-         it != bridgeOfCell_.end() && it->first == c; ++it) {
-      const auto& br = bridges_[it->second];
-      if (br.first != c) continue; // each bridge counted once, from its first cell
-      ++r.bridges;
-      for (int other : {br.first, br.second})
-        if (regionOfCell_[other] < 0) {
-          regionOfCell_[other] = region;
-          stack.push_back(other);
-        }
-    }
-    for (auto it = std::lower_bound(bridgeOfCell_.begin(), bridgeOfCell_.end(), std::make_pair(c, -1));
-         it != bridgeOfCell_.end() && it->first == c; ++it) {
-      const auto& br = bridges_[it->second];
-      if (br.second == c && regionOfCell_[br.first] < 0) {
-        regionOfCell_[br.first] = region;
-        stack.push_back(br.first);
-      }
-    }
+    joinBridges(r, c, region);
     if (c < t.numFaces) {
+      // A clean face is one cell: each side is met at its midpoint, each corner is a mesh vertex.
       r.faces.push_back(c);
-      for (int k = 0; k < 4; ++k) {
-        sideOf(r, c, k, kHalf, stack, region);
-        corner(r, t.from(t.faceCorner(c, k)), region);
+      int h = t.faceHalfedge[c];
+      for (int k = 0; k < 4; ++k, h = t.next[h]) {
+        sideOf(r, h, kHalf, region);
+        corner(r, t.from(h), region);
       }
       continue;
     }
     // A cell of a dirty face: find its face (dirty faces are stored in base order).
     const int g = c - t.numFaces;
     auto it = std::upper_bound(dirty_.begin(), dirty_.end(), g, [](int x, const DirtyFace& df) { return x < df.base; });
-    const DirtyFace& df = *(it - 1);
+    DirtyFace& df = *(it - 1);
     const int local = g - df.base;
-    r.faces.push_back(df.face);
-    const int nb = int(df.bounds.size());
-    for (int k = 0; k < nb; ++k) {
-      if (df.subCell[k] != local) continue;
-      Rat hi = k + 1 < nb ? df.bounds[k + 1] : Rat(4);
-      Rat mid = (df.bounds[k] + hi) * kHalf;
-      int side = int(mid.n / mid.d);
-      sideOf(r, df.face, side, mid - Rat(side), stack, region);
-      if (df.bounds[k].isInteger()) corner(r, t.from(t.faceCorner(df.face, int(df.bounds[k].n))), region);
+    if (df.listedIn != region) {
+      df.listedIn = region;
+      r.faces.push_back(df.face);
+    }
+    for (const Interval& iv : df.intervals) {
+      if (iv.cell != local) continue;
+      sideOf(r, df.halfedges[iv.side], iv.mid, region);
+      if (iv.corner >= 0) corner(r, t.from(df.halfedges[iv.corner]), region);
     }
     for (const Portion& p : df.portions) {
       if (p.left == local) addCycle(r, p.dartLeft);
@@ -375,8 +466,6 @@ void RegionFinder::flood(int cell) {
   }
   RegionInfo& r = regions_[region];
   std::sort(r.cycles.begin(), r.cycles.end());
-  std::sort(r.faces.begin(), r.faces.end());
-  r.faces.erase(std::unique(r.faces.begin(), r.faces.end()), r.faces.end());
 }
 
 int RegionFinder::regionOfCycle(int cycle) {

@@ -15,7 +15,7 @@ namespace arrangement_detail {
 
 struct RegionInfo {
   std::vector<int> cycles;  // traced faces bounding the region, ascending
-  std::vector<int> faces;   // mesh faces meeting the region, ascending
+  std::vector<int> faces;   // mesh faces meeting the region, each once, in flood order
   int cells = 0;            // open 2-cells
   int edgeSides = 0;        // cell sides across an edge with no polyline (each open 1-cell is counted twice)
   int interiorVertices = 0; // mesh vertices inside the region (on no polyline)
@@ -47,24 +47,38 @@ private:
     int left = -1, right = -1; // local cells
     int dartLeft = -1;         // the dart with the left cell on its left (its twin has the right cell)
   };
+  // A boundary sub-interval of a dirty face between two consecutive boundary points (corners and chord ends). No
+  // chord meets its inside, so all of it lies in one cell.
+  struct Interval {
+    int side = -1;   // the face side holding it
+    Rat lo, mid;     // its start and its midpoint, as parameters along that side (lo in [0, 1))
+    int corner = -1; // the corner index it starts at, or -1
+    int cell = -1;   // local cell
+  };
   struct DirtyFace {
     int face = -1;
+    int halfedges[4] = {-1, -1, -1, -1};    // the face's halfedges (sides), in corner order
     std::vector<int> chords;                // indices into built.chords
-    std::vector<Rat> bounds;                // boundary points' perimeter parameters, sorted, corners included
-    std::vector<int> subCell;               // per boundary sub-interval [bounds[k], bounds[k+1]): local cell
+    std::vector<Interval> intervals;        // the boundary from corner 0 counter-clockwise
+    int firstOfSide[5] = {0, 0, 0, 0, 0};   // intervals of side k: firstOfSide[k] .. firstOfSide[k + 1] - 1
     std::vector<std::vector<int8_t>> cells; // sign vectors
     std::vector<Portion> portions;
-    int base = 0; // first global cell id minus numFaces
+    int base = 0;      // first global cell id minus numFaces
+    int listedIn = -1; // the last region whose faces list this face
   };
 
   void buildDirty(DirtyFace& df);
+  std::vector<std::pair<int, int>> buildIntervals(DirtyFace& df); // per chord: the intervals starting at its ends
   std::vector<int8_t> signs(const DirtyFace& df, const FacePoint& p, int own, int ownSign) const;
   int cellOf(const DirtyFace& df, const std::vector<int8_t>& s) const;
-  int cellAtBoundary(int face, int side, const Rat& s) const; // global cell
-  int leftCellOfDart(int dart) const;                         // global cell
+  int sideIndex(const DirtyFace& df, int h) const;
+  int intervalAt(const DirtyFace& df, int side, const Rat& s) const;
+  int cellInside(int h, const Rat& s) const; // global cell of face(h) next to the point at s along halfedge h
+  int leftCellOfDart(int dart) const;        // global cell
   void flood(int cell);
+  void joinBridges(RegionInfo& r, int cell, int region);
   void addCycle(RegionInfo& r, int dart);
-  void sideOf(RegionInfo& r, int face, int side, const Rat& s, std::vector<int>& stack, int region);
+  void sideOf(RegionInfo& r, int h, const Rat& s, int region);
   void corner(RegionInfo& r, int v, int region);
   void addTouch(const Touch& t);
   int cellNear(int face, const FacePoint& w, const RayDir& d) const; // global cell just off w in direction d
@@ -78,6 +92,7 @@ private:
   std::vector<int> regionOfCell_;
   std::vector<int> regionOfCycle_;
   std::vector<RegionInfo> regions_;
+  std::vector<int> stack_;                        // cells of the region being flooded, still to visit
   std::vector<std::pair<int, int>> bridges_;      // pairs of global cells joined at a touching point
   std::vector<std::pair<int, int>> bridgeOfCell_; // (cell, bridge index), sorted
 };

@@ -593,6 +593,33 @@ TEST(Arrangement, CentroidOnAPolylineFollowsThePerturbationRule) {
   (void)D;
 }
 
+// Two polylines crossing inside a top face split the top into four sectors, each joined to one side face across the
+// part of the top edge that no polyline runs along. The chords pass through face corners and edge points, run both
+// ways round their faces, and meet clean faces, other split faces and edge runs on their sides.
+TEST(Arrangement, LabelsOfSplitFacesFollowTheSectorOfTheirCentroids) {
+  Box box = makeBox(6, 6, 6);
+  CandidateSet set;
+  addBoxEdges(set, box, {"Bf", "Br", "Bb", "Bl", "V0", "V1", "V2", "V3"});
+  // On the top: A along y = 3/2 (x - 1), B along y = 5 - x/2; they cross at (13/4, 27/8) inside face [3,4] x [3,4].
+  addCandidate(set, box, {L(0, 0, 6), L(1, 0, 6), L(5, 6, 6), L(6, 6, 6)});
+  addCandidate(set, box, {L(0, 6, 6), L(0, 5, 6), L(6, 2, 6), L(6, 0, 6)});
+  LayoutCheck lc = checkLayout(box.mesh, box.topo, set, allIds(set));
+  EXPECT_EQ(lc.numCrossings(), 1);
+  ASSERT_EQ(lc.patchOfFace.size(), size_t(box.topo.numFaces));
+  const auto& lab = lc.patchOfFace;
+  const int left = lab[faceAt(box, 0, 2.5, 3.5)], front = lab[faceAt(box, 2.5, 0, 3.5)];
+  const int right = lab[faceAt(box, 6, 2.5, 3.5)], back = lab[faceAt(box, 2.5, 6, 3.5)];
+  const int bottom = lab[faceAt(box, 2.5, 2.5, 0)];
+  EXPECT_EQ(std::set<int>({left, front, right, back, bottom}).size(), 5u);
+  for (int x = 0; x < 6; ++x)
+    for (int y = 0; y < 6; ++y) {
+      // The centroid (x + 1/2, y + 1/2) is on neither line (6x - 4y = 5 and 2x + 4y = 17 have no integer solution).
+      const bool rightOfA = 6 * x - 4 * y > 5, aboveB = 2 * x + 4 * y > 17;
+      const int expected = aboveB ? (rightOfA ? right : back) : (rightOfA ? front : left);
+      EXPECT_EQ(lab[faceAt(box, x + 0.5, y + 0.5, 6)], expected) << "top face at " << x << ", " << y;
+    }
+}
+
 TEST(Arrangement, BadInputIsRejectedWithTheCandidateNamed) {
   Box box = makeBox(3, 3, 3);
   CandidateSet set;
