@@ -62,22 +62,124 @@ bool chordKeyLess(const ChordKey& x, const ChordKey& y) {
   return x.candidate < y.candidate;
 }
 
-// The candidate sets (ascending, two or more members) of each run of equal keys of a sorted list.
-template <class T, class Same, class CandidateOf>
-void groupsOfRuns(const std::vector<T>& v, Same same, CandidateOf candidateOf, std::vector<std::vector<int>>& groups) {
-  for (size_t i = 0; i < v.size();) {
-    size_t k = i + 1;
-    while (k < v.size() && same(v[i], v[k]))
-      ++k;
-    if (k - i >= 2) {
-      std::vector<int> g;
-      for (size_t x = i; x < k; ++x) g.push_back(candidateOf(v[x]));
-      std::sort(g.begin(), g.end());
-      g.erase(std::unique(g.begin(), g.end()), g.end());
-      if (g.size() >= 2) groups.push_back(std::move(g));
-    }
-    i = k;
+// A stable counting sort of n items by an integer key in [0, numKeys), as item indices: bucket k is
+// order[start[k] .. start[k + 1]), in the items' original order. Indices rather than copies of the items keep the
+// memory a fresh process must fault in small.
+struct Buckets {
+  std::vector<int32_t> start, order;
+};
+
+template <class KeyOf> Buckets bucketByKey(size_t n, int numKeys, KeyOf keyOf) {
+  Buckets b;
+  b.start.assign(size_t(numKeys) + 1, 0);
+  for (size_t i = 0; i < n; ++i)
+    ++b.start[size_t(keyOf(i)) + 1];
+  for (int k = 0; k < numKeys; ++k)
+    b.start[k + 1] += b.start[k];
+  // Filling advances start[k] to the start of k + 1; shifting it back by one key restores it.
+  b.order.resize(n);
+  for (size_t i = 0; i < n; ++i)
+    b.order[size_t(b.start[size_t(keyOf(i))]++)] = int32_t(i);
+  for (int k = numKeys; k > 0; --k)
+    b.start[k] = b.start[k - 1];
+  b.start[0] = 0;
+  return b;
+}
+
+// Groups of candidates that share a piece, stored flat (no allocation per group): group g holds
+// members[start[g] .. start[g + 1]), two or more distinct candidates, ascending.
+struct Groups {
+  std::vector<int32_t> members;
+  std::vector<int32_t> start{0};
+
+  int size() const { return int(start.size()) - 1; }
+  // Adds the candidates of one shared piece, given in ascending order with repeats (a polyline may retrace a
+  // piece); a single distinct candidate makes no group.
+  template <class Iter, class CandidateOf> void addSorted(Iter first, Iter last, CandidateOf candidateOf) {
+    const size_t begin = members.size();
+    for (Iter it = first; it != last; ++it)
+      if (members.size() == begin || members.back() != candidateOf(*it)) members.push_back(candidateOf(*it));
+    if (members.size() - begin >= 2)
+      start.push_back(int32_t(members.size()));
+    else
+      members.resize(begin);
   }
+  // The groups in a canonical order with the repeated ones left out.
+  std::vector<int32_t> distinct() const {
+    auto less = [&](int32_t a, int32_t b) {
+      return std::lexicographical_compare(members.begin() + start[a], members.begin() + start[a + 1],
+                                          members.begin() + start[b], members.begin() + start[b + 1]);
+    };
+    auto same = [&](int32_t a, int32_t b) {
+      return std::equal(members.begin() + start[a], members.begin() + start[a + 1], members.begin() + start[b],
+                        members.begin() + start[b + 1]);
+    };
+    std::vector<int32_t> order(static_cast<size_t>(size()));
+    for (int g = 0; g < size(); ++g)
+      order[size_t(g)] = g;
+    std::sort(order.begin(), order.end(), less);
+    order.erase(std::unique(order.begin(), order.end(), same), order.end());
+    return order;
+  }
+};
+
+// Edge pieces: candidates on the same edge share it. The counting sort keeps each edge's candidates ascending.
+void addEdgeGroups(const std::vector<std::pair<int32_t, int32_t>>& edges, int numEdges, Groups& groups) {
+  const Buckets b = bucketByKey(edges.size(), numEdges, [&](size_t i) { return edges[i].first; });
+  for (int e = 0; e < numEdges; ++e)
+    if (b.start[e + 1] - b.start[e] >= 2)
+      groups.addSorted(b.order.begin() + b.start[e], b.order.begin() + b.start[e + 1],
+                       [&](int32_t i) { return edges[size_t(i)].second; });
+}
+
+// Face pieces: bucketed by face, then sorted by key inside each (small) face bucket; equal keys share the chord.
+void addChordGroups(const std::vector<ChordKey>& chords, int numFaces, Groups& groups) {
+  Buckets b = bucketByKey(chords.size(), numFaces, [&](size_t i) { return chords[i].face; });
+  auto key = [&](int32_t i) -> const ChordKey& { return chords[size_t(i)]; };
+  for (int f = 0; f < numFaces; ++f) {
+    if (b.start[f + 1] - b.start[f] < 2) continue;
+    const auto first = b.order.begin() + b.start[f], last = b.order.begin() + b.start[f + 1];
+    std::sort(first, last, [&](int32_t x, int32_t y) { return chordKeyLess(key(x), key(y)); });
+    for (auto i = first; i != last;) {
+      auto k = i + 1;
+      while (k != last && sameKey(key(*i), key(*k)))
+        ++k;
+      if (k - i >= 2) groups.addSorted(i, k, [&](int32_t x) { return key(x).candidate; });
+      i = k;
+    }
+  }
+}
+
+// The pairs of candidates that share a group, sorted and unique. Each candidate a lists the later members of its
+// groups once (a stamp per candidate), so no pair is listed twice and only a's own partners are sorted.
+std::vector<std::pair<int, int>> pairsOfGroups(const Groups& groups, int numCandidates) {
+  const std::vector<int32_t> kept = groups.distinct();
+  // Per candidate: (index of the member after it, end of its group), over the distinct groups.
+  std::vector<int32_t> start(size_t(numCandidates) + 1, 0);
+  for (int32_t g : kept)
+    for (int32_t k = groups.start[g]; k < groups.start[g + 1]; ++k)
+      ++start[size_t(groups.members[k]) + 1];
+  for (int c = 0; c < numCandidates; ++c)
+    start[c + 1] += start[c];
+  std::vector<std::pair<int32_t, int32_t>> later(size_t(start[numCandidates]));
+  std::vector<int32_t> fill(start.begin(), start.end() - 1);
+  for (int32_t g : kept)
+    for (int32_t k = groups.start[g]; k < groups.start[g + 1]; ++k)
+      later[size_t(fill[size_t(groups.members[k])]++)] = {k + 1, groups.start[g + 1]};
+  std::vector<std::pair<int, int>> out;
+  std::vector<int32_t> stamp(size_t(numCandidates), -1);
+  for (int a = 0; a < numCandidates; ++a) {
+    const size_t first = out.size();
+    for (int32_t i = start[a]; i < start[a + 1]; ++i)
+      for (int32_t k = later[i].first; k < later[i].second; ++k) {
+        const int32_t b = groups.members[k];
+        if (stamp[b] == a) continue;
+        stamp[b] = a;
+        out.emplace_back(a, b);
+      }
+    std::sort(out.begin() + first, out.end());
+  }
+  return out;
 }
 
 } // namespace
@@ -86,20 +188,29 @@ std::vector<std::pair<int, int>> findOverlapPairs(const QuadTopology& topo, cons
   const int n = int(candidates.candidates.size());
   // Every piece, generated one candidate at a time, kept as a compact exact key (arrays sized exactly up front).
   PieceCounts total;
+  int64_t longest = 0;
   for (const Candidate& c : candidates.candidates) {
     const PieceCounts k = candidatePieceCounts(c);
     total.face += k.face;
     total.edge += k.edge;
+    longest = std::max(longest, k.face + k.edge);
   }
   std::vector<std::pair<int32_t, int32_t>> edges; // (edge, candidate)
   std::vector<ChordKey> chords;
   edges.reserve(size_t(total.edge));
   chords.reserve(size_t(total.face));
+  // The piece buffer too: growing it would touch about twice the memory (page faults dominate a first call).
   std::vector<PolylinePiece> pieces;
+  pieces.reserve(size_t(longest));
   for (int id = 0; id < n; ++id) {
     candidatePieces(topo, candidates.candidates[id], pieces);
     for (size_t i = 0; i < pieces.size(); ++i) {
       const PolylinePiece& p = pieces[i];
+      // Explicit pieces are not checked elsewhere before the buckets index by their edge or face.
+      if (p.isEdge() ? p.halfedge >= topo.numHalfedges : (p.face < 0 || p.face >= topo.numFaces))
+        throw InputError("candidate " + std::to_string(id) + " piece " + std::to_string(i) + ": " +
+                         (p.isEdge() ? "halfedge " + std::to_string(p.halfedge) : "face " + std::to_string(p.face)) +
+                         " does not exist");
       if (p.isEdge()) {
         edges.emplace_back(p.halfedge / 2, id);
         continue;
@@ -115,25 +226,14 @@ std::vector<std::pair<int, int>> findOverlapPairs(const QuadTopology& topo, cons
   }
   // Candidates sharing a piece form a group; two polylines that run together share the same group along many
   // pieces, so groups are de-duplicated before their pairs are listed (penguin_catmullclark_L2: 210k pairs).
-  std::vector<std::vector<int>> groups;
-  std::sort(edges.begin(), edges.end());
-  groupsOfRuns(
-      edges, [](const auto& x, const auto& y) { return x.first == y.first; }, [](const auto& x) { return x.second; },
-      groups);
+  // Pieces are generated in candidate order, so bucketing them by edge or face keeps each bucket's candidates
+  // ascending.
+  Groups groups;
+  addEdgeGroups(edges, topo.numEdges, groups);
   std::vector<std::pair<int32_t, int32_t>>().swap(edges);
-  std::sort(chords.begin(), chords.end(), chordKeyLess);
-  groupsOfRuns(chords, sameKey, [](const ChordKey& x) { return x.candidate; }, groups);
+  addChordGroups(chords, topo.numFaces, groups);
   std::vector<ChordKey>().swap(chords);
-  std::sort(groups.begin(), groups.end());
-  groups.erase(std::unique(groups.begin(), groups.end()), groups.end());
-  std::vector<std::pair<int, int>> out;
-  for (const std::vector<int>& g : groups)
-    for (size_t x = 0; x < g.size(); ++x)
-      for (size_t y = x + 1; y < g.size(); ++y)
-        out.emplace_back(g[x], g[y]);
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
+  return pairsOfGroups(groups, n);
 }
 
 } // namespace ql

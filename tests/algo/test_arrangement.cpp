@@ -638,6 +638,30 @@ TEST(Arrangement, BadInputIsRejectedWithTheCandidateNamed) {
   }
 }
 
+TEST(Arrangement, OverlapPairsRejectPiecesOfMissingEdgesAndFaces) {
+  Box box = makeBox(3, 3, 3);
+  CandidateSet set;
+  addBoxEdges(set, box, {"Tf", "Tr"});
+  auto expectNamed = [&](const std::string& what) {
+    try {
+      findOverlapPairs(box.topo, set);
+      FAIL() << "no error for " << what;
+    } catch (const InputError& err) {
+      EXPECT_NE(std::string(err.what()).find("candidate 1 piece 1: " + what + " does not exist"), std::string::npos)
+          << err.what();
+    }
+  };
+  const PolylinePiece kept = set.candidates[1].explicitPieces[1];
+  set.candidates[1].explicitPieces[1].halfedge = box.topo.numHalfedges;
+  expectNamed("halfedge " + std::to_string(box.topo.numHalfedges));
+  PolylinePiece face;
+  face.face = box.topo.numFaces;
+  set.candidates[1].explicitPieces[1] = face;
+  expectNamed("face " + std::to_string(box.topo.numFaces));
+  set.candidates[1].explicitPieces[1] = kept;
+  EXPECT_TRUE(findOverlapPairs(box.topo, set).empty());
+}
+
 // ---------------------------------------------------------------------------------------------------------------
 // Base complexes of generated and real meshes: the Y = 0 candidates.
 
