@@ -81,7 +81,7 @@ struct SolverResult {
   std::string failure;                  // why, when not optimal
   std::vector<int> best;                // best valid selection found (candidate ids ascending)
   int64_t energy = 0;                   // its energy (thousandths)
-  std::vector<std::vector<int>> ties;   // equal-optimal selections in deterministic order; ties[0] == best
+  std::vector<std::vector<int>> ties;   // equal-optimal selections, ascending (as id lists); ties[0] == best
   int64_t gap = 0;                      // incumbent minus least open bound (0 when optimal)
   int64_t relaxations = 0;              // matchings / LPs solved
   int64_t nodes = 0;                    // nodes popped / BIP solves

@@ -727,6 +727,9 @@ void BranchAndBound::finish(Stop stop) {
   result_.cutPool = pool_.cuts();
   if (optimal_) {
     result_.status = SolverStatus::Optimal;
+    // Ties in ascending order of their candidate ids: the same layouts come out in the same order whichever
+    // equal-weight matchings the relaxations happened to return on the way.
+    std::sort(result_.ties.begin(), result_.ties.end());
     result_.best = result_.ties.front();
     result_.energy = optimum_;
     result_.gap = 0;

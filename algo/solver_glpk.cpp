@@ -254,6 +254,7 @@ SolverResult solveGlpkNoGood(const LayoutProblem& problem, const SelectionOracle
   result.cutPool = pool.cuts();
   if (optimal) {
     result.status = SolverStatus::Optimal;
+    std::sort(result.ties.begin(), result.ties.end()); // as the branch-and-bound's: ascending candidate ids
     result.best = result.ties.front();
     result.energy = optimum;
   } else if (stop != BipOutcome::Solved) {
