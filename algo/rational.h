@@ -38,6 +38,14 @@ struct Rat {
   }
   static Rat fromWide(__int128 num, __int128 den) {
     if (den < 0) { num = -num; den = -den; }
+    // Most results fit in 64 bits: reduce them with the binary gcd instead of 128-bit divisions.
+    if (den <= INT64_MAX && num <= INT64_MAX && num >= -INT64_MAX) {
+      Rat r; r.n = (int64_t)num; r.d = (int64_t)den;
+      if (r.d == 1) return r;
+      uint64_t g = gcd64(uint64_t(r.n < 0 ? -r.n : r.n), uint64_t(r.d));
+      if (g > 1) { r.n /= int64_t(g); r.d /= int64_t(g); }
+      return r;
+    }
     __int128 a = num < 0 ? -num : num, b = den;
     while (b != 0) { __int128 t = a % b; a = b; b = t; }
     if (a > 1) { num /= a; den /= a; }
