@@ -12,6 +12,20 @@
 #include "algo/solver_relaxation.h"
 
 namespace ql {
+
+Incidence incidenceOf(int numNodes, const std::vector<MatchingEdge>& edges) {
+  Incidence inc;
+  inc.start.assign(numNodes + 1, 0);
+  for (const MatchingEdge& e : edges) ++inc.start[e.a + 1], ++inc.start[e.b + 1];
+  for (int v = 0; v < numNodes; ++v) inc.start[v + 1] += inc.start[v];
+  inc.adj.resize(2 * edges.size());
+  std::vector<int> fill(inc.start.begin(), inc.start.end() - 1);
+  for (size_t i = 0; i < edges.size(); ++i) {
+    inc.adj[fill[edges[i].a]++] = int(i);
+    inc.adj[fill[edges[i].b]++] = int(i);
+  }
+  return inc;
+}
 namespace {
 
 using Graph = lemon::SmartGraph;

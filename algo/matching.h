@@ -16,6 +16,12 @@ struct MatchingResult {
   std::vector<int> edges;  // ids of the matched edges, ascending
 };
 
+// The edges at each node as CSR arrays: the ids of the edges at node v are adj[start[v]..start[v+1]), ascending.
+struct Incidence {
+  std::vector<int> start, adj;
+};
+Incidence incidenceOf(int numNodes, const std::vector<MatchingEdge>& edges);
+
 // Minimum-weight perfect matching on numNodes nodes. `allowed` (optional, one flag per edge) removes
 // edges with flag 0; `forced` (optional) lists edges that must be matched. Deterministic.
 MatchingResult minWeightPerfectMatching(int numNodes, const std::vector<MatchingEdge>& edges,

@@ -13,15 +13,9 @@ namespace ql {
 
 WarmFractionalMatching::WarmFractionalMatching(int numNodes, const std::vector<MatchingEdge>& edges)
     : n_(numNodes), edges_(edges) {
-  adjStart_.assign(n_ + 1, 0);
-  for (const MatchingEdge& e : edges) ++adjStart_[e.a + 1], ++adjStart_[e.b + 1];
-  for (int v = 0; v < n_; ++v) adjStart_[v + 1] += adjStart_[v];
-  adj_.resize(2 * edges.size());
-  std::vector<int> fill(adjStart_.begin(), adjStart_.end() - 1);
-  for (size_t i = 0; i < edges.size(); ++i) {
-    adj_[fill[edges[i].a]++] = int(i);
-    adj_[fill[edges[i].b]++] = int(i);
-  }
+  Incidence inc = incidenceOf(n_, edges);
+  adjStart_ = std::move(inc.start);
+  adj_ = std::move(inc.adj);
   matchLeft_.assign(n_, -1);
   matchRight_.assign(n_, -1);
   potLeft_.assign(n_, 0);

@@ -42,7 +42,7 @@ struct MatchingRelaxation::Impl {
   std::unique_ptr<Algorithm> algorithm;
   int64_t big = 0;                   // larger than twice the total |weight|
   bool usable = true;                // big fits comfortably in int64 (else solve() falls back to rebuilding)
-  std::vector<int> adjStart, adj;    // node -> incident edge ids
+  Incidence incidence;               // node -> incident edge ids
   std::vector<int> stamp;            // scratch for blossom membership
   WarmFractionalMatching warm;       // tried first: integral on most relaxations, and far cheaper than a rerun
   std::vector<char> usableEdge;      // scratch: the edges the fixings leave usable
@@ -68,15 +68,7 @@ struct MatchingRelaxation::Impl {
     for (int v = 0; v < n; ++v) nodes[v] = graph.addNode();
     gedges.resize(e.size());
     for (size_t i = 0; i < e.size(); ++i) gedges[i] = graph.addEdge(nodes[e[i].a], nodes[e[i].b]);
-    adjStart.assign(n + 1, 0);
-    for (const MatchingEdge& x : e) ++adjStart[x.a + 1], ++adjStart[x.b + 1];
-    for (int v = 0; v < n; ++v) adjStart[v + 1] += adjStart[v];
-    adj.resize(2 * e.size());
-    std::vector<int> fill(adjStart.begin(), adjStart.end() - 1);
-    for (size_t i = 0; i < e.size(); ++i) {
-      adj[fill[e[i].a]++] = int(i);
-      adj[fill[e[i].b]++] = int(i);
-    }
+    incidence = incidenceOf(n, e);
     stamp.assign(n, -1);
     algorithm = std::make_unique<Algorithm>(graph, weight);
   }
@@ -205,8 +197,8 @@ MatchingResult MatchingRelaxation::solve(const std::vector<char>& fixState, std:
         members.push_back(v);
       }
       for (int v : members)
-        for (int a = d.adjStart[v]; a < d.adjStart[v + 1]; ++a) {
-          const int i = d.adj[a];
+        for (int a = d.incidence.start[v]; a < d.incidence.start[v + 1]; ++a) {
+          const int i = d.incidence.adj[a];
           const MatchingEdge& e = d.edges[i];
           const int other = e.a == v ? e.b : e.a;
           // Count each inner edge once: from its lower end.
