@@ -31,7 +31,7 @@ namespace {
 
 constexpr int64_t kInf = INT64_MAX / 4;
 constexpr int kSearchChecks = 32; // oracle calls per slice of the cycle-exchange search
-constexpr int64_t kNeighbourhoodChecks = 48;// oracle calls per slice of the neighbourhood search (about)
+constexpr int64_t kNeighbourhoodChecks = 48; // oracle calls per slice of the neighbourhood search (about)
 
 // ceil(x / 4) for x >= 0: reduced costs are scaled by 4.
 int64_t quarterUp(int64_t x) { return (x + 3) / 4; }
@@ -583,7 +583,7 @@ void BranchAndBound::improveIncumbent() {
     result_.M += checks;
     if (search_->exhausted()) search_.reset();
   }
-  // Neighbourhoods, about a quarter of the work: their sub-solves' nodes up to improveEvery / 4 per slice, and
+  // Neighbourhoods: their sub-solves' nodes up to improveEvery / 2 per slice (half as many as the tree's), and
   // oracle calls up to kNeighbourhoodChecks plus those of the tree since the last slice (on large meshes one call
   // costs as much as hundreds of nodes, and the tree mostly rejects its matchings by pooled cuts).
   int64_t budget = std::max<int64_t>(1, options_.improveEvery / 2);
