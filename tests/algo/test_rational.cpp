@@ -22,11 +22,10 @@ __int128 gcdWide(__int128 a, __int128 b) {
   return a;
 }
 
-// Checks that r equals num/den in lowest terms with a positive denominator.
+// Checks that r is num/den (den > 0) in lowest terms: both divided by their gcd (no products that could overflow).
 void expectReduced(const Rat& r, __int128 num, __int128 den) {
-  ASSERT_GT(r.d, 0);
-  EXPECT_EQ(gcdWide(r.n, r.d), num == 0 ? r.d : 1) << r.str();
-  EXPECT_TRUE((__int128)r.n * den == num * (__int128)r.d) << r.str();
+  const __int128 g = num == 0 ? den : gcdWide(num, den);
+  EXPECT_TRUE(r.n == num / g && r.d == den / g) << r.str();
 }
 
 TEST(Rational, FromWideReducesOnBothPaths) {
