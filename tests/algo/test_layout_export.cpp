@@ -207,6 +207,28 @@ TEST(LayoutExport, SolvedLayoutsAreClosedQuadMeshes) {
   }
 }
 
+// The layouts `solve` returns on real meshes, proved or not (a node limit keeps it short and deterministic; one
+// slice of both searches runs at 256 nodes): each exported base complex is a closed quad mesh of its own.
+TEST(LayoutExport, SolvedLayoutsOfRealMeshesAreClosedQuadMeshes) {
+  QL_SKIP_WITHOUT_MESHES();
+  int improved = 0, meshes = 0;
+  for (const std::string& path : qltest::realMeshes(600u << 10)) {
+    LayoutPipeline pl(std::make_shared<Mesh>(loadQuadMesh(path)));
+    SolverOptions so;
+    so.nodeLimit = 300;
+    so.improveEvery = 256;
+    so.maxTies = 1;
+    LayoutSolution sol = pl.solve(1000, so);
+    ASSERT_NE(sol.best(), nullptr) << path;
+    const LayoutCheck& lc = *sol.best();
+    ASSERT_TRUE(lc.valid) << path;
+    EXPECT_EQ(checkBaseComplexText(baseComplexText(lc), pl.mesh()), "") << path;
+    improved += sol.solver.best != pl.initialSelection();
+    ++meshes;
+  }
+  EXPECT_GT(improved, meshes / 2) << "most layouts are not the base complex itself";
+}
+
 TEST(LayoutExport, CheckerRejectsBrokenBaseComplexes) {
   Mesh cube = makeSubdividedCube(2);
   Layout L = baseComplex(cube);
