@@ -26,6 +26,7 @@ Incidence incidenceOf(int numNodes, const std::vector<MatchingEdge>& edges) {
   }
   return inc;
 }
+
 namespace {
 
 using Graph = lemon::SmartGraph;

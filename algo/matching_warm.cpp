@@ -23,7 +23,6 @@ WarmFractionalMatching::WarmFractionalMatching(int numNodes, const std::vector<M
   distLeft_.assign(n_, 0);
   distRight_.assign(n_, 0);
   predRight_.assign(n_, -1);
-  stampLeft_.assign(n_, 0);
   stampRight_.assign(n_, 0);
   doneRight_.assign(n_, 0);
 }
@@ -38,7 +37,6 @@ void WarmFractionalMatching::unmatchLeft(int left) {
 bool WarmFractionalMatching::augment(int source, const std::vector<char>& usable) {
   ++augmentations_;
   if (++stamp_ == INT_MAX) {
-    std::fill(stampLeft_.begin(), stampLeft_.end(), 0);
     std::fill(stampRight_.begin(), stampRight_.end(), 0);
     std::fill(doneRight_.begin(), doneRight_.end(), 0);
     stamp_ = 1;
@@ -49,7 +47,6 @@ bool WarmFractionalMatching::augment(int source, const std::vector<char>& usable
   using Entry = std::pair<int64_t, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
   auto scan = [&](int left, int64_t d) {
-    stampLeft_[left] = stamp_;
     distLeft_[left] = d;
     seenLeft_.push_back(left);
     for (int k = adjStart_[left]; k < adjStart_[left + 1]; ++k) {
@@ -127,8 +124,9 @@ WarmFractionalMatching::Outcome WarmFractionalMatching::solve(const std::vector<
   const int m = int(edges_.size());
   QL_ASSERT(int(usable.size()) == m, "warm matching: usable flags size");
   result = MatchingResult();
-  // Repairs: drop matched arcs that are no longer usable (or not tight: never after a solve of this graph); a left node with a usable arc below zero reduced cost
-  // lowers its potential to the least one and gives up its (now loose) matched arc.
+  // Repairs: drop matched arcs that are no longer usable (or not tight: never after a solve of this graph); a left
+  // node with a usable arc below zero reduced cost lowers its potential to the least one and gives up its (now
+  // loose) matched arc.
   for (int left = 0; left < n_; ++left) {
     if (matchLeft_[left] >= 0 && (!usable[matchLeft_[left]] || reduced(matchLeft_[left], left) != 0))
       unmatchLeft(left);
@@ -144,8 +142,9 @@ WarmFractionalMatching::Outcome WarmFractionalMatching::solve(const std::vector<
     if (matchLeft_[left] < 0 && !augment(left, usable)) return Outcome::Infeasible;
 
   // Cycles of the double cover's matching, read as a permutation of the nodes.
-  std::vector<char> onCycle(n_, 0);
-  std::vector<int> cycle;
+  std::vector<char>& onCycle = onCycle_;
+  std::vector<int>& cycle = cycle_;
+  onCycle.assign(n_, 0);
   for (int start = 0; start < n_; ++start) {
     if (onCycle[start]) continue;
     cycle.clear();
@@ -154,8 +153,9 @@ WarmFractionalMatching::Outcome WarmFractionalMatching::solve(const std::vector<
       cycle.push_back(v);
     }
     if (cycle.size() % 2 == 1) return Outcome::OddCycle;
-    // Even: the arcs at positions 0, 2, 4, ... (from the least node) are a matching of the cycle's nodes. A
-    // 2-cycle over two parallel edges keeps the arc of `start`, the lighter or equal one.
+    // Even: the arcs at positions 0, 2, 4, ... (from the least node) are a matching of the cycle's nodes, as
+    // light as the other half (both halves are perfect, so optimality makes them equal); a 2-cycle over two
+    // parallel edges keeps the arc of `start`.
     for (size_t i = 0; i < cycle.size(); i += 2) result.edges.push_back(matchLeft_[cycle[i]]);
   }
   std::sort(result.edges.begin(), result.edges.end());

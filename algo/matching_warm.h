@@ -55,8 +55,10 @@ private:
   std::vector<int64_t> distLeft_, distRight_;
   std::vector<int> predRight_;         // right node -> edge of the arc that reached it
   std::vector<int> seenLeft_, seenRight_;
-  std::vector<int> stampLeft_, stampRight_, doneRight_; // == stamp_: reached / final in this augmentation
+  std::vector<int> stampRight_, doneRight_; // == stamp_: reached / final in this augmentation
   int stamp_ = 0;
+  std::vector<char> onCycle_; // scratch of solve(): the cycles of the double cover's matching
+  std::vector<int> cycle_;
 
   int other(int e, int v) const { return edges_[e].a == v ? edges_[e].b : edges_[e].a; }
   int64_t reduced(int e, int left) const {

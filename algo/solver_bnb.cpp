@@ -152,7 +152,7 @@ private:
   int64_t optimum_ = 0;
   bool tiesFull_ = false;
   std::unique_ptr<CycleExchangeSearch> search_; // improves the incumbent now and then (null without one)
-  std::unique_ptr<NeighbourhoodSearch> lns_;     // takes over when the cycle search is exhausted (null: none)
+  std::unique_ptr<NeighbourhoodSearch> lns_;     // runs after the cycle search in every slice (null without one)
   int64_t nextSearch_ = 0;                       // node count at which the next slice of them runs
   int64_t treeChecks_ = 0, treeChecksAtSlice_ = 0; // oracle calls of the tree itself: all, and at the last slice
 

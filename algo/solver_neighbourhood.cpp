@@ -69,20 +69,7 @@ NeighbourhoodResult NeighbourhoodSearch::run(const std::vector<int>& incumbent, 
   NeighbourhoodResult out;
   if (exhausted_) return out;
   const int P = problem_.numPorts;
-  const int seed = nextSeed_;
-  const std::vector<int> freed = neighbourhood(seed, size_, incumbent);
-  // The next seed; a round without improvement doubles the size, a round at the cap (or covering every port)
-  // ends the search.
-  const bool coversAll = int(freed.size()) >= P;
-  if (++nextSeed_ >= P || coversAll) {
-    nextSeed_ = 0;
-    if (!improvedThisRound_) {
-      if (size_ >= searchOptions_.maxSize || coversAll) exhausted_ = true;
-      size_ = std::min(2 * size_, std::max(searchOptions_.maxSize, 1));
-    }
-    improvedThisRound_ = false;
-  }
-
+  const std::vector<int> freed = neighbourhood(nextSeed_, size_, incumbent);
   std::vector<char> isFree(P, 0);
   for (int p : freed) isFree[p] = 1;
   SolverOptions sub;
@@ -129,9 +116,22 @@ NeighbourhoodResult NeighbourhoodSearch::run(const std::vector<int>& incumbent, 
     out.improved = true;
     out.selection = std::move(r.best);
     out.energy = r.energy;
-    improvedThisRound_ = true;
   }
+  advance(out.improved, int(freed.size()) >= P);
   return out;
+}
+
+void NeighbourhoodSearch::advance(bool improved, bool coveredAll) {
+  // A round without improvement doubles the size; a round at the cap (or one neighbourhood holding every port)
+  // without improvement ends the search.
+  improvedThisRound_ = improvedThisRound_ || improved;
+  if (++nextSeed_ < problem_.numPorts && !coveredAll) return;
+  nextSeed_ = 0;
+  if (!improvedThisRound_) {
+    if (size_ >= searchOptions_.maxSize || coveredAll) exhausted_ = true;
+    size_ = std::min(2 * size_, std::max(searchOptions_.maxSize, 1));
+  }
+  improvedThisRound_ = false;
 }
 
 } // namespace detail

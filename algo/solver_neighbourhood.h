@@ -51,6 +51,9 @@ public:
   std::vector<int> neighbourhood(int seed, int size, const std::vector<int>& incumbent) const;
 
 private:
+  // Moves to the next seed after a neighbourhood (`coveredAll`: it freed every port) and ends rounds.
+  void advance(bool improved, bool coveredAll);
+
   const LayoutProblem& problem_;
   const SolverOptions& options_;
   NeighbourhoodOptions searchOptions_;

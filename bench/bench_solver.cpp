@@ -67,11 +67,10 @@ void benchSolver(benchmark::State& state, const Case* c) {
     ql::LayoutSolution first = pl.solve(1000, o);
     const double firstMs = msSince(t0);
     ql::LayoutSolution ours = timedSolve(pl, 1000, o, kMinMs, bnbMs, bnbSolveMs);
-    ql::LayoutSolution again = timedSolve(pl, 2000, o, kMinMs, resolveMs, resolveSolveMs);
+    timedSolve(pl, 2000, o, kMinMs, resolveMs, resolveSolveMs);
     ql::SolverOptions g = o;
     g.method = ql::SolverMethod::GlpkNoGood;
     ql::LayoutSolution ref = timedSolve(pl, 1000, g, kMinMs, glpkMs, glpkSolveMs);
-    (void)again;
     const bool bothOptimal =
         ours.solver.status == ql::SolverStatus::Optimal && ref.solver.status == ql::SolverStatus::Optimal;
     state.counters["faces"] = double(c->mesh->n_faces());

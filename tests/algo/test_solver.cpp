@@ -75,6 +75,10 @@ void expectMatchesReference(const SolverResult& res, const Reference& ref, int m
   EXPECT_EQ(ties.size(), res.ties.size()) << what << ": a tie is reported twice";
   for (const auto& t : res.ties) EXPECT_TRUE(ref.optima.count(t)) << what << ": a tie that is not a valid optimum";
   EXPECT_EQ(int(res.ties.size()), std::min<int>(maxTies, int(ref.optima.size()))) << what;
+  EXPECT_TRUE(std::is_sorted(res.ties.begin(), res.ties.end())) << what << ": ties not in ascending order";
+  if (res.ties.size() == ref.optima.size()) {
+    EXPECT_EQ(res.best, *ref.optima.begin()) << what << ": with every tie found, the best is the least one";
+  }
   EXPECT_EQ(res.gap, 0) << what;
   EXPECT_GE(res.validityChecks, res.M) << what;
   EXPECT_GE(res.M, 1) << what;
