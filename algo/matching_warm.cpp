@@ -141,6 +141,17 @@ WarmFractionalMatching::Outcome WarmFractionalMatching::solve(const std::vector<
   for (int left = 0; left < n_; ++left)
     if (matchLeft_[left] < 0 && !augment(left, usable)) return Outcome::Infeasible;
 
+  int64_t dual = 0;
+  for (int v = 0; v < n_; ++v) dual += potLeft_[v] + potRight_[v];
+  auto reducedCosts = [&]() {
+    if (!reducedCost4) return;
+    std::vector<int64_t>& rc = *reducedCost4;
+    rc.assign(m, -1);
+    // With y_v = (left + right potential) / 2: rc(uv) = w - y_u - y_v = (arc u->v + arc v->u) / 2.
+    for (int e = 0; e < m; ++e)
+      if (usable[e]) rc[e] = 2 * (reduced(e, edges_[e].a) + reduced(e, edges_[e].b));
+  };
+
   // Cycles of the double cover's matching, read as a permutation of the nodes.
   std::vector<char>& onCycle = onCycle_;
   std::vector<int>& cycle = cycle_;
@@ -152,27 +163,33 @@ WarmFractionalMatching::Outcome WarmFractionalMatching::solve(const std::vector<
       onCycle[v] = 1;
       cycle.push_back(v);
     }
-    if (cycle.size() % 2 == 1) return Outcome::OddCycle;
+    if (cycle.size() % 2 == 1) {
+      // The fractional optimum: every matched arc's edge is in its support (both arcs of a 2-cycle: one edge).
+      result = MatchingResult();
+      result.feasible = true;
+      result.fractional = true;
+      for (int v = 0; v < n_; ++v) result.edges.push_back(matchLeft_[v]);
+      std::sort(result.edges.begin(), result.edges.end());
+      result.edges.erase(std::unique(result.edges.begin(), result.edges.end()), result.edges.end());
+      // The double cover's optimum (= the potentials' sum) is twice the fractional one.
+      result.weight2 = dual;
+      result.weight = dual >= 0 ? (dual + 1) / 2 : -(-dual / 2); // ceil(dual / 2)
+      reducedCosts();
+      return Outcome::OddCycle;
+    }
     // Even: the arcs at positions 0, 2, 4, ... (from the least node) are a matching of the cycle's nodes, as
     // light as the other half (both halves are perfect, so optimality makes them equal); a 2-cycle over two
     // parallel edges keeps the arc of `start`.
     for (size_t i = 0; i < cycle.size(); i += 2) result.edges.push_back(matchLeft_[cycle[i]]);
   }
   std::sort(result.edges.begin(), result.edges.end());
-  int64_t dual = 0;
-  for (int v = 0; v < n_; ++v) dual += potLeft_[v] + potRight_[v];
   for (int e : result.edges) result.weight += edges_[e].weight;
   // The double cover's optimum is twice the fractional one; the half taken must reach it.
   QL_ASSERT(2 * result.weight == dual, "warm matching: the rounded matching does not reach the fractional optimum");
   result.feasible = true;
-  if (reducedCost4) {
-    std::vector<int64_t>& rc = *reducedCost4;
-    rc.assign(m, -1);
-    // With y_v = (left + right potential) / 2: rc(uv) = w - y_u - y_v = (arc u->v + arc v->u) / 2.
-    for (int e = 0; e < m; ++e)
-      if (usable[e]) rc[e] = 2 * (reduced(e, edges_[e].a) + reduced(e, edges_[e].b));
-    for (int e : result.edges) QL_ASSERT(rc[e] == 0, "warm matching: matched edge with positive reduced cost");
-  }
+  reducedCosts();
+  if (reducedCost4)
+    for (int e : result.edges) QL_ASSERT((*reducedCost4)[e] == 0, "warm matching: matched edge with positive reduced cost");
   return Outcome::Integral;
 }
 

@@ -22,7 +22,8 @@ public:
   enum class Outcome {
     Integral,    // `result` is a minimum-weight perfect matching and `reducedCost4` certifies it
     Infeasible,  // not even a fractional perfect matching exists: no perfect matching
-    OddCycle     // the fractional optimum has an odd cycle: undecided
+    OddCycle     // the fractional optimum has an odd cycle: `result` holds it as a fractional MatchingResult
+                 // (support, weight2) and `reducedCost4` its reduced costs; the integral optimum is undecided
   };
 
   // Keeps a reference to `edges` (they must outlive it). Edge ends must be valid and distinct.

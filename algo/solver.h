@@ -51,6 +51,8 @@ struct SolverStep {
   int64_t bound = 0;               // its energy
   bool valid = false;              // it is a quad layout
   bool fromPool = false;           // rejected by a pooled cut without building the arrangement
+  bool fractional = false;         // fromPool: the relaxation's optimum was fractional (half-integral with an odd
+                                   // cycle) and `selection` is its support, not a matching
   bool fromSearch = false;         // not a node: a better incumbent found by a search (valid; bound is its
                                    // energy): the cycle-exchange search, or
   bool fromNeighbourhood = false;  // the neighbourhood search (solver_neighbourhood.h)

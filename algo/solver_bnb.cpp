@@ -32,9 +32,10 @@ namespace {
 constexpr int64_t kInf = INT64_MAX / 4;
 constexpr int kSearchChecks = 32; // oracle calls per slice of the cycle-exchange search
 constexpr int64_t kNeighbourhoodChecks = 48; // oracle calls per slice of the neighbourhood search (about)
+constexpr int64_t kClosureBudgetBytes = int64_t(128) << 20; // fixing closures kept alive at once (about)
 
-// ceil(x / 4) for x >= 0: reduced costs are scaled by 4.
-int64_t quarterUp(int64_t x) { return (x + 3) / 4; }
+// ceil(x / 4): reduced costs are scaled by 4.
+int64_t quarterUp(int64_t x) { return x >= 0 ? (x + 3) / 4 : -(-x / 4); }
 
 // Fixings added by one node on top of its parent's: inList[0..inCount) in, outList[0..outCount) out, and `extra`.
 struct FixLink {
@@ -47,11 +48,26 @@ struct FixLink {
   bool extraIn = false;
 };
 
+// Every fixing of a node after propagation (explicit and implied; 2 id + 1 for out, 2 id for in), found with the
+// first `poolSize` pooled cuts. A child starts from its parent's closure and propagates only its own fixings and
+// the cuts pooled since, instead of its whole chain of fixings through every cut again. The live closures' bytes
+// are counted in *bytes (the branch-and-bound keeps them under kClosureBudgetBytes).
+struct Closure {
+  std::vector<int32_t> fixed;
+  int poolSize = 0;
+  std::shared_ptr<int64_t> bytes;
+  int64_t size() const { return int64_t(sizeof(Closure) + fixed.capacity() * sizeof(int32_t)); }
+  ~Closure() {
+    if (bytes) *bytes -= size();
+  }
+};
+
 // The children of one branching on (S, C) (C empty for Lawler-Murty): child t < |S| fixes S[0..t) in and S[t]
 // out; child |S| + j fixes all of S in, C[0..j) out and C[j] in. S and C hold only members not yet fixed.
 struct Branching {
   std::shared_ptr<const FixLink> parent;
   int64_t parentOrder = -1; // the branched node: its relaxation's state starts the children's
+  std::shared_ptr<const Closure> parentClosure; // the branched node's fixings after propagation (null: none kept)
   std::shared_ptr<const std::vector<int>> S, C;
   std::vector<std::pair<int64_t, int>> queue; // (lower bound, child index) of the children to make, ascending
 
@@ -86,8 +102,11 @@ struct BoundCut {
 struct Node {
   int64_t bound = 0;                     // priority: a lower bound on every valid selection below this entry
   int64_t order = 0;                     // creation order, breaks ties of bound
-  int64_t weight = 0;                    // evaluated node: its matching's energy W
+  int64_t weight = 0;                    // evaluated node: its matching's energy W (fractional: ceil of its value)
+  int64_t base4 = 0;                     // evaluated node: 4 x its relaxation's value (the reduced costs' base)
+  bool fractional = false;               // evaluated node: `matching` is the support of a fractional optimum
   std::shared_ptr<const FixLink> fix;    // evaluated node: its fixings
+  std::shared_ptr<const Closure> closure; // evaluated node: fix after propagation (null: none kept)
   std::vector<int> matching;             // evaluated node: its relaxation solution
   std::vector<int64_t> alt;              // evaluated node: per matching[i], 4 x the least cost of dropping it
   std::vector<BoundCut> boundCuts;       // evaluated node: the violated pooled cuts counted in `bound`
@@ -143,6 +162,9 @@ private:
   std::vector<std::vector<int>> ofPort_; // port -> candidate ids
   std::vector<int64_t> portMark_;        // scratch: ports of the cuts counted in a bound
   std::vector<int> implied_;             // scratch: queue of propagate()
+  int propagatedPool_ = 0;               // pooled cuts that the last propagate() used
+  int64_t oddGapSum_ = 0, oddGapSamples_ = 0; // integral minus fractional optimum, over the nodes that had both
+  std::shared_ptr<int64_t> closureBytes_ = std::make_shared<int64_t>(0); // bytes of the live closures
   std::vector<int> freeAt_, inAt_;       // per port: candidates with fixState_ 0 / 1
   int64_t markStamp_ = 0;
   bool haveIncumbent_ = false;
@@ -175,16 +197,31 @@ private:
   // one usable candidate puts it in; a pooled cut with one member undecided and every other member on its
   // violating side puts that member the other way. Only selections that are no perfect matching or violate a
   // pooled cut are lost. False when no such selection is left (a port with no usable candidate, a violated cut).
-  bool propagate();
+  // With `from`, only touched_[from..) and the pooled cuts from `sinceCut` on are new: the fixings before them
+  // are a closure already (Closure).
+  bool propagate(size_t from = 0, int sinceCut = -1);
+  // The fixings now (after a propagate()) as a closure; null when the live closures are over budget.
+  std::shared_ptr<const Closure> snapshot();
+  // Sets fixState_ from a closure and then the node's own fixings (`own`, not its parents'; may be null); false
+  // when they contradict the closure. The own fixings are then the new ones for propagate(touched_ size before).
+  bool loadClosure(const Closure& closure, const FixLink* own);
   // Sets fixState_[id] = v for an undecided candidate and queues it for propagate().
   void imply(int id, char v);
   // Sets fixState_[id] = v (from 0, or back to 0) and keeps freeAt_ / inAt_ up to date.
   void setState(int id, char v);
-  // Minimum-weight perfect matching under fixState_ (its reduced costs in rc4_).
-  MatchingResult relax();
+  // Minimum-weight perfect matching under fixState_ (its reduced costs in rc4_); with `mode` AllowFractional it
+  // may be the fractional optimum instead (solver_relaxation.h).
+  MatchingResult relax(MatchingRelaxation::Mode mode = MatchingRelaxation::Mode::Warm);
   // Makes an evaluated node from the last relaxation; false when a violated pooled cut cannot be broken under
   // the fixings (no valid selection below the node).
-  bool evaluate(MatchingResult r, std::shared_ptr<const FixLink> fix, Node& node);
+  // With `again`, node is re-evaluated from the integral relaxation of its fractional one: it keeps its order and
+  // closure.
+  bool evaluate(MatchingResult r, std::shared_ptr<const FixLink> fix, Node& node, bool again = false);
+  // For a node about to be examined: a fractional one that no pooled cut rejects gets its integral relaxation now.
+  // True when it is to be examined now; false when it was pushed back (its bound rose) or nothing is below it.
+  bool settleFractional(Node& node);
+  // The node's bound puts it after another open entry or beyond what is still sought.
+  bool comesLater(const Node& node) const;
   // Examines an evaluated node's matching: pool, oracle, then ties or branching. Returns the branching made
   // (null when none).
   std::shared_ptr<Branching> examine(const Node& node);
@@ -195,7 +232,7 @@ private:
   // The children of a branching on (S, C) below `node`, with their lower bounds; `poolIndex` names the cut when it
   // is pooled (-1 otherwise).
   std::shared_ptr<Branching> plan(const Node& node, const std::vector<int>& S, const std::vector<int>& C,
-                                  int poolIndex) const;
+                                  int poolIndex);
   // Pushes the generator of a planned branching (nothing when it has no children).
   void push(std::shared_ptr<Branching> b);
   // A generator heap entry for a planned branching (gen null when it has no children).
@@ -255,8 +292,42 @@ void BranchAndBound::imply(int id, char v) {
   implied_.push_back(id);
 }
 
-bool BranchAndBound::propagate() {
-  implied_.assign(touched_.begin(), touched_.end());
+std::shared_ptr<const Closure> BranchAndBound::snapshot() {
+  const int64_t size = int64_t(sizeof(Closure) + touched_.size() * sizeof(int32_t));
+  if (*closureBytes_ + size > kClosureBudgetBytes) return nullptr;
+  auto c = std::make_shared<Closure>();
+  c->fixed.reserve(touched_.size());
+  for (int id : touched_) c->fixed.push_back(2 * id + (fixState_[id] == 2));
+  c->poolSize = propagatedPool_;
+  *closureBytes_ += c->size();
+  c->bytes = closureBytes_;
+  return c;
+}
+
+bool BranchAndBound::loadClosure(const Closure& closure, const FixLink* own) {
+  for (int id : touched_) setState(id, 0);
+  touched_.clear();
+  for (int32_t f : closure.fixed) {
+    touched_.push_back(f >> 1);
+    setState(f >> 1, (f & 1) ? 2 : 1);
+  }
+  if (!own) return true;
+  auto set = [&](int id, char v) {
+    if (fixState_[id] != 0) return fixState_[id] == v; // implied the other way: nothing is left below
+    touched_.push_back(id);
+    setState(id, v);
+    return true;
+  };
+  for (int i = 0; i < own->inCount; ++i)
+    if (!set((*own->inList)[i], 1)) return false;
+  for (int i = 0; i < own->outCount; ++i)
+    if (!set((*own->outList)[i], 2)) return false;
+  return own->extra < 0 || set(own->extra, own->extraIn ? 1 : 2);
+}
+
+bool BranchAndBound::propagate(size_t from, int sinceCut) {
+  propagatedPool_ = int(pool_.cuts().size());
+  implied_.assign(touched_.begin() + std::ptrdiff_t(from), touched_.end());
   // 1: the undecided member was put the other way; 0: nothing to do; -1: violated by the fixings.
   auto settleCut = [&](int k) {
     const SelectionCut& cut = pool_.cuts()[k];
@@ -287,8 +358,13 @@ bool BranchAndBound::propagate() {
         }
     return true;
   };
-  for (int k : pool_.tiny())
-    if (settleCut(k) < 0) return false;
+  if (sinceCut < 0) {
+    for (int k : pool_.tiny())
+      if (settleCut(k) < 0) return false;
+  } else {
+    for (int k = sinceCut; k < propagatedPool_; ++k)
+      if (settleCut(k) < 0) return false;
+  }
   for (size_t q = 0; q < implied_.size(); ++q) {
     const int id = implied_[q];
     const MatchingEdge& c = problem_.candidates[id];
@@ -309,22 +385,27 @@ bool BranchAndBound::propagate() {
   return true;
 }
 
-MatchingResult BranchAndBound::relax() {
-  MatchingResult r = relaxation_.solve(fixState_, &rc4_);
+MatchingResult BranchAndBound::relax(MatchingRelaxation::Mode mode) {
+  MatchingResult r = relaxation_.solve(fixState_, &rc4_, mode);
   ++result_.relaxations;
   rcOwner_ = -1;
   return r;
 }
 
-bool BranchAndBound::evaluate(MatchingResult r, std::shared_ptr<const FixLink> fix, Node& node) {
+bool BranchAndBound::evaluate(MatchingResult r, std::shared_ptr<const FixLink> fix, Node& node, bool again) {
+  const int64_t order = node.order;
+  std::shared_ptr<const Closure> closure = std::move(node.closure);
   node = Node();
   node.weight = r.weight;
-  node.order = nextOrder_++;
+  node.fractional = r.fractional;
+  node.base4 = r.fractional ? 2 * r.weight2 : 4 * r.weight;
+  node.order = again ? order : nextOrder_++;
+  if (again) node.closure = std::move(closure);
   node.fix = std::move(fix);
   node.matching = std::move(r.edges);
   node.alt.resize(node.matching.size());
   rcOwner_ = node.order;
-  relaxation_.remember(node.order); // its children's relaxations start from this one's state
+  if (!again) relaxation_.remember(node.order); // its children's relaxations start from this one's state
   // To drop s = uv, a matching must cover u and v by other usable edges: one u-v edge, or one at each end.
   for (size_t i = 0; i < node.matching.size(); ++i) {
     const int s = node.matching[i];
@@ -391,15 +472,16 @@ bool BranchAndBound::evaluate(MatchingResult r, std::shared_ptr<const FixLink> f
     node.boundCuts4 += bc.cost4;
   }
   unmark(node);
-  node.bound = node.weight + quarterUp(node.boundCuts4);
+  node.bound = quarterUp(node.base4 + node.boundCuts4);
   return breakable;
 }
 
 std::shared_ptr<Branching> BranchAndBound::plan(const Node& node, const std::vector<int>& S, const std::vector<int>& C,
-                                                int poolIndex) const {
+                                                int poolIndex) {
   auto b = std::make_shared<Branching>();
   b->parent = node.fix;
   b->parentOrder = node.order;
+  b->parentClosure = snapshot();
   auto freeS = std::make_shared<std::vector<int>>();
   auto freeC = std::make_shared<std::vector<int>>();
   for (int s : S)
@@ -412,7 +494,7 @@ std::shared_ptr<Branching> BranchAndBound::plan(const Node& node, const std::vec
   for (const BoundCut& bc : node.boundCuts)
     if (bc.cut == poolIndex) others4 = node.boundCuts4 - bc.cost4;
   const bool fresh = rcOwner_ == node.order;
-  auto lowerBound = [&](int64_t cost4) { return std::max(node.bound, node.weight + quarterUp(others4 + cost4)); };
+  auto lowerBound = [&](int64_t cost4) { return std::max(node.bound, quarterUp(node.base4 + others4 + cost4)); };
   for (int t = 0; t < int(freeS->size()); ++t) {
     const int64_t alt = altOf_[(*freeS)[t]];
     if (alt >= kInf) continue; // the member's ends cannot be covered otherwise: no matching
@@ -477,6 +559,38 @@ std::shared_ptr<Branching> BranchAndBound::branchOnSelection(const Node& node,
   return plan(node, ordered, {}, -1);
 }
 
+bool BranchAndBound::comesLater(const Node& node) const {
+  return (!heap_.empty() && ComesAfter()(node, heap_.front())) || (optimal_ && node.bound > optimum_) ||
+         (!optimal_ && haveIncumbent_ && node.bound > incumbentEnergy_);
+}
+
+bool BranchAndBound::settleFractional(Node& node) {
+  if (!node.fractional) return true;
+  // A pooled cut that the support violates is branched on as for a matching: every child excludes the fractional
+  // optimum. Near the energy sought (within twice the mean gap between the integral and the fractional optimum
+  // seen so far), the integral bound is worth its cost: it may settle the node outright. (Measured: solving every
+  // popped fractional node integrally took 15-20% longer on spot_catmullclark_L2 and model6_quadwild.)
+  mark(node);
+  const bool rejected = !pool_.violated(node.matching, member_).empty();
+  unmark(node);
+  const int64_t sought = optimal_ ? optimum_ : haveIncumbent_ ? incumbentEnergy_ : kInf;
+  const bool near = oddGapSamples_ > 0 && node.bound + 2 * oddGapSum_ / oddGapSamples_ >= sought;
+  if (rejected && !near) return true;
+  // fixState_ holds the node's fixings: its integral optimum now.
+  const int64_t before = node.bound; // stays valid: it may hold its generator's bound
+  MatchingResult r = relax(MatchingRelaxation::Mode::Integral);
+  const int64_t base4 = node.base4;
+  if (!r.feasible || !evaluate(std::move(r), node.fix, node, true)) return false;
+  oddGapSum_ += quarterUp(node.base4 - base4);
+  ++oddGapSamples_;
+  node.bound = std::max(node.bound, before);
+  if (comesLater(node)) {
+    push(std::move(node));
+    return false;
+  }
+  return true;
+}
+
 std::shared_ptr<Branching> BranchAndBound::examine(const Node& node) {
   const std::vector<int>& sel = node.matching;
   mark(node);
@@ -489,6 +603,7 @@ std::shared_ptr<Branching> BranchAndBound::examine(const Node& node) {
   SolverStep step;
   step.bound = node.weight;
   if (options_.recordSteps) step.selection = sel;
+  step.fractional = node.fractional;
 
   // A pooled cut rejects the matching without asking the oracle.
   std::vector<int> violated = pool_.violated(sel, member_);
@@ -501,6 +616,7 @@ std::shared_ptr<Branching> BranchAndBound::examine(const Node& node) {
     return branchOnBest(node, cuts, violated);
   }
 
+  QL_ASSERT(!node.fractional, "the oracle asked about a fractional relaxation");
   SelectionCheck check = oracle_(sel);
   ++result_.validityChecks;
   ++treeChecks_;
@@ -548,11 +664,17 @@ bool BranchAndBound::nextChild(Node& gen, Node& child) {
   auto link = b.child(b.queue[gen.next].second);
   ++gen.next;
   if (gen.next < int(b.queue.size())) gen.bound = b.queue[gen.next].first;
-  loadFixings(link.get());
-  if (!propagate()) return false;
+  if (b.parentClosure) {
+    if (!loadClosure(*b.parentClosure, link.get())) return false;
+    if (!propagate(b.parentClosure->fixed.size(), b.parentClosure->poolSize)) return false;
+  } else {
+    loadFixings(link.get());
+    if (!propagate()) return false;
+  }
   relaxation_.startFrom(b.parentOrder);
-  MatchingResult r = relax();
+  MatchingResult r = relax(MatchingRelaxation::Mode::AllowFractional);
   if (!r.feasible || !evaluate(std::move(r), std::move(link), child)) return false;
+  child.closure = snapshot();
   // The child's valid selections also lie below the generator: its bound is at least the generator's.
   child.bound = std::max(child.bound, lowerBound);
   return true;
@@ -661,8 +783,11 @@ SolverResult BranchAndBound::run() {
   // What the fixings and the pooled cuts imply, then the root relaxation under it.
   Node rootNode;
   if (propagate()) {
-    r = relax();
-    if (r.feasible && evaluate(std::move(r), root, rootNode)) push(std::move(rootNode));
+    r = relax(MatchingRelaxation::Mode::AllowFractional);
+    if (r.feasible && evaluate(std::move(r), root, rootNode)) {
+      rootNode.closure = snapshot();
+      push(std::move(rootNode));
+    }
   }
   reportProgress(true);
 
@@ -694,24 +819,29 @@ SolverResult BranchAndBound::run() {
         ++result_.nodes;
         continue;
       }
-      const bool later = (!heap_.empty() && ComesAfter()(child, heap_.front())) ||
-                         (optimal_ && child.bound > optimum_) ||
-                         (!optimal_ && haveIncumbent_ && child.bound > incumbentEnergy_);
-      if (later) {
+      if (comesLater(child)) {
         push(std::move(child));
         continue;
       }
       ready = std::move(child);
     } else {
-      loadFixings(node.fix.get());
       // Cuts pooled since the node was evaluated may leave nothing below it.
-      if (!propagate()) {
+      bool feasible;
+      if (node.closure) {
+        loadClosure(*node.closure, nullptr);
+        feasible = propagate(touched_.size(), node.closure->poolSize);
+      } else {
+        loadFixings(node.fix.get());
+        feasible = propagate();
+      }
+      if (!feasible) {
         ++result_.nodes;
         continue;
       }
       ready = std::move(node);
     }
     ++result_.nodes;
+    if (!settleFractional(ready)) continue;
     push(examine(ready));
     if (!optimal_ && (search_ || (lns_ && !lns_->exhausted())) && result_.nodes >= nextSearch_) {
       nextSearch_ = result_.nodes + options_.improveEvery;

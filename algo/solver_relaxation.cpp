@@ -113,7 +113,8 @@ MatchingRelaxation::Stats MatchingRelaxation::stats() const {
   return s;
 }
 
-MatchingResult MatchingRelaxation::solve(const std::vector<char>& fixState, std::vector<int64_t>* reducedCost4) {
+MatchingResult MatchingRelaxation::solve(const std::vector<char>& fixState, std::vector<int64_t>* reducedCost4,
+                                         Mode mode) {
   Impl& d = *impl_;
   const int m = int(d.edges.size());
   QL_ASSERT(int(fixState.size()) == m, "fixState size");
@@ -146,17 +147,24 @@ MatchingResult MatchingRelaxation::solve(const std::vector<char>& fixState, std:
     const MatchingEdge& e = d.edges[i];
     d.usableEdge[i] = fixState[i] == 1 || (fixState[i] == 0 && !covered[e.a] && !covered[e.b]);
   }
-  switch (d.warm.solve(d.usableEdge, result, reducedCost4)) {
-  case WarmFractionalMatching::Outcome::Integral:
-    ++d.stats.warm;
-    return result;
-  case WarmFractionalMatching::Outcome::Infeasible:
-    ++d.stats.warm;
-    return MatchingResult();
-  case WarmFractionalMatching::Outcome::OddCycle:
-    ++d.stats.integral;
-    break;
+  if (mode != Mode::Integral) {
+    switch (d.warm.solve(d.usableEdge, result, reducedCost4)) {
+    case WarmFractionalMatching::Outcome::Integral:
+      ++d.stats.warm;
+      return result;
+    case WarmFractionalMatching::Outcome::Infeasible:
+      ++d.stats.warm;
+      return MatchingResult();
+    case WarmFractionalMatching::Outcome::OddCycle:
+      if (mode == Mode::AllowFractional) {
+        ++d.stats.fractional;
+        return result;
+      }
+      break;
+    }
   }
+  ++d.stats.integral;
+  result = MatchingResult();
   for (int i = 0; i < m; ++i) {
     const int64_t w = d.edges[i].weight;
     d.weight[d.gedges[i]] = fixState[i] == 2 ? -d.big : fixState[i] == 1 ? d.big - w : -w;

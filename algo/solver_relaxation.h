@@ -31,9 +31,16 @@ public:
   MatchingRelaxation(const MatchingRelaxation&) = delete;
   MatchingRelaxation& operator=(const MatchingRelaxation&) = delete;
 
+  // How far a solve goes: the integral optimum, found warm when the fractional one is integral (Warm); or the
+  // fractional optimum when it is not integral (AllowFractional: a fractional MatchingResult, matching.h, with the
+  // reduced costs of its dual: every perfect matching M' under the fixings has 2 weight(M') >= weight2 +
+  // sum_{e in M'} reducedCost4[e] / 2); or the integral optimum by LEMON without the warm solve (Integral).
+  enum class Mode { Warm, AllowFractional, Integral };
+
   // Solves under fixState (per edge: 0 free, 1 forced, 2 forbidden); reducedCost4 as in
   // minWeightPerfectMatchingWithDuals (optional).
-  MatchingResult solve(const std::vector<char>& fixState, std::vector<int64_t>* reducedCost4);
+  MatchingResult solve(const std::vector<char>& fixState, std::vector<int64_t>* reducedCost4,
+                       Mode mode = Mode::Warm);
 
   // Keeps the state of the last solve under `key` (up to about 64 MB of them, the oldest dropped first); startFrom
   // makes the next solve start from the state kept under `key`, when it is still kept. Only speed depends on it:
@@ -41,10 +48,11 @@ public:
   void remember(int64_t key);
   void startFrom(int64_t key);
 
-  // How the solves were answered: by the warm fractional matching (integral, or no perfect matching at all), or
-  // by LEMON's integral matching (the fractional optimum had an odd cycle).
+  // How the solves were answered: by the warm fractional matching (integral, or no perfect matching at all), by
+  // its fractional optimum (AllowFractional), or by LEMON's integral matching.
   struct Stats {
     int64_t warm = 0, integral = 0;
+    int64_t fractional = 0;    // AllowFractional solves answered by the fractional optimum
     int64_t augmentations = 0; // shortest augmenting paths of the warm matching
     int64_t misses = 0;        // startFrom calls whose state was no longer kept
   };

@@ -148,6 +148,25 @@ struct SceneBuilder {
     scene.caption += buf;
   }
 
+  // A fractional relaxation's support (not a matching, so no arrangement): its polylines, and the members of the
+  // pooled cut that rejected it in red.
+  void addSupport(const SolverStep& step) {
+    const auto& cands = pipe.candidates().candidates;
+    LineLayer& l = lines(style.separatrixWidth);
+    for (int id : step.selection)
+      if (id >= 0 && id < int(cands.size()))
+        l.addPolyline(candidatePoints(cands[size_t(id)]), packColor(glm::vec4(0.12f, 0.12f, 0.14f, 1)));
+    if (step.cuts.empty()) return;
+    LineLayer& cut = lines(style.separatrixWidth * 2.0f);
+    for (int id : step.cuts.front().S)
+      if (id >= 0 && id < int(cands.size()))
+        cut.addPolyline(candidatePoints(cands[size_t(id)]), packColor(glm::vec4(0.90f, 0.20f, 0.20f, 1)));
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "support of %d candidates, the rejecting cut's %d in red", int(step.selection.size()),
+                  int(step.cuts.front().S.size()));
+    scene.caption += buf;
+  }
+
   void addFixings(const StageView& view) {
     const auto& cands = pipe.candidates().candidates;
     for (int pass = 0; pass < 2; ++pass) {
@@ -432,12 +451,16 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
     const SolverStep& s = steps[size_t(k)];
     std::snprintf(buf, sizeof buf, "step %d of %d: %s %.3f%s, ", k, int(steps.size()),
                   s.fromSearch ? "incumbent" : "bound", double(s.bound) / 1000.0,
-                  s.fromPool                ? " (rejected by a pooled cut)"
+                  s.fractional              ? " (fractional relaxation, rejected by a pooled cut)"
+                  : s.fromPool              ? " (rejected by a pooled cut)"
                   : s.fromNeighbourhood     ? " (neighbourhood search)"
                   : s.fromSearch            ? " (cycle-exchange search)"
                                             : "");
     b.scene.caption = buf;
-    b.addArrangement(pipe.arrangement(s.selection, true), true);
+    if (s.fractional)
+      b.addSupport(s);
+    else
+      b.addArrangement(pipe.arrangement(s.selection, true), true);
     break;
   }
   case Stage::Layout:

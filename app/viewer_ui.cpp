@@ -73,7 +73,8 @@ void ViewerApp::drawLeftPanel() {
       const SolverStep& st = solution_->solver.steps[size_t(k)];
       std::snprintf(buf, sizeof buf, "%s %.3f, %s%s", st.fromSearch ? "incumbent" : "bound", double(st.bound) / 1000.0,
                     st.valid ? "valid" : "invalid",
-                    st.fromPool                ? " (pooled cut)"
+                    st.fractional              ? " (fractional, pooled cut)"
+                    : st.fromPool              ? " (pooled cut)"
                     : st.fromNeighbourhood     ? " (neighbourhood search)"
                     : st.fromSearch            ? " (cycle-exchange search)"
                                                : "");

@@ -228,7 +228,7 @@ TEST(Matching, ReusedRelaxationAgreesWithTheStatelessMatching) {
   // One MatchingRelaxation per graph, solved under many random fixings: same feasibility and weight as
   // minWeightPerfectMatching, the fixings honoured, and its reduced costs bound every matching (brute force).
   std::mt19937 rng(1357);
-  int solves = 0, feasible = 0;
+  int solves = 0, feasible = 0, fractional = 0;
   for (int graph = 0; graph < 200; ++graph) {
     int n = 2 * std::uniform_int_distribution<int>(1, 5)(rng);
     int m = std::uniform_int_distribution<int>(n, 4 * n)(rng);
@@ -250,6 +250,20 @@ TEST(Matching, ReusedRelaxationAgreesWithTheStatelessMatching) {
       auto r = relaxation.solve(fix, &rc);
       auto expected = ql::minWeightPerfectMatching(n, edges, &allowed, &forced);
       ++solves;
+      // The other two modes: LEMON alone agrees; the fractional answer, when it comes, bounds the optimum.
+      std::vector<int64_t> rcIntegral, rcFractional;
+      auto integral = relaxation.solve(fix, &rcIntegral, ql::MatchingRelaxation::Mode::Integral);
+      ASSERT_EQ(integral.feasible, expected.feasible);
+      EXPECT_FALSE(integral.fractional);
+      if (expected.feasible) EXPECT_EQ(integral.weight, expected.weight);
+      auto relaxed = relaxation.solve(fix, &rcFractional, ql::MatchingRelaxation::Mode::AllowFractional);
+      if (relaxed.fractional) {
+        ++fractional;
+        if (expected.feasible) EXPECT_LE(relaxed.weight, expected.weight);
+      } else {
+        ASSERT_EQ(relaxed.feasible, expected.feasible);
+        if (expected.feasible) EXPECT_EQ(relaxed.weight, expected.weight);
+      }
       ASSERT_EQ(r.feasible, expected.feasible) << "graph " << graph << " round " << round;
       if (!r.feasible) continue;
       ++feasible;
@@ -273,6 +287,7 @@ TEST(Matching, ReusedRelaxationAgreesWithTheStatelessMatching) {
   }
   EXPECT_GT(feasible, 300);
   EXPECT_GT(solves - feasible, 300);
+  EXPECT_GT(fractional, 0); // rare on graphs this small; WarmFractionalMatchingIsExactWhenItAnswers checks many
 }
 
 TEST(Matching, WarmFractionalMatchingIsExactWhenItAnswers) {
@@ -304,6 +319,27 @@ TEST(Matching, WarmFractionalMatchingIsExactWhenItAnswers) {
       }
       if (outcome == ql::WarmFractionalMatching::Outcome::OddCycle) {
         ++odd;
+        // The fractional optimum: a support covering every node once (an edge at 1) or twice (edges at 1/2),
+        // whose value bounds every perfect matching, as do its reduced costs: 4 w(M) >= 2 weight2 + sum rc.
+        ASSERT_TRUE(r.fractional && r.feasible);
+        EXPECT_EQ(r.weight, (r.weight2 + 1) / 2);
+        std::vector<int> degree(n, 0);
+        for (int id : r.edges) {
+          ASSERT_TRUE(usable[id]);
+          EXPECT_EQ(rc[id], 0) << "a support edge with positive reduced cost";
+          ++degree[edges[id].a], ++degree[edges[id].b];
+        }
+        for (int v = 0; v < n; ++v) EXPECT_TRUE(degree[v] == 1 || degree[v] == 2) << "node " << v;
+        if (best != kNone) EXPECT_LE(r.weight, best);
+        std::vector<char> used(n, 0);
+        std::vector<int> cur;
+        std::vector<std::vector<int>> all;
+        allMatchings(n, edges, usable, used, cur, all);
+        for (const auto& mm : all) {
+          int64_t w = 0, sum = 0;
+          for (int id : mm) w += edges[id].weight, sum += rc[id];
+          EXPECT_GE(4 * w, 2 * r.weight2 + sum) << "graph " << graph << " round " << round;
+        }
         continue;
       }
       ++integral;

@@ -111,6 +111,43 @@ TEST(Solver, BranchAndBoundFindsTheBruteForceOptimumAndAllTies) {
   EXPECT_GT(withTies, 30);
 }
 
+TEST(Solver, FractionalRelaxationsKeepTheOptimumAndAllTies) {
+  // Larger random problems, where relaxations often stop at a fractional optimum (an odd cycle) that a pooled cut
+  // rejects: the branch-and-bound branches on the cut without the integral matching. Same optimum and ties as
+  // brute force, and such steps must occur.
+  std::mt19937 rng(4711);
+  int optimal = 0, fractionalSteps = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    const int ports = 2 * int(5 + rng() % 3);
+    auto p = randomProblem(rng, ports, 2 * ports + int(rng() % ports), true, trial % 2 ? 4 : 30);
+    auto matchings = allPerfectMatchings(p);
+    // Forbidden subsets from the lightest matchings, where the search spends its time.
+    std::vector<Selection> lightest = matchings;
+    std::stable_sort(lightest.begin(), lightest.end(),
+                     [&](const Selection& x, const Selection& y) { return energyOf(p, x) < energyOf(p, y); });
+    lightest.resize(std::min<size_t>(lightest.size(), 24));
+    auto rule = randomForbidden(rng, lightest, 4 + int(rng() % 12));
+    auto ref = reference(p, matchings, [&](const Selection& s) { return rule.valid(s); });
+    SolverOptions o;
+    o.maxTies = 1000;
+    o.recordSteps = true;
+    o.maxRecordedSteps = 1 << 20;
+    if (trial % 2 == 0) // the cuts known up front, as the overlap pairs are on real meshes
+      for (const Selection& f : rule.forbidden) o.initialCuts.push_back({f, {}});
+    auto res = solve(p, [&](const Selection& s) { return rule.check(s); }, o, SolverMethod::BranchAndBound);
+    expectMatchesReference(res, ref, o.maxTies, "trial " + std::to_string(trial));
+    optimal += ref.feasible;
+    for (const auto& st : res.steps)
+      if (st.fractional) {
+        ++fractionalSteps;
+        EXPECT_TRUE(st.fromPool) << "trial " << trial << ": only pooled cuts reject a fractional relaxation";
+        EXPECT_GT(st.selection.size(), size_t(ports / 2)) << "trial " << trial << ": a support, not a matching";
+      }
+  }
+  EXPECT_GT(optimal, 250);
+  EXPECT_GT(fractionalSteps, 30);
+}
+
 TEST(Solver, MaxTiesCapsTheTiesAndKeepsTheOptimum) {
   std::mt19937 rng(77);
   int capped = 0;

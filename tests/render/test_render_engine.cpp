@@ -330,6 +330,38 @@ TEST(SceneBuilding, InvalidStepsShowTheirDefects) {
   if (checked == 0) GTEST_SKIP() << "the solver examined no invalid selection on this mesh";
 }
 
+TEST(SceneBuilding, FractionalStepsShowTheirSupportAndTheRejectingCut) {
+  // A fractional relaxation's support is not a matching: the step shows its polylines (no arrangement) and the
+  // rejecting cut's members in a thick red layer.
+  auto& mesh = qlrender::testMesh("torus");
+  ql::SolverOptions o;
+  ql::LayoutSolution sol = mesh.pipeline->solve(1000, o);
+  const int numCandidates = int(mesh.pipeline->candidates().candidates.size());
+  ASSERT_GE(numCandidates, 3);
+  ql::SolverStep step;
+  step.fromPool = true;
+  step.fractional = true;
+  step.selection = {0, 1, 2};
+  step.cuts = {{{1, 2}, {}}};
+  sol.solver.steps = {step};
+  ql::StageView v;
+  v.stage = ql::Stage::Steps;
+  v.step = 0;
+  ql::StageScene scene = ql::buildStageScene(*mesh.pipeline, mesh.display, &sol, v);
+  EXPECT_NE(scene.caption.find("fractional"), std::string::npos) << scene.caption;
+  EXPECT_NE(scene.caption.find("support of 3 candidates"), std::string::npos) << scene.caption;
+  const uint32_t cutRed = ql::packColor(glm::vec4(0.90f, 0.20f, 0.20f, 1));
+  size_t redPoints = 0, thinPoints = 0;
+  for (const ql::LineLayer& l : scene.overlay.lines) {
+    if (l.widthPx > 1.5f * ql::FigureStyle().separatrixWidth)
+      redPoints += size_t(std::count(l.colors.begin(), l.colors.end(), cutRed));
+    else
+      thinPoints += l.positions.size();
+  }
+  EXPECT_GT(redPoints, 0u) << "the cut's two members in red";
+  EXPECT_GT(thinPoints, 0u) << "the support's polylines";
+}
+
 TEST(SceneBuilding, OutOfRangeSelectionsAreInputErrors) {
   auto& mesh = qlrender::testMesh("cube3");
   ql::StageView v;
