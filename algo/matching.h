@@ -14,11 +14,12 @@ struct MatchingResult {
   bool feasible = false;   // a perfect matching exists
   int64_t weight = 0;      // its total weight
   std::vector<int> edges;  // ids of the matched edges, ascending
-  // Only from relaxations that may stop at the fractional optimum (MatchingRelaxation with allowFractional): that
+  // Only from relaxations that may stop at the fractional optimum (MatchingRelaxation, Mode::AllowFractional): that
   // optimum is half-integral with an odd cycle; `edges` is its support (the edges at 1 and at 1/2, ascending, not
-  // a matching), `weight2` twice its value and `weight` = ceil(weight2 / 2), a lower bound on every perfect matching.
+  // a matching), `weight4` 4 x a lower bound on every perfect matching (the optimum's value raised by its odd
+  // cycles, matching_warm.h) and `weight` = ceil(weight4 / 4).
   bool fractional = false;
-  int64_t weight2 = 0;
+  int64_t weight4 = 0;
 };
 
 // The edges at each node as CSR arrays: the ids of the edges at node v are adj[start[v]..start[v+1]), ascending.

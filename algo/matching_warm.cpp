@@ -119,6 +119,61 @@ void WarmFractionalMatching::load(const Snapshot& in) {
     if (matchLeft_[left] >= 0) matchRight_[other(matchLeft_[left], left)] = matchLeft_[left];
 }
 
+template <class ReducedCosts>
+WarmFractionalMatching::Outcome WarmFractionalMatching::fractionalOptimum(const std::vector<char>& usable,
+                                                                          MatchingResult& result,
+                                                                          std::vector<int64_t>* reducedCost4,
+                                                                          int64_t dual, const ReducedCosts& costs) {
+  result = MatchingResult();
+  result.feasible = true;
+  result.fractional = true;
+  // The support: every matched arc's edge (both arcs of a 2-cycle: one edge at 1; a longer cycle: edges at 1/2).
+  for (int v = 0; v < n_; ++v) result.edges.push_back(matchLeft_[v]);
+  std::sort(result.edges.begin(), result.edges.end());
+  result.edges.erase(std::unique(result.edges.begin(), result.edges.end()), result.edges.end());
+  std::vector<int64_t> own;
+  std::vector<int64_t>& rc = reducedCost4 ? *reducedCost4 : own;
+  costs(rc);
+  // The double cover's optimum (the potentials' sum) is twice the fractional one. Each odd cycle's node set C
+  // needs an edge out of it in every perfect matching: its dual z_C (4x) is raised, in order of the cycles' least
+  // nodes, to the least reduced cost left on an edge out of it, and those edges' reduced costs drop by it; every
+  // perfect matching M then has 4 w(M) >= 2 dual + sum z_C + sum_{e in M} rc(e). No usable edge out: no perfect
+  // matching.
+  int64_t raised = 0;
+  std::vector<int>& cycleOf = cycleOf_;
+  cycleOf.assign(n_, -1);
+  std::vector<int> members;
+  for (int start = 0; start < n_; ++start) {
+    if (cycleOf[start] != -1) continue;
+    members.clear();
+    for (int v = start; cycleOf[v] == -1; v = other(matchLeft_[v], v)) {
+      cycleOf[v] = start;
+      members.push_back(v);
+    }
+    if (members.size() % 2 == 0) {
+      for (int v : members) cycleOf[v] = -2; // even: not an odd set
+      continue;
+    }
+    int64_t least = -1;
+    for (int v : members)
+      for (int k = adjStart_[v]; k < adjStart_[v + 1]; ++k) {
+        const int e = adj_[k];
+        if (rc[e] < 0 || cycleOf[other(e, v)] == start) continue;
+        if (least < 0 || rc[e] < least) least = rc[e];
+      }
+    if (least < 0) return Outcome::Infeasible;
+    raised += least;
+    for (int v : members)
+      for (int k = adjStart_[v]; k < adjStart_[v + 1]; ++k) {
+        const int e = adj_[k];
+        if (rc[e] >= 0 && cycleOf[other(e, v)] != start) rc[e] -= least;
+      }
+  }
+  result.weight4 = 2 * dual + raised;
+  result.weight = result.weight4 >= 0 ? (result.weight4 + 3) / 4 : -(-result.weight4 / 4); // ceil(weight4 / 4)
+  return Outcome::OddCycle;
+}
+
 WarmFractionalMatching::Outcome WarmFractionalMatching::solve(const std::vector<char>& usable, MatchingResult& result,
                                                              std::vector<int64_t>* reducedCost4) {
   const int m = int(edges_.size());
@@ -143,9 +198,7 @@ WarmFractionalMatching::Outcome WarmFractionalMatching::solve(const std::vector<
 
   int64_t dual = 0;
   for (int v = 0; v < n_; ++v) dual += potLeft_[v] + potRight_[v];
-  auto reducedCosts = [&]() {
-    if (!reducedCost4) return;
-    std::vector<int64_t>& rc = *reducedCost4;
+  auto reducedCosts = [&](std::vector<int64_t>& rc) {
     rc.assign(m, -1);
     // With y_v = (left + right potential) / 2: rc(uv) = w - y_u - y_v = (arc u->v + arc v->u) / 2.
     for (int e = 0; e < m; ++e)
@@ -163,20 +216,7 @@ WarmFractionalMatching::Outcome WarmFractionalMatching::solve(const std::vector<
       onCycle[v] = 1;
       cycle.push_back(v);
     }
-    if (cycle.size() % 2 == 1) {
-      // The fractional optimum: every matched arc's edge is in its support (both arcs of a 2-cycle: one edge).
-      result = MatchingResult();
-      result.feasible = true;
-      result.fractional = true;
-      for (int v = 0; v < n_; ++v) result.edges.push_back(matchLeft_[v]);
-      std::sort(result.edges.begin(), result.edges.end());
-      result.edges.erase(std::unique(result.edges.begin(), result.edges.end()), result.edges.end());
-      // The double cover's optimum (= the potentials' sum) is twice the fractional one.
-      result.weight2 = dual;
-      result.weight = dual >= 0 ? (dual + 1) / 2 : -(-dual / 2); // ceil(dual / 2)
-      reducedCosts();
-      return Outcome::OddCycle;
-    }
+    if (cycle.size() % 2 == 1) return fractionalOptimum(usable, result, reducedCost4, dual, reducedCosts);
     // Even: the arcs at positions 0, 2, 4, ... (from the least node) are a matching of the cycle's nodes, as
     // light as the other half (both halves are perfect, so optimality makes them equal); a 2-cycle over two
     // parallel edges keeps the arc of `start`.
@@ -187,7 +227,7 @@ WarmFractionalMatching::Outcome WarmFractionalMatching::solve(const std::vector<
   // The double cover's optimum is twice the fractional one; the half taken must reach it.
   QL_ASSERT(2 * result.weight == dual, "warm matching: the rounded matching does not reach the fractional optimum");
   result.feasible = true;
-  reducedCosts();
+  if (reducedCost4) reducedCosts(*reducedCost4);
   if (reducedCost4)
     for (int e : result.edges) QL_ASSERT((*reducedCost4)[e] == 0, "warm matching: matched edge with positive reduced cost");
   return Outcome::Integral;

@@ -23,7 +23,8 @@ public:
     Integral,    // `result` is a minimum-weight perfect matching and `reducedCost4` certifies it
     Infeasible,  // not even a fractional perfect matching exists: no perfect matching
     OddCycle     // the fractional optimum has an odd cycle: `result` holds it as a fractional MatchingResult
-                 // (support, weight2) and `reducedCost4` its reduced costs; the integral optimum is undecided
+                 // (support, weight4) and `reducedCost4` reduced costs that bound every perfect matching M by
+                 // 4 weight(M) >= weight4 + sum_{e in M} reducedCost4[e]; the integral optimum is undecided
   };
 
   // Keeps a reference to `edges` (they must outlive it). Edge ends must be valid and distinct.
@@ -60,6 +61,13 @@ private:
   int stamp_ = 0;
   std::vector<char> onCycle_; // scratch of solve(): the cycles of the double cover's matching
   std::vector<int> cycle_;
+
+  std::vector<int> cycleOf_; // scratch of fractionalOptimum()
+  // The fractional optimum with an odd cycle as a fractional MatchingResult (or Infeasible: an odd cycle with no
+  // usable edge out of it), its odd sets' duals raised (matching_warm.cpp).
+  template <class ReducedCosts>
+  Outcome fractionalOptimum(const std::vector<char>& usable, MatchingResult& result, std::vector<int64_t>* reducedCost4,
+                            int64_t dual, const ReducedCosts& costs);
 
   int other(int e, int v) const { return edges_[e].a == v ? edges_[e].b : edges_[e].a; }
   int64_t reduced(int e, int left) const {

@@ -398,7 +398,7 @@ bool BranchAndBound::evaluate(MatchingResult r, std::shared_ptr<const FixLink> f
   node = Node();
   node.weight = r.weight;
   node.fractional = r.fractional;
-  node.base4 = r.fractional ? 2 * r.weight2 : 4 * r.weight;
+  node.base4 = r.fractional ? r.weight4 : 4 * r.weight;
   node.order = again ? order : nextOrder_++;
   if (again) node.closure = std::move(closure);
   node.fix = std::move(fix);

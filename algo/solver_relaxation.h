@@ -33,8 +33,8 @@ public:
 
   // How far a solve goes: the integral optimum, found warm when the fractional one is integral (Warm); or the
   // fractional optimum when it is not integral (AllowFractional: a fractional MatchingResult, matching.h, with the
-  // reduced costs of its dual: every perfect matching M' under the fixings has 2 weight(M') >= weight2 +
-  // sum_{e in M'} reducedCost4[e] / 2); or the integral optimum by LEMON without the warm solve (Integral).
+  // reduced costs of its dual: every perfect matching M' under the fixings has 4 weight(M') >= weight4 +
+  // sum_{e in M'} reducedCost4[e]); or the integral optimum by LEMON without the warm solve (Integral).
   enum class Mode { Warm, AllowFractional, Integral };
 
   // Solves under fixState (per edge: 0 free, 1 forced, 2 forbidden); reducedCost4 as in

@@ -320,9 +320,9 @@ TEST(Matching, WarmFractionalMatchingIsExactWhenItAnswers) {
       if (outcome == ql::WarmFractionalMatching::Outcome::OddCycle) {
         ++odd;
         // The fractional optimum: a support covering every node once (an edge at 1) or twice (edges at 1/2),
-        // whose value bounds every perfect matching, as do its reduced costs: 4 w(M) >= 2 weight2 + sum rc.
+        // whose raised value bounds every perfect matching, as do its reduced costs: 4 w(M) >= weight4 + sum rc.
         ASSERT_TRUE(r.fractional && r.feasible);
-        EXPECT_EQ(r.weight, (r.weight2 + 1) / 2);
+        EXPECT_EQ(r.weight, (r.weight4 + 3) / 4);
         std::vector<int> degree(n, 0);
         for (int id : r.edges) {
           ASSERT_TRUE(usable[id]);
@@ -338,7 +338,7 @@ TEST(Matching, WarmFractionalMatchingIsExactWhenItAnswers) {
         for (const auto& mm : all) {
           int64_t w = 0, sum = 0;
           for (int id : mm) w += edges[id].weight, sum += rc[id];
-          EXPECT_GE(4 * w, 2 * r.weight2 + sum) << "graph " << graph << " round " << round;
+          EXPECT_GE(4 * w, r.weight4 + sum) << "graph " << graph << " round " << round;
         }
         continue;
       }
