@@ -163,6 +163,9 @@ private:
   std::vector<int64_t> portMark_;        // scratch: ports of the cuts counted in a bound
   std::vector<int> implied_;             // scratch: queue of propagate()
   int propagatedPool_ = 0;               // pooled cuts that the last propagate() used
+  std::vector<int> violated_;            // violatedCuts(): the last answer, for the node of order violatedOrder_
+  int64_t violatedOrder_ = -1;           // ... and a pool of violatedPool_ cuts
+  size_t violatedPool_ = 0;
   int64_t oddGapSum_ = 0, oddGapSamples_ = 0; // integral minus fractional optimum, over the nodes that had both
   std::shared_ptr<int64_t> closureBytes_ = std::make_shared<int64_t>(0); // bytes of the live closures
   std::vector<int> freeAt_, inAt_;       // per port: candidates with fixState_ 0 / 1
@@ -220,6 +223,9 @@ private:
   // For a node about to be examined: a fractional one that no pooled cut rejects gets its integral relaxation now.
   // True when it is to be examined now; false when it was pushed back (its bound rose) or nothing is below it.
   bool settleFractional(Node& node);
+  // The pooled cuts that a node's matching (marked in member_) violates; kept for the next call about the same
+  // node while the pool has not grown (evaluate, settleFractional and examine ask in turn).
+  const std::vector<int>& violatedCuts(const Node& node);
   // The node's bound puts it after another open entry or beyond what is still sought.
   bool comesLater(const Node& node) const;
   // Examines an evaluated node's matching: pool, oracle, then ties or branching. Returns the branching made
@@ -395,6 +401,7 @@ MatchingResult BranchAndBound::relax(MatchingRelaxation::Mode mode) {
 bool BranchAndBound::evaluate(MatchingResult r, std::shared_ptr<const FixLink> fix, Node& node, bool again) {
   const int64_t order = node.order;
   std::shared_ptr<const Closure> closure = std::move(node.closure);
+  violatedOrder_ = -1; // `again` keeps the order with a new matching
   node = Node();
   node.weight = r.weight;
   node.fractional = r.fractional;
@@ -429,7 +436,7 @@ bool BranchAndBound::evaluate(MatchingResult r, std::shared_ptr<const FixLink> f
 
   // The violated pooled cuts: each must be broken; those whose ports are apart add their costs.
   mark(node);
-  std::vector<int> violated = pool_.violated(node.matching, member_);
+  const std::vector<int>& violated = violatedCuts(node);
   const int64_t stamp = markStamp_++;
   bool breakable = true;
   // Each violated cut's least breaking cost; a cut that cannot be broken leaves nothing below the node.
@@ -559,6 +566,15 @@ std::shared_ptr<Branching> BranchAndBound::branchOnSelection(const Node& node,
   return plan(node, ordered, {}, -1);
 }
 
+const std::vector<int>& BranchAndBound::violatedCuts(const Node& node) {
+  if (violatedOrder_ != node.order || violatedPool_ != pool_.cuts().size()) {
+    violated_ = pool_.violated(node.matching, member_);
+    violatedOrder_ = node.order;
+    violatedPool_ = pool_.cuts().size();
+  }
+  return violated_;
+}
+
 bool BranchAndBound::comesLater(const Node& node) const {
   return (!heap_.empty() && ComesAfter()(node, heap_.front())) || (optimal_ && node.bound > optimum_) ||
          (!optimal_ && haveIncumbent_ && node.bound > incumbentEnergy_);
@@ -571,7 +587,7 @@ bool BranchAndBound::settleFractional(Node& node) {
   // seen so far), the integral bound is worth its cost: it may settle the node outright. (Measured: solving every
   // popped fractional node integrally took 15-20% longer on spot_catmullclark_L2 and model6_quadwild.)
   mark(node);
-  const bool rejected = !pool_.violated(node.matching, member_).empty();
+  const bool rejected = !violatedCuts(node).empty();
   unmark(node);
   const int64_t sought = optimal_ ? optimum_ : haveIncumbent_ ? incumbentEnergy_ : kInf;
   const bool near = oddGapSamples_ > 0 && node.bound + 2 * oddGapSum_ / oddGapSamples_ >= sought;
@@ -606,7 +622,7 @@ std::shared_ptr<Branching> BranchAndBound::examine(const Node& node) {
   step.fractional = node.fractional;
 
   // A pooled cut rejects the matching without asking the oracle.
-  std::vector<int> violated = pool_.violated(sel, member_);
+  const std::vector<int> violated = violatedCuts(node);
   if (!violated.empty()) {
     std::vector<const SelectionCut*> cuts;
     for (int k : violated) cuts.push_back(&pool_.cuts()[k]);
