@@ -20,17 +20,15 @@
 #include "algo/error.h"
 #include "algo/matching.h"
 #include "algo/solver.h"
-#include "algo/solver_cycle_search.h"
 #include "algo/solver_internal.h"
-#include "algo/solver_neighbourhood.h"
 #include "algo/solver_relaxation.h"
+#include "algo/solver_slices.h"
 
 namespace ql {
 namespace detail {
 namespace {
 
 constexpr int64_t kInf = INT64_MAX / 4;
-constexpr int kSearchChecks = 32; // oracle calls per slice of the cycle-exchange search
 constexpr int64_t kNeighbourhoodChecks = 48; // oracle calls per slice of the neighbourhood search (about)
 constexpr int64_t kClosureBudgetBytes = int64_t(128) << 20; // fixing closures kept alive at once (about)
 
@@ -176,9 +174,11 @@ private:
   bool optimal_ = false; // an optimum is proven; now collecting ties
   int64_t optimum_ = 0;
   bool tiesFull_ = false;
-  std::unique_ptr<CycleExchangeSearch> search_; // improves the incumbent now and then (null without one)
-  std::unique_ptr<NeighbourhoodSearch> lns_;     // runs after the cycle search in every slice (null without one)
-  int64_t nextSearch_ = 0;                       // node count at which the next slice of them runs
+  std::unique_ptr<IncumbentSearches> searches_; // improve the incumbent on a helper thread (null without one)
+  bool searchesDone_ = false;                    // they have nothing left to try
+  int64_t nextSearch_ = 0;                       // node count at which the next slice of them starts
+  size_t sentCuts_ = 0;                          // pooled cuts up to here are known to the searches, except
+  std::vector<SelectionCut> unsent_;             // these (pooled by the tree while the last slice ran)
   int64_t treeChecks_ = 0, treeChecksAtSlice_ = 0; // oracle calls of the tree itself: all, and at the last slice
 
   void push(Node node) {
@@ -231,8 +231,10 @@ private:
   // Examines an evaluated node's matching: pool, oracle, then ties or branching. Returns the branching made
   // (null when none).
   std::shared_ptr<Branching> examine(const Node& node);
-  // A slice of the cycle-exchange search for a better incumbent.
+  // Takes the running slice's report of the searches (merge) and starts the next slice (solver_slices.h).
   void improveIncumbent();
+  // The report of a slice: its cuts pooled, its better layouts the incumbent (recorded as steps).
+  void mergeSlice(SliceReport report);
   // Evaluates the next child of a generator into `child` (false when infeasible); advances gen.next.
   bool nextChild(Node& gen, Node& child);
   // The children of a branching on (S, C) below `node`, with their lower bounds; `poolIndex` names the cut when it
@@ -698,49 +700,43 @@ bool BranchAndBound::nextChild(Node& gen, Node& child) {
 
 
 void BranchAndBound::improveIncumbent() {
-  // The searches' cuts enter the pool; a better layout becomes the incumbent (reported, and returned at a limit).
-  auto better = [&](std::vector<int> selection, int64_t energy, bool neighbourhood) {
-    incumbent_ = std::move(selection);
-    incumbentEnergy_ = energy;
+  if (searches_->running()) mergeSlice(searches_->take());
+  if (searchesDone_ || optimal_) return;
+  std::vector<SelectionCut> fresh = std::move(unsent_);
+  unsent_.clear();
+  for (size_t k = sentCuts_; k < pool_.cuts().size(); ++k) fresh.push_back(pool_.cuts()[k]);
+  sentCuts_ = pool_.cuts().size();
+  // Neighbourhoods: their sub-solves' nodes up to improveEvery / 2 per slice (half as many as the tree's), and
+  // oracle calls up to kNeighbourhoodChecks plus those of the tree since the last slice (on large meshes one call
+  // costs as much as hundreds of nodes, and the tree mostly rejects its matchings by pooled cuts).
+  const int64_t budget = std::max<int64_t>(1, options_.improveEvery / 2);
+  const int64_t checks = kNeighbourhoodChecks + (treeChecks_ - treeChecksAtSlice_);
+  treeChecksAtSlice_ = treeChecks_;
+  searches_->start(std::move(fresh), budget, checks);
+}
+
+void BranchAndBound::mergeSlice(SliceReport report) {
+  // The tree's cuts pooled while the slice ran go to the searches with the next slice; theirs they know.
+  for (size_t k = sentCuts_; k < pool_.cuts().size(); ++k) unsent_.push_back(pool_.cuts()[k]);
+  for (SelectionCut& cut : report.cuts) pool_.add(std::move(cut));
+  sentCuts_ = pool_.cuts().size();
+  result_.validityChecks += report.validityChecks;
+  result_.M += report.validityChecks;
+  searchesDone_ = report.exhausted;
+  for (SliceReport::Improvement& better : report.improvements) {
+    if (better.energy >= incumbentEnergy_) continue;
+    incumbent_ = std::move(better.selection);
+    incumbentEnergy_ = better.energy;
     ++result_.improvements;
     SolverStep step;
     step.fromSearch = true;
-    step.fromNeighbourhood = neighbourhood;
+    step.fromNeighbourhood = better.neighbourhood;
     step.valid = true;
     step.bound = incumbentEnergy_;
     if (options_.recordSteps) step.selection = incumbent_;
     recordStep(options_, result_, std::move(step));
     reportProgress(true);
-  };
-  if (search_) {
-    int64_t checks = 0;
-    auto stop = [this] { return control_.cancelled() || control_.timeUp(); }; // a slice may take many oracle calls
-    if (search_->run(oracle_, pool_, kSearchChecks, checks, stop) && search_->energy() < incumbentEnergy_)
-      better(search_->selection(), search_->energy(), false);
-    result_.validityChecks += checks;
-    result_.M += checks;
-    if (search_->exhausted()) search_.reset();
   }
-  // Neighbourhoods: their sub-solves' nodes up to improveEvery / 2 per slice (half as many as the tree's), and
-  // oracle calls up to kNeighbourhoodChecks plus those of the tree since the last slice (on large meshes one call
-  // costs as much as hundreds of nodes, and the tree mostly rejects its matchings by pooled cuts).
-  int64_t budget = std::max<int64_t>(1, options_.improveEvery / 2);
-  int64_t checksLeft = kNeighbourhoodChecks + (treeChecks_ - treeChecksAtSlice_);
-  while (lns_ && !lns_->exhausted() && budget > 0 && checksLeft > 0 && !control_.cancelled() && !control_.timeUp()) {
-    const double seconds = options_.timeLimitSeconds >= 0 ? control_.remainingMs() / 1000.0 : -1.0;
-    NeighbourhoodResult r = lns_->run(incumbent_, oracle_, pool_.cuts(), seconds);
-    for (SelectionCut& cut : r.cuts) pool_.add(std::move(cut));
-    result_.validityChecks += r.validityChecks;
-    result_.M += r.validityChecks;
-    budget -= std::max<int64_t>(1, r.nodes);
-    checksLeft -= r.validityChecks;
-    if (r.improved) {
-      better(std::move(r.selection), r.energy, true);
-      // Exchanges of short cycles may pay again from the new incumbent.
-      search_ = std::make_unique<CycleExchangeSearch>(problem_, options_, incumbent_);
-    }
-  }
-  treeChecksAtSlice_ = treeChecks_;
 }
 
 void BranchAndBound::reportProgress(bool force) {
@@ -781,8 +777,7 @@ SolverResult BranchAndBound::run() {
     std::sort(incumbent_.begin(), incumbent_.end());
     incumbentEnergy_ = selectionEnergy(problem_, incumbent_);
     if (options_.improveEvery > 0) {
-      search_ = std::make_unique<CycleExchangeSearch>(problem_, options_, incumbent_);
-      lns_ = std::make_unique<NeighbourhoodSearch>(problem_, options_);
+      searches_ = std::make_unique<IncumbentSearches>(problem_, options_, oracle_, control_, incumbent_);
       nextSearch_ = options_.improveEvery; // not at once: most easy problems are solved before
     }
   }
@@ -859,12 +854,13 @@ SolverResult BranchAndBound::run() {
     ++result_.nodes;
     if (!settleFractional(ready)) continue;
     push(examine(ready));
-    if (!optimal_ && (search_ || (lns_ && !lns_->exhausted())) && result_.nodes >= nextSearch_) {
+    if (!optimal_ && searches_ && !searchesDone_ && result_.nodes >= nextSearch_) {
       nextSearch_ = result_.nodes + options_.improveEvery;
       improveIncumbent();
     }
     reportProgress(false);
   }
+  if (searches_ && searches_->running()) mergeSlice(searches_->take()); // its better layout counts at a limit
   finish(stop);
   return std::move(result_);
 }

@@ -177,6 +177,16 @@ void allMatchings(int n, const std::vector<MatchingEdge>& edges, const std::vect
   }
 }
 
+// Every perfect matching of the allowed edges.
+std::vector<std::vector<int>> allMatchings(int n, const std::vector<MatchingEdge>& edges,
+                                           const std::vector<char>& allowed) {
+  std::vector<char> used(n, 0);
+  std::vector<int> cur;
+  std::vector<std::vector<int>> all;
+  allMatchings(n, edges, allowed, used, cur, all);
+  return all;
+}
+
 TEST(Matching, ReducedCostsBoundEveryOtherMatching) {
   // weight(M') >= weight(M) + ceil(sum of M' reduced costs / 4) for every perfect matching M' under the fixings,
   // with equality reachable (M itself has reduced cost 0).
@@ -331,11 +341,7 @@ TEST(Matching, WarmFractionalMatchingIsExactWhenItAnswers) {
         }
         for (int v = 0; v < n; ++v) EXPECT_TRUE(degree[v] == 1 || degree[v] == 2) << "node " << v;
         if (best != kNone) EXPECT_LE(r.weight, best);
-        std::vector<char> used(n, 0);
-        std::vector<int> cur;
-        std::vector<std::vector<int>> all;
-        allMatchings(n, edges, usable, used, cur, all);
-        for (const auto& mm : all) {
+        for (const auto& mm : allMatchings(n, edges, usable)) {
           int64_t w = 0, sum = 0;
           for (int id : mm) w += edges[id].weight, sum += rc[id];
           EXPECT_GE(4 * w, r.weight4 + sum) << "graph " << graph << " round " << round;
@@ -346,11 +352,7 @@ TEST(Matching, WarmFractionalMatchingIsExactWhenItAnswers) {
       ASSERT_NE(best, kNone);
       EXPECT_EQ(r.weight, best) << "graph " << graph << " round " << round;
       expectConsistent(n, edges, usable, {}, r);
-      std::vector<char> used(n, 0);
-      std::vector<int> cur;
-      std::vector<std::vector<int>> all;
-      allMatchings(n, edges, usable, used, cur, all);
-      for (const auto& mm : all) {
+      for (const auto& mm : allMatchings(n, edges, usable)) {
         int64_t w = 0, sum = 0;
         for (int id : mm) {
           w += edges[id].weight;

@@ -10,6 +10,7 @@
 #include "algo/solver_cycle_search.h"
 #include "algo/solver_internal.h"
 #include "algo/solver_neighbourhood.h"
+#include "algo/solver_slices.h"
 #include "random_problems.h"
 
 namespace {
@@ -119,6 +120,59 @@ TEST(NeighbourhoodSearch, ReturnsOnlyCheaperValidSelectionsThatKeepTheFixings) {
   EXPECT_GT(problems, 120);
   EXPECT_GT(improvements, 40);
   EXPECT_EQ(optimaReached, problems);
+}
+
+TEST(NeighbourhoodSearch, SlicesOnTheHelperThreadAreDeterministicAndKeepValidity) {
+  // The searches run slice by slice on a helper thread (solver_slices.h): two instances given the same slices
+  // report the same improvements and cuts; every improvement is valid, cheaper than the last and keeps the
+  // fixings; no valid selection violates a reported cut; slices run until both searches are exhausted.
+  std::mt19937 rng(5150);
+  int problems = 0, improvements = 0, cuts = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    auto p = randomProblem(rng, 2 * int(3 + rng() % 4), int(6 + rng() % 12), true, 9);
+    auto matchings = allPerfectMatchings(p);
+    auto rule = randomForbidden(rng, matchings, int(1 + rng() % 6));
+    Selection start = heaviestValid(p, matchings, rule);
+    if (start.empty()) continue;
+    ++problems;
+    SolverOptions o;
+    if (trial % 3 == 0) o.forceIn = {start[rng() % start.size()]};
+    const ql::SelectionOracle oracle = [&](const Selection& s) { return rule.check(s); };
+    ql::detail::SolveControl control(o);
+    ql::detail::IncumbentSearches a(p, o, oracle, control, start), b(p, o, oracle, control, start);
+    int64_t energy = energyOf(p, start);
+    for (int slice = 0; slice < 200; ++slice) {
+      a.start({}, 50, 20);
+      b.start({}, 50, 20);
+      ql::detail::SliceReport ra = a.take(), rb = b.take();
+      ASSERT_EQ(ra.improvements.size(), rb.improvements.size()) << "trial " << trial;
+      for (size_t i = 0; i < ra.improvements.size(); ++i) {
+        const Selection& s = ra.improvements[i].selection;
+        EXPECT_EQ(s, rb.improvements[i].selection) << "trial " << trial;
+        ASSERT_TRUE(rule.valid(s)) << "trial " << trial;
+        EXPECT_LT(ra.improvements[i].energy, energy) << "trial " << trial;
+        EXPECT_EQ(ra.improvements[i].energy, energyOf(p, s));
+        for (int id : o.forceIn) EXPECT_TRUE(contains(s, id)) << "trial " << trial;
+        energy = ra.improvements[i].energy;
+        ++improvements;
+      }
+      ASSERT_EQ(ra.cuts, rb.cuts) << "trial " << trial;
+      for (const ql::SelectionCut& cut : ra.cuts) {
+        ++cuts;
+        for (const auto& m : matchings) {
+          if (!rule.valid(m)) continue;
+          std::vector<char> member(p.candidates.size(), 0);
+          for (int id : m) member[id] = 1;
+          EXPECT_FALSE(ql::detail::violates(cut, member)) << "trial " << trial << ": a cut excludes a valid layout";
+        }
+      }
+      EXPECT_EQ(ra.exhausted, rb.exhausted);
+      if (ra.exhausted) break;
+    }
+  }
+  EXPECT_GT(problems, 60);
+  EXPECT_GT(improvements, 20);
+  EXPECT_GT(cuts, 20);
 }
 
 TEST(NeighbourhoodSearch, BranchAndBoundWithBothSearchesMatchesBruteForce) {
