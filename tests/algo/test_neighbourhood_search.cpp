@@ -77,14 +77,31 @@ TEST(NeighbourhoodSearch, FindsALongExchangeThatTheCycleSearchCannot) {
   EXPECT_TRUE(found);
 }
 
+// A random problem with a validity rule and the heaviest valid selection as the start (empty when none is valid).
+struct StartedProblem {
+  LayoutProblem p;
+  std::vector<Selection> matchings;
+  ForbiddenSubsets rule;
+  Selection start;
+};
+StartedProblem startedProblem(std::mt19937& rng) {
+  StartedProblem s;
+  s.p = randomProblem(rng, 2 * int(3 + rng() % 4), int(6 + rng() % 12), true, 9);
+  s.matchings = allPerfectMatchings(s.p);
+  s.rule = randomForbidden(rng, s.matchings, int(1 + rng() % 6));
+  s.start = heaviestValid(s.p, s.matchings, s.rule);
+  return s;
+}
+
 TEST(NeighbourhoodSearch, ReturnsOnlyCheaperValidSelectionsThatKeepTheFixings) {
   std::mt19937 rng(4321);
   int improvements = 0, optimaReached = 0, problems = 0;
   for (int trial = 0; trial < 200; ++trial) {
-    auto p = randomProblem(rng, 2 * int(3 + rng() % 4), int(6 + rng() % 12), true, 9);
-    auto matchings = allPerfectMatchings(p);
-    auto rule = randomForbidden(rng, matchings, int(1 + rng() % 6));
-    Selection start = heaviestValid(p, matchings, rule);
+    const StartedProblem sp = startedProblem(rng);
+    const LayoutProblem& p = sp.p;
+    const auto& matchings = sp.matchings;
+    const ForbiddenSubsets& rule = sp.rule;
+    const Selection& start = sp.start;
     if (start.empty()) continue;
     SolverOptions o;
     if (trial % 3 == 0) o.forceIn = {start[rng() % start.size()]};
@@ -129,10 +146,11 @@ TEST(NeighbourhoodSearch, SlicesOnTheHelperThreadAreDeterministicAndKeepValidity
   std::mt19937 rng(5150);
   int problems = 0, improvements = 0, cuts = 0;
   for (int trial = 0; trial < 120; ++trial) {
-    auto p = randomProblem(rng, 2 * int(3 + rng() % 4), int(6 + rng() % 12), true, 9);
-    auto matchings = allPerfectMatchings(p);
-    auto rule = randomForbidden(rng, matchings, int(1 + rng() % 6));
-    Selection start = heaviestValid(p, matchings, rule);
+    const StartedProblem sp = startedProblem(rng);
+    const LayoutProblem& p = sp.p;
+    const auto& matchings = sp.matchings;
+    const ForbiddenSubsets& rule = sp.rule;
+    const Selection& start = sp.start;
     if (start.empty()) continue;
     ++problems;
     SolverOptions o;
