@@ -7,10 +7,15 @@
 // paying c's reduced cost). For cuts whose end ports are pairwise apart (no usable edge between them) these
 // costs use distinct edges and add up.
 //
+// When the relaxation's fractional optimum has an odd cycle, the node may stay fractional: its support stands for
+// the matching and the fractional value (raised by its odd cycles) for W; only a pooled cut that the support
+// violates is branched on, and the integral matching is solved when none does (settleFractional).
+//
 // Branching on a cut (S, C) or on a whole selection (Lawler-Murty) partitions the node's matchings into children
 // that together hold every matching except those violating the cut. Children are produced lazily: one heap entry
 // (a "generator") stands for the not yet evaluated children of one branching and yields them one at a time in the
-// order of their lower bounds. The heap order is (bound, creation order): deterministic.
+// order of their lower bounds. The heap order is (bound, creation order): deterministic. The searches for better
+// incumbents run on a helper thread between fixed node counts (solver_slices.h).
 #include <algorithm>
 #include <cstdint>
 #include <memory>

@@ -1,4 +1,5 @@
-// MatchingRelaxation: LEMON's weighted perfect matching on one fixed graph, fixings applied as weights.
+// MatchingRelaxation: the warm fractional matching first, then (when asked for the integral optimum) LEMON's weighted
+// perfect matching on one fixed graph, fixings applied as weights.
 #include "algo/solver_relaxation.h"
 
 #include <algorithm>
