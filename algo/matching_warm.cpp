@@ -119,11 +119,17 @@ void WarmFractionalMatching::load(const Snapshot& in) {
     if (matchLeft_[left] >= 0) matchRight_[other(matchLeft_[left], left)] = matchLeft_[left];
 }
 
-template <class ReducedCosts>
+void WarmFractionalMatching::reducedCosts(const std::vector<char>& usable, std::vector<int64_t>& rc) const {
+  rc.assign(edges_.size(), -1);
+  // With y_v = (left + right potential) / 2: rc(uv) = w - y_u - y_v = (arc u->v + arc v->u) / 2.
+  for (size_t e = 0; e < edges_.size(); ++e)
+    if (usable[e]) rc[e] = 2 * (reduced(int(e), edges_[e].a) + reduced(int(e), edges_[e].b));
+}
+
 WarmFractionalMatching::Outcome WarmFractionalMatching::fractionalOptimum(const std::vector<char>& usable,
                                                                           MatchingResult& result,
                                                                           std::vector<int64_t>* reducedCost4,
-                                                                          int64_t dual, const ReducedCosts& costs) {
+                                                                          int64_t dual) {
   result = MatchingResult();
   result.feasible = true;
   result.fractional = true;
@@ -133,7 +139,7 @@ WarmFractionalMatching::Outcome WarmFractionalMatching::fractionalOptimum(const 
   result.edges.erase(std::unique(result.edges.begin(), result.edges.end()), result.edges.end());
   std::vector<int64_t> own;
   std::vector<int64_t>& rc = reducedCost4 ? *reducedCost4 : own;
-  costs(rc);
+  reducedCosts(usable, rc);
   // The double cover's optimum (the potentials' sum) is twice the fractional one. Each odd cycle's node set C
   // needs an edge out of it in every perfect matching: its dual z_C (4x) is raised, in order of the cycles' least
   // nodes, to the least reduced cost left on an edge out of it, and those edges' reduced costs drop by it; every
@@ -198,12 +204,6 @@ WarmFractionalMatching::Outcome WarmFractionalMatching::solve(const std::vector<
 
   int64_t dual = 0;
   for (int v = 0; v < n_; ++v) dual += potLeft_[v] + potRight_[v];
-  auto reducedCosts = [&](std::vector<int64_t>& rc) {
-    rc.assign(m, -1);
-    // With y_v = (left + right potential) / 2: rc(uv) = w - y_u - y_v = (arc u->v + arc v->u) / 2.
-    for (int e = 0; e < m; ++e)
-      if (usable[e]) rc[e] = 2 * (reduced(e, edges_[e].a) + reduced(e, edges_[e].b));
-  };
 
   // Cycles of the double cover's matching, read as a permutation of the nodes.
   std::vector<char>& onCycle = onCycle_;
@@ -216,7 +216,7 @@ WarmFractionalMatching::Outcome WarmFractionalMatching::solve(const std::vector<
       onCycle[v] = 1;
       cycle.push_back(v);
     }
-    if (cycle.size() % 2 == 1) return fractionalOptimum(usable, result, reducedCost4, dual, reducedCosts);
+    if (cycle.size() % 2 == 1) return fractionalOptimum(usable, result, reducedCost4, dual);
     // Even: the arcs at positions 0, 2, 4, ... (from the least node) are a matching of the cycle's nodes, as
     // light as the other half (both halves are perfect, so optimality makes them equal); a 2-cycle over two
     // parallel edges keeps the arc of `start`.
@@ -227,9 +227,10 @@ WarmFractionalMatching::Outcome WarmFractionalMatching::solve(const std::vector<
   // The double cover's optimum is twice the fractional one; the half taken must reach it.
   QL_ASSERT(2 * result.weight == dual, "warm matching: the rounded matching does not reach the fractional optimum");
   result.feasible = true;
-  if (reducedCost4) reducedCosts(*reducedCost4);
-  if (reducedCost4)
+  if (reducedCost4) {
+    reducedCosts(usable, *reducedCost4);
     for (int e : result.edges) QL_ASSERT((*reducedCost4)[e] == 0, "warm matching: matched edge with positive reduced cost");
+  }
   return Outcome::Integral;
 }
 

@@ -65,9 +65,10 @@ private:
   std::vector<int> cycleOf_; // scratch of fractionalOptimum()
   // The fractional optimum with an odd cycle as a fractional MatchingResult (or Infeasible: an odd cycle with no
   // usable edge out of it), its odd sets' duals raised (matching_warm.cpp).
-  template <class ReducedCosts>
   Outcome fractionalOptimum(const std::vector<char>& usable, MatchingResult& result, std::vector<int64_t>* reducedCost4,
-                            int64_t dual, const ReducedCosts& costs);
+                            int64_t dual);
+  // Every edge's reduced cost times 4 under the potentials (-1 on unusable edges).
+  void reducedCosts(const std::vector<char>& usable, std::vector<int64_t>& rc) const;
 
   int other(int e, int v) const { return edges_[e].a == v ? edges_[e].b : edges_[e].a; }
   int64_t reduced(int e, int left) const {

@@ -495,7 +495,10 @@ std::shared_ptr<Branching> BranchAndBound::plan(const Node& node, const std::vec
   auto b = std::make_shared<Branching>();
   b->parent = node.fix;
   b->parentOrder = node.order;
-  b->parentClosure = snapshot();
+  // The node's own closure when it is still what fixState_ holds (nothing implied or pooled since); else a new one.
+  const bool current = node.closure && node.closure->poolSize == propagatedPool_ &&
+                       node.closure->fixed.size() == touched_.size();
+  b->parentClosure = current ? node.closure : snapshot();
   auto freeS = std::make_shared<std::vector<int>>();
   auto freeC = std::make_shared<std::vector<int>>();
   for (int s : S)
@@ -629,7 +632,7 @@ std::shared_ptr<Branching> BranchAndBound::examine(const Node& node) {
   step.fractional = node.fractional;
 
   // A pooled cut rejects the matching without asking the oracle.
-  const std::vector<int> violated = violatedCuts(node);
+  const std::vector<int>& violated = violatedCuts(node);
   if (!violated.empty()) {
     std::vector<const SelectionCut*> cuts;
     for (int k : violated) cuts.push_back(&pool_.cuts()[k]);

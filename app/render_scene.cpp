@@ -109,10 +109,7 @@ struct SceneBuilder {
         if (d.kind == LayoutDefect::Overlap) {
           ++overlaps;
           if (!overlapLines) overlapLines = &lines(style.separatrixWidth * 2.0f);
-          for (int id : d.cut.S)
-            if (id >= 0 && id < int(pipe.candidates().candidates.size()))
-              overlapLines->addPolyline(candidatePoints(pipe.candidates().candidates[size_t(id)]),
-                                        packColor(glm::vec4(0.85f, 0.1f, 0.65f, 1)));
+          addCandidateLines(*overlapLines, d.cut.S, glm::vec4(0.85f, 0.1f, 0.65f, 1));
         } else if (d.patch >= 0 && d.patch < numPatches) {
           ++bad;
           badPatch[size_t(d.patch)] = 1;
@@ -151,31 +148,28 @@ struct SceneBuilder {
   // A fractional relaxation's support (not a matching, so no arrangement): its polylines, and the members of the
   // pooled cut that rejected it in red.
   void addSupport(const SolverStep& step) {
-    const auto& cands = pipe.candidates().candidates;
-    LineLayer& l = lines(style.separatrixWidth);
-    for (int id : step.selection)
-      if (id >= 0 && id < int(cands.size()))
-        l.addPolyline(candidatePoints(cands[size_t(id)]), packColor(glm::vec4(0.12f, 0.12f, 0.14f, 1)));
+    addCandidateLines(lines(style.separatrixWidth), step.selection, glm::vec4(0.12f, 0.12f, 0.14f, 1));
     if (step.cuts.empty()) return;
-    LineLayer& cut = lines(style.separatrixWidth * 2.0f);
-    for (int id : step.cuts.front().S)
-      if (id >= 0 && id < int(cands.size()))
-        cut.addPolyline(candidatePoints(cands[size_t(id)]), packColor(glm::vec4(0.90f, 0.20f, 0.20f, 1)));
+    addCandidateLines(lines(style.separatrixWidth * 2.0f), step.cuts.front().S, glm::vec4(0.90f, 0.20f, 0.20f, 1));
     char buf[128];
     std::snprintf(buf, sizeof buf, "support of %d candidates, the rejecting cut's %d in red", int(step.selection.size()),
                   int(step.cuts.front().S.size()));
     scene.caption += buf;
   }
 
-  void addFixings(const StageView& view) {
+  // The polylines of the candidates `ids` (unknown ids skipped) in one colour.
+  void addCandidateLines(LineLayer& layer, const std::vector<int>& ids, const glm::vec4& color) {
     const auto& cands = pipe.candidates().candidates;
+    for (int id : ids)
+      if (id >= 0 && id < int(cands.size())) layer.addPolyline(candidatePoints(cands[size_t(id)]), packColor(color));
+  }
+
+  void addFixings(const StageView& view) {
     for (int pass = 0; pass < 2; ++pass) {
       const std::vector<int>& ids = pass == 0 ? view.forcedIn : view.forcedOut;
       if (ids.empty()) continue;
-      LineLayer& l = lines(style.separatrixWidth * 1.6f, 1.0f);
-      glm::vec4 c = pass == 0 ? glm::vec4(0.15f, 0.70f, 0.30f, 1) : glm::vec4(0.90f, 0.20f, 0.20f, 1);
-      for (int id : ids)
-        if (id >= 0 && id < int(cands.size())) l.addPolyline(candidatePoints(cands[size_t(id)]), packColor(c));
+      addCandidateLines(lines(style.separatrixWidth * 1.6f, 1.0f), ids,
+                        pass == 0 ? glm::vec4(0.15f, 0.70f, 0.30f, 1) : glm::vec4(0.90f, 0.20f, 0.20f, 1));
     }
   }
 
