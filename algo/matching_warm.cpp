@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <climits>
 #include <functional>
-#include <queue>
 #include <utility>
 
 #include "algo/error.h"
@@ -16,6 +15,13 @@ WarmFractionalMatching::WarmFractionalMatching(int numNodes, const std::vector<M
   Incidence inc = incidenceOf(n_, edges);
   adjStart_ = std::move(inc.start);
   adj_ = std::move(inc.adj);
+  adjOther_.resize(adj_.size());
+  adjWeight_.resize(adj_.size());
+  for (int v = 0; v < n_; ++v)
+    for (int k = adjStart_[v]; k < adjStart_[v + 1]; ++k) {
+      adjOther_[k] = other(adj_[k], v);
+      adjWeight_[k] = edges_[adj_[k]].weight;
+    }
   matchLeft_.assign(n_, -1);
   matchRight_.assign(n_, -1);
   potLeft_.assign(n_, 0);
@@ -45,17 +51,20 @@ bool WarmFractionalMatching::augment(int source, const std::vector<char>& usable
   seenRight_.clear();
   // Right nodes by tentative distance; a popped entry is final when its distance is still current.
   using Entry = std::pair<int64_t, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+  std::vector<Entry>& heap = heap_;
+  heap.clear();
+  const auto later = std::greater<Entry>();
   auto scan = [&](int left, int64_t d) {
     distLeft_[left] = d;
     seenLeft_.push_back(left);
-    for (int k = adjStart_[left]; k < adjStart_[left + 1]; ++k) {
+    const int matched = matchLeft_[left];
+    const int64_t base = d - potLeft_[left];
+    for (int k = adjStart_[left], end = adjStart_[left + 1]; k < end; ++k) {
       const int e = adj_[k];
-      if (!usable[e] || e == matchLeft_[left]) continue;
-      const int right = other(e, left);
-      const int64_t rc = reduced(e, left);
-      QL_ASSERT(rc >= 0, "warm matching: negative reduced cost on edge " + std::to_string(e));
-      const int64_t nd = d + rc;
+      if (!usable[e] || e == matched) continue;
+      const int right = adjOther_[k];
+      const int64_t nd = base + adjWeight_[k] - potRight_[right]; // d + the arc's reduced cost
+      QL_ASSERT(nd >= d, "warm matching: negative reduced cost on edge " + std::to_string(e));
       if (stampRight_[right] != stamp_) {
         stampRight_[right] = stamp_;
         seenRight_.push_back(right);
@@ -64,7 +73,8 @@ bool WarmFractionalMatching::augment(int source, const std::vector<char>& usable
       }
       distRight_[right] = nd;
       predRight_[right] = e;
-      heap.emplace(nd, right);
+      heap.emplace_back(nd, right);
+      std::push_heap(heap.begin(), heap.end(), later);
     }
   };
   auto done = [&](int right) { return doneRight_[right] == stamp_; };
@@ -72,8 +82,9 @@ bool WarmFractionalMatching::augment(int source, const std::vector<char>& usable
   int target = -1;
   int64_t reach = 0;
   while (!heap.empty()) {
-    const auto [d, right] = heap.top();
-    heap.pop();
+    std::pop_heap(heap.begin(), heap.end(), later);
+    const auto [d, right] = heap.back();
+    heap.pop_back();
     if (done(right) || d != distRight_[right]) continue;
     doneRight_[right] = stamp_; // final: later entries for it are stale
     if (matchRight_[right] < 0) {

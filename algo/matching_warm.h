@@ -11,6 +11,7 @@
 // optimum is not integral: the caller must then solve the integral problem otherwise.
 #pragma once
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "algo/matching.h"
@@ -49,6 +50,8 @@ private:
   int n_;
   const std::vector<MatchingEdge>& edges_;
   std::vector<int> adjStart_, adj_;    // node -> incident edge ids (CSR)
+  std::vector<int> adjOther_;          // ... and, in the same order, the other end of each
+  std::vector<int64_t> adjWeight_;     // ... and its weight (the Dijkstra reads them together)
   std::vector<int> matchLeft_;         // left node -> edge of its matched arc, or -1
   std::vector<int> matchRight_;        // right node -> edge of its matched arc, or -1
   std::vector<int64_t> potLeft_, potRight_;
@@ -58,6 +61,7 @@ private:
   std::vector<int> predRight_;         // right node -> edge of the arc that reached it
   std::vector<int> seenLeft_, seenRight_;
   std::vector<int> stampRight_, doneRight_; // == stamp_: reached / final in this augmentation
+  std::vector<std::pair<int64_t, int>> heap_; // right nodes by tentative distance (a min-heap)
   int stamp_ = 0;
   std::vector<char> onCycle_; // scratch of solve(): the cycles of the double cover's matching
   std::vector<int> cycle_;

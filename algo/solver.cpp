@@ -49,6 +49,8 @@ void validateInput(const LayoutProblem& problem, const SolverOptions& options) {
                          std::to_string(problem.numPorts) + ")");
     if (c.a == c.b) throw InputError("candidate " + std::to_string(i) + ": both ends are port " + std::to_string(c.a));
   }
+  if (options.memoryLimitMB < -1 || options.memoryLimitMB > (int64_t(1) << 40))
+    throw InputError("memoryLimitMB: " + std::to_string(options.memoryLimitMB) + " is not -1 (none) or in [0, 2^40]");
   checkIds(options.forceIn, n, "forceIn");
   checkIds(options.forceOut, n, "forceOut");
   for (size_t k = 0; k < options.initialCuts.size(); ++k) {
@@ -115,7 +117,7 @@ int CutPool::add(SelectionCut cut) {
   if (cut.S.empty())
     emptyS_.push_back(k);
   else
-    bySFirst_[cut.S.front()].push_back(k);
+    bySFirst_[cut.S.front()].push_back({cut.S.size() > 1 ? cut.S[1] : -1, k});
   for (int id : cut.S) inS_[id].push_back(k);
   for (int id : cut.C) inC_[id].push_back(k);
   if (cut.S.size() + cut.C.size() <= 1) tiny_.push_back(k);
@@ -136,8 +138,8 @@ std::vector<int> CutPool::violated(const std::vector<int>& selection, const std:
   for (int k : emptyS_)
     if (violates(cuts_[k], member)) out.push_back(k);
   for (int id : selection)
-    for (int k : bySFirst_[id])
-      if (violates(cuts_[k], member)) out.push_back(k);
+    for (const Probe& p : bySFirst_[id])
+      if ((p.second < 0 || member[p.second]) && violates(cuts_[p.cut], member)) out.push_back(p.cut);
   std::sort(out.begin(), out.end());
   return out;
 }

@@ -63,6 +63,8 @@ struct SolverOptions {
   SolverMethod method = SolverMethod::BranchAndBound; // which solver
   int64_t nodeLimit = -1;          // stop after this many popped nodes / BIP solves (-1: none)
   double timeLimitSeconds = -1;    // stop after this long (-1: none)
+  int64_t memoryLimitMB = 4096;    // bnb: stop when the open nodes (their matchings, branchings and kept
+                                   // fixings, counted by size, not measured) pass this many MB (-1: none)
   int maxTies = 16;                // equal-optimal layouts to collect, the optimum included (>= 1)
   std::vector<int> forceIn;        // candidates fixed into the layout (root F1)
   std::vector<int> forceOut;       // candidates fixed out of the layout (root F0)

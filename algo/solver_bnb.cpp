@@ -125,7 +125,7 @@ struct ComesAfter {
   }
 };
 
-enum class Stop { None, Cancel, Time, Nodes };
+enum class Stop { None, Cancel, Time, Nodes, Memory };
 
 class BranchAndBound {
 public:
@@ -186,7 +186,10 @@ private:
   std::vector<SelectionCut> unsent_;             // these (pooled by the tree while the last slice ran)
   int64_t treeChecks_ = 0, treeChecksAtSlice_ = 0; // oracle calls of the tree itself: all, and at the last slice
 
+  int64_t openBytes_ = 0; // bytes of the heap entries (their kept fixings are in closureBytes_)
+
   void push(Node node) {
+    openBytes_ += entryBytes(node);
     heap_.push_back(std::move(node));
     std::push_heap(heap_.begin(), heap_.end(), ComesAfter());
   }
@@ -194,7 +197,22 @@ private:
     std::pop_heap(heap_.begin(), heap_.end(), ComesAfter());
     Node node = std::move(heap_.back());
     heap_.pop_back();
+    openBytes_ -= entryBytes(node);
     return node;
+  }
+  // The bytes a heap entry holds (a generator's branching is held by that entry alone), counted from sizes so
+  // that a memory stop falls at the same node on every machine.
+  static int64_t entryBytes(const Node& node) {
+    int64_t bytes = int64_t(sizeof(Node) + node.matching.capacity() * sizeof(int) +
+                            node.alt.capacity() * sizeof(int64_t) + node.boundCuts.capacity() * sizeof(BoundCut));
+    if (const Branching* b = node.gen.get())
+      bytes += int64_t(sizeof(Branching) + b->queue.capacity() * sizeof(b->queue[0]) +
+                       (b->S ? b->S->capacity() * sizeof(int) : 0) + (b->C ? b->C->capacity() * sizeof(int) : 0));
+    return bytes;
+  }
+  // True when the open entries and the kept fixings pass the memory limit.
+  bool overMemory() const {
+    return options_.memoryLimitMB >= 0 && openBytes_ + *closureBytes_ > (options_.memoryLimitMB << 20);
   }
   // Marks a node's matching in member_ and altOf_; unmark undoes it.
   void mark(const Node& node);
@@ -827,6 +845,10 @@ SolverResult BranchAndBound::run() {
       stop = Stop::Nodes;
       break;
     }
+    if (overMemory()) {
+      stop = Stop::Memory;
+      break;
+    }
     Node node = pop();
     Node ready; // an evaluated node to examine now
     if (node.gen) {
@@ -887,8 +909,10 @@ void BranchAndBound::finish(Stop stop) {
     result_.status = stop == Stop::Cancel ? SolverStatus::Cancelled : SolverStatus::LimitReached;
     const int64_t least = heap_.front().bound;
     std::string why = stop == Stop::Cancel ? "cancelled"
-                      : stop == Stop::Time ? "time limit of " + std::to_string(options_.timeLimitSeconds) + " s reached"
-                                           : "node limit of " + std::to_string(options_.nodeLimit) + " reached";
+                      : stop == Stop::Time   ? "time limit of " + std::to_string(options_.timeLimitSeconds) + " s reached"
+                      : stop == Stop::Memory ? "memory limit of " + std::to_string(options_.memoryLimitMB) +
+                                                   " MB for the open nodes reached"
+                                             : "node limit of " + std::to_string(options_.nodeLimit) + " reached";
     why += " after " + std::to_string(result_.nodes) + " nodes, least open bound " + std::to_string(least);
     if (haveIncumbent_) {
       result_.best = incumbent_;

@@ -51,7 +51,11 @@ public:
 private:
   std::vector<SelectionCut> cuts_;
   std::map<std::pair<std::vector<int>, std::vector<int>>, int> index_;
-  std::vector<std::vector<int>> bySFirst_; // candidate -> cuts whose smallest S member it is
+  struct Probe {
+    int second; // the cut's second smallest S member (-1: none), looked at before the cut itself
+    int cut;
+  };
+  std::vector<std::vector<Probe>> bySFirst_; // candidate -> cuts whose smallest S member it is
   std::vector<int> emptyS_;                // cuts with an empty S (violated when no C member is selected)
   std::vector<std::vector<int>> inS_, inC_; // candidate -> cuts that hold it in S / in C
   std::vector<int> tiny_;                  // cuts with |S| + |C| <= 1

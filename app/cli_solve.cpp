@@ -23,7 +23,7 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 
 const std::vector<OptionSpec> kSolveOptions = {
     {"alpha", true},      {"max-wid", true},   {"out", true},        {"solver", true},
-    {"time-limit", true}, {"node-limit", true}, {"ties", true},      {"force-in", true},
+    {"time-limit", true}, {"node-limit", true}, {"memory-limit", true}, {"ties", true},      {"force-in", true},
     {"force-out", true},  {"plain-nogood", false}, {"no-timings", false}, {"stages-only", false}, {"help", false}};
 
 // Seconds a solve may take unless --time-limit says otherwise: then the incumbent and its gap are reported.
@@ -57,6 +57,10 @@ SolveSettings readSettings(const ParsedArgs& a) {
   }
   if (a.has("node-limit"))
     s.solver.nodeLimit = parseInteger("node-limit", a.get("node-limit"), 1, 4000000000000000000LL);
+  if (a.has("memory-limit")) {
+    s.solver.memoryLimitMB = parseInteger("memory-limit", a.get("memory-limit"), 0, int64_t(1) << 40);
+    if (s.solver.memoryLimitMB == 0) s.solver.memoryLimitMB = -1; // 0: no limit
+  }
   if (a.has("ties")) s.solver.maxTies = int(parseInteger("ties", a.get("ties"), 1, 100000));
   if (a.has("force-in")) s.solver.forceIn = parseIdList("force-in", a.get("force-in"));
   if (a.has("force-out")) s.solver.forceOut = parseIdList("force-out", a.get("force-out"));
@@ -99,6 +103,8 @@ void printSolveHelp() {
       "  --plain-nogood     glpk-nogood: add only the paper's Eqn. 4 cuts, not the defect cuts\n"
       "  --time-limit S     stop after S seconds and report the incumbent and the gap (default 60; 0: none)\n"
       "  --node-limit N     stop after N branch-and-bound nodes / BIP solves (default none)\n"
+      "  --memory-limit MB  bnb: stop when the open nodes hold MB megabytes, counted by size, and report\n"
+      "                     the incumbent and the gap (default 4096; 0: none)\n"
       "  --ties K           collect up to K equal-optimal layouts, the optimum included (default 16)\n"
       "  --force-in I,J     candidate ids that must be in the layout (ids: see candidates.json)\n"
       "  --force-out K,L    candidate ids that must not be in the layout\n"

@@ -81,8 +81,8 @@ TEST(Cli, HelpListsEveryCommandAndOption) {
   for (const char* word : {"solve", "table", "view", "render"}) EXPECT_NE(r.out.find(word), std::string::npos) << word;
   r = run("solve --help", tmp);
   EXPECT_EQ(r.exitCode, 0);
-  for (const char* opt : {"--alpha", "--max-wid", "--out", "--solver", "--time-limit", "--node-limit", "--ties",
-                          "--force-in", "--force-out"})
+  for (const char* opt : {"--alpha", "--max-wid", "--out", "--solver", "--time-limit", "--node-limit", "--memory-limit",
+                          "--ties", "--force-in", "--force-out"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
 }
 
@@ -92,7 +92,8 @@ TEST(Cli, UsageErrorsExitTwoWithOneLine) {
                        "solve default --alpha 0.5",    "solve default --alpha x", "solve default --alpha 1.0001",
                        "solve default --max-wid -1",   "solve default --ties 0",  "solve default --solver cplex",
                        "solve default --time-limit -3", "solve a b",              "frobnicate",
-                       "solve default --force-in 1,x", "solve default --force-in 999999"};
+                       "solve default --force-in 1,x", "solve default --force-in 999999",
+                       "solve default --memory-limit -1", "solve default --memory-limit lots"};
   for (const char* args : bad) {
     RunResult r = run(args, tmp);
     EXPECT_EQ(r.exitCode, 2) << args;

@@ -265,14 +265,14 @@ TEST(Matching, ReusedRelaxationAgreesWithTheStatelessMatching) {
       auto integral = relaxation.solve(fix, &rcIntegral, ql::MatchingRelaxation::Mode::Integral);
       ASSERT_EQ(integral.feasible, expected.feasible);
       EXPECT_FALSE(integral.fractional);
-      if (expected.feasible) EXPECT_EQ(integral.weight, expected.weight);
+      if (expected.feasible) { EXPECT_EQ(integral.weight, expected.weight); }
       auto relaxed = relaxation.solve(fix, &rcFractional, ql::MatchingRelaxation::Mode::AllowFractional);
       if (relaxed.fractional) {
         ++fractional;
-        if (expected.feasible) EXPECT_LE(relaxed.weight, expected.weight);
+        if (expected.feasible) { EXPECT_LE(relaxed.weight, expected.weight); }
       } else {
         ASSERT_EQ(relaxed.feasible, expected.feasible);
-        if (expected.feasible) EXPECT_EQ(relaxed.weight, expected.weight);
+        if (expected.feasible) { EXPECT_EQ(relaxed.weight, expected.weight); }
       }
       ASSERT_EQ(r.feasible, expected.feasible) << "graph " << graph << " round " << round;
       if (!r.feasible) continue;
@@ -340,7 +340,7 @@ TEST(Matching, WarmFractionalMatchingIsExactWhenItAnswers) {
           ++degree[edges[id].a], ++degree[edges[id].b];
         }
         for (int v = 0; v < n; ++v) EXPECT_TRUE(degree[v] == 1 || degree[v] == 2) << "node " << v;
-        if (best != kNone) EXPECT_LE(r.weight, best);
+        if (best != kNone) { EXPECT_LE(r.weight, best); }
         for (const auto& mm : allMatchings(n, edges, usable)) {
           int64_t w = 0, sum = 0;
           for (int id : mm) w += edges[id].weight, sum += rc[id];

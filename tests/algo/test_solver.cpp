@@ -520,6 +520,33 @@ TEST(Solver, CancelStopsWithin50Milliseconds) {
   }
 }
 
+TEST(Solver, MemoryLimitStopsTheTreeAtTheSameNodeEveryTime) {
+  // 135135 perfect matchings, none valid and no cuts: the open nodes pile up until the limit of 1 MB.
+  auto p = completeGraph(14);
+  auto never = [](const Selection&) { return SelectionCheck{false, {}}; };
+  SolverOptions o;
+  o.memoryLimitMB = 1;
+  std::vector<ql::MatchingEdge> negated = p.candidates;
+  for (auto& e : negated) e.weight = -e.weight;
+  const Selection heaviest = ql::minWeightPerfectMatching(p.numPorts, negated).edges;
+  o.incumbent = heaviest; // valid by fiat and prunes nothing: the limit returns it with its gap
+  auto res = solve(p, never, o, SolverMethod::BranchAndBound);
+  EXPECT_EQ(res.status, SolverStatus::LimitReached);
+  EXPECT_NE(res.failure.find("memory limit of 1 MB"), std::string::npos) << res.failure;
+  EXPECT_GT(res.nodes, 100);
+  EXPECT_LT(res.nodes, 135135);
+  EXPECT_EQ(res.best, heaviest);
+  EXPECT_GT(res.gap, 0);
+  // Counted from sizes, not measured: the same node every time.
+  auto again = solve(p, never, o, SolverMethod::BranchAndBound);
+  EXPECT_EQ(again.nodes, res.nodes);
+  // Twice the memory holds more nodes.
+  o.memoryLimitMB = 2;
+  EXPECT_GT(solve(p, never, o, SolverMethod::BranchAndBound).nodes, res.nodes);
+  o.memoryLimitMB = -2;
+  EXPECT_THROW(solve(p, never, o, SolverMethod::BranchAndBound), ql::InputError);
+}
+
 TEST(Solver, TimeLimitStopsTheSearch) {
   auto p = completeGraph(12);
   auto never = [](const Selection&) {
