@@ -382,8 +382,8 @@ void ViewerApp::drainWorker() {
                       double(r.energy) / 1000.0, int(solution_->ties.size()), (long long)r.nodes, solve->ms);
         solveStatus_ = buf;
         if (solve->cancelled) solveStatus_ += " - showing the best layout found before the cancel";
-        if (r.status == SolverStatus::LimitReached) solveStatus_ += " - " + r.failure;
-        if (solution_->ties.empty()) solveStatus_ += " (no layout: " + r.failure + ")";
+        if (r.status == SolverStatus::LimitReached) solveStatus_ += " - " + r.failure; // says when none was found
+        else if (solution_->ties.empty()) solveStatus_ += " (no layout: " + r.failure + ")";
       } else if (solve->cancelled) {
         solveStatus_ = "cancelled";
       } else {
