@@ -22,7 +22,7 @@ using namespace arrangement_detail;
 int LayoutCheck::numCrossings() const {
   int n = 0;
   for (const LayoutNode& v : nodes)
-    if (!v.irregular) ++n;
+    if (!v.irregular && !v.boundary) ++n;
   return n;
 }
 
@@ -99,7 +99,7 @@ private:
 
 // Materializes the pieces of the selected candidates into b.pieces, poly after poly.
 void gatherPieces(Built& b) {
-  const int P = int(b.selection.size());
+  const int P = b.numSelected;
   PieceCounts total;
   for (int id : b.selection) {
     const PieceCounts n = candidatePieceCounts(b.set->candidates[id]);
@@ -117,12 +117,74 @@ void gatherPieces(Built& b) {
   }
 }
 
-// Reads the selected polylines into b (joints, chords, runs) and lists every interior joint.
+// Open meshes (ALGORITHM.md 9): the boundary loops are fixed arcs of every layout. Each loop becomes one closed poly
+// of edge pieces along its boundary halfedges (the outside on their left), appended after the selected candidates.
+// Its nodes are the irregular boundary vertices (corners of valence 2 included) and the regular boundary vertices
+// where a selected polyline ends; a loop with none of these gets its first vertex as a node, so that it is an arc.
+// A poly starts at its loop's first node in loop order.
+void addBoundaryPolys(Built& b) {
+  const QuadTopology& t = *b.topo;
+  b.boundaryNodeVertex.clear();
+  if (t.boundaryLoops == 0) return;
+  for (int j = 0; j < b.numSelected; ++j) {
+    const int n = b.numPieces(j);
+    if (n == 0) continue;
+    const PolylinePiece& last = b.piece(j, n - 1);
+    if (!last.isEdge() || last.halfedge >= t.numHalfedges) continue; // readPolylines names the problem
+    const int v = t.to[last.halfedge];
+    if (t.boundaryVertex[v] && !t.irregular(v)) b.boundaryNodeVertex.push_back(v);
+  }
+  std::sort(b.boundaryNodeVertex.begin(), b.boundaryNodeVertex.end());
+  b.boundaryNodeVertex.erase(std::unique(b.boundaryNodeVertex.begin(), b.boundaryNodeVertex.end()),
+                             b.boundaryNodeVertex.end());
+  auto isNode = [&](int v) {
+    return t.irregular(v) || std::binary_search(b.boundaryNodeVertex.begin(), b.boundaryNodeVertex.end(), v);
+  };
+  std::vector<int> loopStarts;
+  for (int k = 0; k < t.boundaryLoops; ++k) {
+    const int first = t.boundaryLoopStart[k], len = t.boundaryLoopStart[k + 1] - first;
+    int start = -1;
+    for (int i = 0; i < len && start < 0; ++i)
+      if (isNode(t.from(t.boundaryHalfedges[first + i]))) start = i;
+    if (start < 0) {
+      start = 0;
+      loopStarts.push_back(t.from(t.boundaryHalfedges[first]));
+    }
+    for (int i = 0; i < len; ++i)
+      b.pieces.emplace_back().halfedge = t.boundaryHalfedges[first + (start + i) % len];
+    b.pieceStart.push_back(int(b.pieces.size()));
+  }
+  if (!loopStarts.empty()) {
+    b.boundaryNodeVertex.insert(b.boundaryNodeVertex.end(), loopStarts.begin(), loopStarts.end());
+    std::sort(b.boundaryNodeVertex.begin(), b.boundaryNodeVertex.end());
+  }
+}
+
+// Reads the pieces of boundary poly j: its joints (the loop's vertices) and its runs.
+void readBoundaryPoly(Built& b, int j) {
+  const QuadTopology& t = *b.topo;
+  const int n = b.numPieces(j);
+  std::vector<SurfaceLocation>& js = b.joints[j];
+  js.resize(n + 1);
+  b.pieceRec[j].assign(n, -1);
+  for (int i = 0; i < n; ++i) {
+    const int h = b.piece(j, i).halfedge;
+    if (i == 0) js[0] = vertexLocation(t.from(h));
+    js[i + 1] = vertexLocation(t.to[h]);
+    b.runs.push_back(RunRec{h / 2, j, i, h});
+  }
+  QL_ASSERT(sameLocation(js[0], js[n]), "boundary loop poly " + std::to_string(j) + " does not close");
+}
+
+// Reads the selected polylines into b (joints, chords, runs) and lists every interior joint; then the boundary
+// loops (whose joints meet no candidate's: a candidate's polyline reaches the boundary only at its end).
 void readPolylines(Built& b, std::vector<JointKey>& jointKeys) {
   const QuadTopology& t = *b.topo;
-  const int P = int(b.selection.size());
-  b.joints.resize(P);
-  b.pieceRec.resize(P);
+  const int P = b.numSelected;
+  b.joints.resize(b.numPolys());
+  b.pieceRec.resize(b.numPolys());
+  for (int j = P; j < b.numPolys(); ++j)
+    readBoundaryPoly(b, j);
   for (int j = 0; j < P; ++j) {
     const int id = b.selection[j];
     const Candidate& c = b.set->candidates[id];
@@ -166,9 +228,11 @@ void readPolylines(Built& b, std::vector<JointKey>& jointKeys) {
       js[i + 1] = end;
     }
     for (int e : {0, n}) {
-      if (js[e].kind != SurfaceLocation::Vertex || !t.irregular(js[e].id))
+      const bool atVertex = js[e].kind == SurfaceLocation::Vertex;
+      const bool onBoundary = e == n && atVertex && t.boundaryVertex[js[e].id]; // ends on the boundary (open mesh)
+      if (!atVertex || !(t.irregular(js[e].id) || onBoundary))
         throw InputError(candidateText(id) + ": its polyline does not " + (e == 0 ? "start" : "end") +
-                         " at an irregular vertex");
+                         " at an irregular vertex" + (e == n && t.boundaryLoops > 0 ? " or on the boundary" : ""));
     }
     if (!b.piece(j, 0).isEdge() || !b.piece(j, n - 1).isEdge())
       throw InputError(candidateText(id) + ": its polyline must leave and enter its irregular vertices along edges");
@@ -177,8 +241,9 @@ void readPolylines(Built& b, std::vector<JointKey>& jointKeys) {
     if (c.vertex1 >= 0 && c.vertex1 != js[n].id)
       throw InputError(candidateText(id) + ": its polyline does not end at its vertex1 " + std::to_string(c.vertex1));
     for (int i = 1; i < n; ++i) {
-      if (js[i].kind == SurfaceLocation::Vertex && t.irregular(js[i].id))
-        throw InputError(candidateText(id) + " passes through irregular vertex " + std::to_string(js[i].id) +
+      if (js[i].kind == SurfaceLocation::Vertex && (t.irregular(js[i].id) || t.boundaryVertex[js[i].id]))
+        throw InputError(candidateText(id) + " passes through " +
+                         (t.irregular(js[i].id) ? "irregular" : "boundary") + " vertex " + std::to_string(js[i].id) +
                          " between its pieces " + std::to_string(i - 1) + " and " + std::to_string(i));
       jointKeys.push_back(JointKey{locationKey(js[i]), j, i});
     }
@@ -257,7 +322,11 @@ std::vector<Occurrence> sharedJoints(const Built& b, std::vector<JointKey>& keys
 std::vector<std::pair<int, int>> selectionOverlaps(const Built& b) {
   std::vector<std::pair<int, int>> out;
   auto add = [&](int pa, int pb) {
-    int a = b.selection[pa], c = b.selection[pb];
+    // A candidate along the mesh boundary overlaps a fixed arc: the pair (a, a), a cut of that candidate alone.
+    int a = b.polyCandidate(pa), c = b.polyCandidate(pb);
+    if (a < 0) a = c;
+    if (c < 0) c = a;
+    if (a < 0) return; // two boundary loops share no edge
     out.emplace_back(std::min(a, c), std::max(a, c));
   };
   for (size_t i = 0; i < b.runs.size();) {
@@ -371,7 +440,7 @@ void makeCrossings(Built& b, std::vector<Occurrence>& occ, std::vector<SurfaceLo
       b.touches.push_back(std::move(t));
       continue;
     }
-    const int node = b.numIrregular + int(nodeLoc.size());
+    const int node = b.numVertexNodes + int(nodeLoc.size());
     nodeLoc.push_back(loc);
     for (const Occurrence& o : passes) {
       NodeHit h;
@@ -384,33 +453,56 @@ void makeCrossings(Built& b, std::vector<Occurrence>& occ, std::vector<SurfaceLo
   }
 }
 
-// Adds the end hits of every polyline, sorts the hits and numbers the arcs.
+// The node of a vertex node (an irregular vertex or a boundary node vertex).
+int vertexNode(const Built& b, int v) {
+  const QuadTopology& t = *b.topo;
+  if (t.irregular(v)) {
+    auto it = std::lower_bound(t.irregularVertices.begin(), t.irregularVertices.end(), v);
+    QL_ASSERT(it != t.irregularVertices.end() && *it == v, "irregular vertex " + std::to_string(v) + " not listed");
+    return int(it - t.irregularVertices.begin());
+  }
+  auto it = std::lower_bound(b.boundaryNodeVertex.begin(), b.boundaryNodeVertex.end(), v);
+  QL_ASSERT(it != b.boundaryNodeVertex.end() && *it == v, "vertex " + std::to_string(v) + " is not a node");
+  return b.numIrregular + int(it - b.boundaryNodeVertex.begin());
+}
+
+// Adds the end hits of every polyline (and a boundary loop's hits at its node vertices), sorts the hits and numbers
+// the arcs.
 void makeArcs(Built& b) {
   const QuadTopology& t = *b.topo;
-  auto irregularNode = [&](int v) {
-    auto it = std::lower_bound(t.irregularVertices.begin(), t.irregularVertices.end(), v);
-    QL_ASSERT(it != t.irregularVertices.end() && *it == v, "vertex " + std::to_string(v) + " is not irregular");
-    return int(it - t.irregularVertices.begin());
-  };
-  const int P = int(b.selection.size());
+  const int P = b.numPolys();
   b.firstArc.assign(P + 1, 0);
   b.arcPoly.clear();
   for (int j = 0; j < P; ++j) {
-    const Candidate& c = b.set->candidates[b.selection[j]];
     const int n = b.numPieces(j);
     NodeHit start, end;
     start.pos = PolyPos{0, Rat(0)};
-    start.node = irregularNode(b.joints[j][0].id);
-    start.slot = fanSlot(t, b.piece(j, 0).halfedge);
+    start.node = vertexNode(b, b.joints[j][0].id);
+    start.slot = start.slotBack = fanSlot(t, b.piece(j, 0).halfedge);
     end.pos = PolyPos{n, Rat(0)};
-    end.node = irregularNode(b.joints[j][n].id);
-    end.slot = fanSlot(t, b.piece(j, n - 1).halfedge ^ 1);
+    end.node = vertexNode(b, b.joints[j][n].id);
+    end.slot = end.slotBack = fanSlot(t, b.piece(j, n - 1).halfedge ^ 1);
     std::vector<NodeHit>& hs = b.hits[j];
     hs.push_back(start);
     hs.push_back(end);
+    if (j >= b.numSelected) {
+      for (int i = 1; i < n; ++i) {
+        const int v = b.joints[j][i].id;
+        if (!t.irregular(v) && !std::binary_search(b.boundaryNodeVertex.begin(), b.boundaryNodeVertex.end(), v))
+          continue;
+        NodeHit mid;
+        mid.pos = PolyPos{i, Rat(0)};
+        mid.node = vertexNode(b, v);
+        mid.slot = fanSlot(t, b.piece(j, i).halfedge);
+        mid.slotBack = fanSlot(t, b.piece(j, i - 1).halfedge ^ 1);
+        hs.push_back(mid);
+      }
+    }
     std::sort(hs.begin(), hs.end(), [](const NodeHit& x, const NodeHit& y) { return comparePos(x.pos, y.pos) < 0; });
     for (size_t k = 1; k < hs.size(); ++k)
-      QL_ASSERT(comparePos(hs[k - 1].pos, hs[k].pos) < 0, "two nodes at one position of " + candidateText(c.id));
+      QL_ASSERT(comparePos(hs[k - 1].pos, hs[k].pos) < 0,
+                "two nodes at one position of " +
+                    (j < b.numSelected ? candidateText(b.selection[j]) : "boundary loop " + std::to_string(j - b.numSelected)));
     b.firstArc[j] = int(b.arcPoly.size());
     for (size_t k = 0; k + 1 < hs.size(); ++k)
       b.arcPoly.push_back(j);
@@ -419,13 +511,15 @@ void makeArcs(Built& b) {
 }
 
 // The rotation system and its faces: next dart = the clockwise successor of the twin at the head node, which keeps
-// the face on the left (faces traced counter-clockwise seen from outside).
+// the face on the left (faces traced counter-clockwise seen from outside). The forward darts of a boundary loop run
+// along boundary halfedges, the outside on their left: their faces (one per loop) are traced last and are no
+// patches.
 void traceFaces(Built& b, int numNodes, std::vector<int>& dartNode) {
   const int A = b.numArcs(), D = 2 * A;
   dartNode.assign(D, -1);
   std::vector<const NodeHit*> dartHit(D, nullptr);
   std::vector<char> dartBack(D, 0);
-  for (int j = 0; j < int(b.selection.size()); ++j)
+  for (int j = 0; j < b.numPolys(); ++j)
     for (int a = b.firstArc[j]; a < b.firstArc[j + 1]; ++a) {
       const int k = a - b.firstArc[j];
       dartHit[2 * a] = &b.hits[j][k];
@@ -447,11 +541,11 @@ void traceFaces(Built& b, int numNodes, std::vector<int>& dartNode) {
   for (int v = 0; v < numNodes; ++v) {
     auto first = list.begin() + start[v], last = list.begin() + start[v + 1];
     b.nodeValence[v] = int(last - first);
-    if (v < b.numIrregular) {
-      std::sort(first, last, [&](int x, int y) { return dartHit[x]->slot < dartHit[y]->slot; });
+    if (v < b.numVertexNodes) {
+      auto slot = [&](int d) { return dartBack[d] ? dartHit[d]->slotBack : dartHit[d]->slot; };
+      std::sort(first, last, [&](int x, int y) { return slot(x) < slot(y); });
       for (auto it = first; it + 1 < last; ++it)
-        QL_ASSERT(dartHit[*it]->slot != dartHit[*(it + 1)]->slot,
-                  "two arcs in one port slot at node " + std::to_string(v));
+        QL_ASSERT(slot(*it) != slot(*(it + 1)), "two arcs in one port slot at node " + std::to_string(v));
     } else {
       auto dir = [&](int d) { return dartBack[d] ? dartHit[d]->back : dartHit[d]->fwd; };
       std::sort(first, last, [&](int x, int y) { return angleLess(dir(x), dir(y)); });
@@ -463,17 +557,22 @@ void traceFaces(Built& b, int numNodes, std::vector<int>& dartNode) {
   }
   b.cycleOfDart.assign(D, -1);
   b.cycles.clear();
-  for (int d0 = 0; d0 < D; ++d0) {
-    if (b.cycleOfDart[d0] >= 0) continue;
-    const int c = int(b.cycles.size());
-    b.cycles.emplace_back();
-    int d = d0;
-    do {
-      b.cycleOfDart[d] = c;
-      b.cycles[c].push_back(d);
-      const int tw = d ^ 1, v = dartNode[tw], m = start[v + 1] - start[v];
-      d = list[start[v] + (posInNode[tw] + m - 1) % m];
-    } while (d != d0);
+  auto outside = [&](int d) { return (d & 1) == 0 && b.arcPoly[d / 2] >= b.numSelected; };
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int d0 = 0; d0 < D; ++d0) {
+      if (b.cycleOfDart[d0] >= 0 || outside(d0) != (pass == 1)) continue;
+      const int c = int(b.cycles.size());
+      b.cycles.emplace_back();
+      int d = d0;
+      do {
+        QL_ASSERT(outside(d) == (pass == 1), "a traced face mixes the outside and the inside of the boundary");
+        b.cycleOfDart[d] = c;
+        b.cycles[c].push_back(d);
+        const int tw = d ^ 1, v = dartNode[tw], m = start[v + 1] - start[v];
+        d = list[start[v] + (posInNode[tw] + m - 1) % m];
+      } while (d != d0);
+    }
+    if (pass == 0) b.numPatchCycles = int(b.cycles.size());
   }
 }
 
@@ -481,7 +580,7 @@ std::vector<int> cutCandidates(const Built& b, const std::vector<int>& cycles) {
   std::vector<int> s;
   for (int c : cycles)
     for (int d : b.cycles[c])
-      s.push_back(b.selection[b.arcPoly[d / 2]]);
+      if (b.arcPoly[d / 2] < b.numSelected) s.push_back(b.selection[b.arcPoly[d / 2]]);
   std::sort(s.begin(), s.end());
   s.erase(std::unique(s.begin(), s.end()), s.end());
   return s;
@@ -527,9 +626,6 @@ private:
 
 LayoutCheck checkLayout(const Mesh& mesh, const QuadTopology& topo, const CandidateSet& candidates,
                         const std::vector<int>& selectionIn, const ArrangementOptions& options) {
-  if (topo.boundaryLoops > 0)
-    throw InputError("the arrangement handles closed meshes only (the mesh has " + std::to_string(topo.boundaryLoops) +
-                     " boundary loops)");
   Built b;
   b.mesh = &mesh;
   b.topo = &topo;
@@ -543,18 +639,29 @@ LayoutCheck checkLayout(const Mesh& mesh, const QuadTopology& topo, const Candid
     if (i > 0 && b.selection[i - 1] == id) throw InputError("selection holds " + candidateText(id) + " twice");
   }
   b.numIrregular = int(topo.irregularVertices.size());
-  const int P = int(b.selection.size());
+  b.numSelected = int(b.selection.size());
+  const int P = b.numSelected;
   PieceLease lease(b);
   gatherPieces(b);
+  addBoundaryPolys(b);
+  b.numVertexNodes = b.numIrregular + int(b.boundaryNodeVertex.size());
   std::vector<JointKey> jointKeys;
   readPolylines(b, jointKeys);
-  b.hits.assign(P, {});
+  b.hits.assign(b.numPolys(), {});
 
   LayoutCheck out;
   auto irregularNodes = [&]() {
     for (int v : topo.irregularVertices) {
       LayoutNode n;
       n.irregular = true;
+      n.vertex = v;
+      n.location = vertexLocation(v);
+      if (options.computeGeometry) n.position = mesh.point(Mesh::VertexHandle(v));
+      out.nodes.push_back(n);
+    }
+    for (int v : b.boundaryNodeVertex) {
+      LayoutNode n;
+      n.boundary = true;
       n.vertex = v;
       n.location = vertexLocation(v);
       if (options.computeGeometry) n.position = mesh.point(Mesh::VertexHandle(v));
@@ -598,7 +705,7 @@ LayoutCheck checkLayout(const Mesh& mesh, const QuadTopology& topo, const Candid
   std::vector<SurfaceLocation> crossLoc;
   makeCrossings(b, occ, crossLoc);
   makeArcs(b);
-  const int numNodes = b.numIrregular + int(crossLoc.size());
+  const int numNodes = b.numVertexNodes + int(crossLoc.size());
   std::vector<int> dartNode;
   traceFaces(b, numNodes, dartNode);
 
@@ -615,14 +722,14 @@ LayoutCheck checkLayout(const Mesh& mesh, const QuadTopology& topo, const Candid
   for (int v = 0; v < numNodes; ++v)
     out.nodes[v].valence = b.nodeValence[v];
   out.arcs.resize(b.numArcs());
-  for (int j = 0; j < P; ++j)
+  for (int j = 0; j < b.numPolys(); ++j)
     for (int a = b.firstArc[j]; a < b.firstArc[j + 1]; ++a) {
       const NodeHit& h0 = b.hits[j][a - b.firstArc[j]];
       const NodeHit& h1 = b.hits[j][a - b.firstArc[j] + 1];
       LayoutArc& arc = out.arcs[a];
       arc.node0 = h0.node;
       arc.node1 = h1.node;
-      arc.candidate = b.selection[j];
+      arc.candidate = b.polyCandidate(j);
       if (!options.computeGeometry) continue;
       arc.points.push_back(out.nodes[h0.node].position);
       int i = h0.pos.piece + 1;
@@ -630,7 +737,7 @@ LayoutCheck checkLayout(const Mesh& mesh, const QuadTopology& topo, const Candid
         arc.points.push_back(jointPosition(j, i));
       arc.points.push_back(out.nodes[h1.node].position);
     }
-  const int F = int(b.cycles.size());
+  const int F = b.numPatchCycles;
   out.patches.resize(F);
   bool allQuads = true;
   std::vector<char> repeated(F, 0);

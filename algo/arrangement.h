@@ -17,8 +17,12 @@ struct SurfaceLocation {
 };
 
 struct LayoutNode {
-  bool irregular = false;    // an irregular vertex (else a crossing)
-  int vertex = -1;           // mesh vertex of an irregular node (or of a crossing exactly at a vertex)
+  bool irregular = false;    // an irregular vertex (on an open mesh also a boundary corner of valence 2 or a
+                             // boundary vertex of valence >= 4)
+  bool boundary = false;     // a regular boundary vertex: a separatrix ends there, or it is the one node of a
+                             // boundary loop that has no other (open meshes)
+                             // (neither flag: a crossing)
+  int vertex = -1;           // mesh vertex of an irregular or boundary node (or of a crossing exactly at a vertex)
   SurfaceLocation location;
   OpenMesh::Vec3d position;  // on the surface; an irregular node is exactly its vertex's position
   int valence = 0;           // arcs at the node
@@ -26,7 +30,7 @@ struct LayoutNode {
 
 struct LayoutArc {
   int node0 = -1, node1 = -1; // end nodes
-  int candidate = -1;         // the selected candidate it is a piece of
+  int candidate = -1;         // the selected candidate it is a piece of (-1: a piece of the mesh boundary)
   std::vector<OpenMesh::Vec3d> points; // 3D polyline from node0 to node1
 };
 
@@ -45,7 +49,8 @@ struct LayoutDefect {
 struct LayoutCheck {
   bool valid = false;         // a quad layout
   bool allDisks = false;      // V - E + F == chi
-  int euler = 0;              // V_nodes - E_arcs + F_traced
+  int euler = 0;              // V_nodes - E_arcs + F_traced (F_traced counts the patches, not the outside of the
+                              // boundary loops of an open mesh, whose arcs are in `arcs`)
   std::vector<LayoutNode> nodes;
   std::vector<LayoutArc> arcs;
   std::vector<LayoutPatch> patches; // N2 = patches.size() when valid
@@ -62,7 +67,8 @@ struct ArrangementOptions {
 };
 
 // Builds the arrangement of `selection` (candidate ids) and tests it. With an overlap the selection is invalid and
-// only the Overlap defects are reported (arcs = whole polylines, no crossings, no patches). Closed meshes only.
+// only the Overlap defects are reported (arcs = whole polylines, no crossings, no patches). On an open mesh the
+// boundary loops are fixed arcs (ALGORITHM.md 9).
 LayoutCheck checkLayout(const Mesh& mesh, const QuadTopology& topo, const CandidateSet& candidates,
                         const std::vector<int>& selection, const ArrangementOptions& options = {});
 

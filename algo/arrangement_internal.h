@@ -34,7 +34,8 @@ struct RunRec {
 struct NodeHit {
   PolyPos pos;
   int node = -1;
-  int slot = -1;    // at an irregular node: fan slot of the arc's halfedge
+  int slot = -1;    // at a vertex node: fan slot of the halfedge the polyline leaves along (forward)
+  int slotBack = -1; // at a vertex node: fan slot of the halfedge back along the polyline (the same at its ends)
   RayDir back, fwd; // at a crossing: directions back along and forward along the polyline
 };
 
@@ -51,6 +52,11 @@ struct Built {
   const QuadTopology* topo = nullptr;
   const CandidateSet* set = nullptr;
   std::vector<int> selection;                       // candidate ids, ascending; poly j = selection[j]
+  int numSelected = 0;                              // selection.size(); polys from numSelected on are the mesh
+                                                    // boundary loops (open meshes), one closed poly per loop
+  std::vector<int> boundaryNodeVertex;              // ascending: regular boundary vertices that are nodes (where a
+                                                    // selected candidate ends, or a loop's start when no other node
+                                                    // lies on the loop); nodes numIrregular.. in this order
   std::vector<PolylinePiece> pieces;                // the selected polylines' pieces, poly after poly
   std::vector<int> pieceStart;                      // per poly j: its pieces start at pieces[pieceStart[j]] (P + 1)
   std::vector<ChordRec> chords;                     // sorted by (face, poly, piece)
@@ -63,13 +69,19 @@ struct Built {
   std::vector<int> nodeVertex;                      // per node: mesh vertex (irregular node or crossing at a vertex)
   std::vector<int> nodeValence;                     // per node: number of darts
   int numIrregular = 0;                             // nodes 0..numIrregular-1 are topo.irregularVertices
+  int numVertexNodes = 0;                           // numIrregular + boundaryNodeVertex.size(); crossings follow
   std::vector<int> cycleOfDart;                     // per dart (2 * arc + 1 for the reverse): traced face
-  std::vector<std::vector<int>> cycles;             // per traced face: its darts in order
+  std::vector<std::vector<int>> cycles;             // per traced face: its darts in order; the patches first,
+                                                    // then the outside of each boundary loop (open meshes)
+  int numPatchCycles = 0;                           // traced faces that are patches (not a boundary's outside)
   std::vector<Touch> touches;                       // touching points (no node)
 
   // Piece i of poly j, and the number of pieces of poly j.
   const PolylinePiece& piece(int poly, int i) const { return pieces[size_t(pieceStart[poly] + i)]; }
   int numPieces(int poly) const { return pieceStart[poly + 1] - pieceStart[poly]; }
+  int numPolys() const { return int(pieceStart.size()) - 1; }
+  // The candidate of poly j, or -1 for a boundary loop.
+  int polyCandidate(int j) const { return j < numSelected ? selection[size_t(j)] : -1; }
   // The arc of poly j holding position pos, which must lie strictly between two nodes.
   int arcAt(int poly, const PolyPos& pos) const;
   int numArcs() const { return int(arcPoly.size()); }

@@ -215,7 +215,7 @@ void visitGeodesic(const QuadTopology& t, const Candidate& c, AddFace& addFace) 
 CandidateSet findCandidates(const QuadTopology& topo, const CandidateOptions& options) {
   QL_ASSERT(options.alphaMilli >= 1000, "alpha below 1");
   struct Keyed {
-    int a, b, side, X, Y, sweepPort, otherPort;
+    int a, b, side, X, Y, sweepPort, otherPort, halfedge1;
     StaSide sweepSide;
     auto key() const { return std::make_tuple(a, b, side, X, Y); }
   };
@@ -231,13 +231,15 @@ CandidateSet findCandidates(const QuadTopology& topo, const CandidateOptions& op
           continue;
         }
         Keyed k;
-        k.a = std::min(f.port0, f.port1);
-        k.b = std::max(f.port0, f.port1);
+        // A candidate to the boundary is keyed by its one port (b = -1): found once per side, or twice for Y = 0.
+        k.a = f.port1 < 0 ? f.port0 : std::min(f.port0, f.port1);
+        k.b = f.port1 < 0 ? -1 : std::max(f.port0, f.port1);
         k.side = f.Y == 0 ? 0 : int(f.side);
         k.X = f.X;
         k.Y = f.Y;
         k.sweepPort = f.port0;
         k.otherPort = f.port1;
+        k.halfedge1 = f.halfedge1;
         k.sweepSide = f.side;
         all.push_back(k);
       }
@@ -256,7 +258,7 @@ CandidateSet findCandidates(const QuadTopology& topo, const CandidateOptions& op
     c.port0 = k.sweepPort;
     c.port1 = k.otherPort;
     c.halfedge0 = topo.ports[c.port0];
-    c.halfedge1 = topo.ports[c.port1];
+    c.halfedge1 = k.halfedge1;
     c.vertex0 = topo.from(c.halfedge0);
     c.vertex1 = topo.from(c.halfedge1);
     c.side = k.Y == 0 ? StaSide::None : k.sweepSide;
@@ -264,7 +266,8 @@ CandidateSet findCandidates(const QuadTopology& topo, const CandidateOptions& op
     c.Y = k.Y;
     c.energy = candidateEnergy(c.X, c.Y, options.alphaMilli);
     set.ofPort[c.port0].push_back(c.id);
-    set.ofPort[c.port1].push_back(c.id);
+    if (c.port1 >= 0) set.ofPort[c.port1].push_back(c.id);
+    else ++set.stats.toBoundary;
     ++set.stats.count;
     if (c.Y == 0) {
       ++set.stats.wid0;

@@ -30,9 +30,12 @@ struct PolylinePiece {
 // One kept STA = one candidate separatrix P_i.
 struct Candidate {
   int id = -1;
-  int port0 = -1, port1 = -1;         // diagonal ports (port indices); port0 is e0, whose chart (X, Y) is in
+  int port0 = -1, port1 = -1;         // diagonal ports (port indices); port0 is e0, whose chart (X, Y) is in;
+                                      // port1 = -1 when it ends on the mesh boundary (open meshes: it covers one
+                                      // port, and v1 is a regular boundary vertex, e1 its interior edge)
   int halfedge0 = -1, halfedge1 = -1; // the port halfedges e0 = v0 -> (1,0), e1 = v1 -> (X-1, Y)
   int vertex0 = -1, vertex1 = -1;     // v0 = from(e0), v1 = from(e1)
+  bool endsOnBoundary() const { return port1 < 0; }
   StaSide side = StaSide::None;
   int X = 0, Y = 0;                   // corner in e0's chart: L_ext = X, L_wid = Y
   int64_t energy = 0;                 // En = L_ext + alpha L_wid, in thousandths (exact)
@@ -53,6 +56,7 @@ struct CandidateStats {
   int staLeft = 0;       // left STAs with Y >= 1
   int staRight = 0;      // right STAs with Y >= 1
   int droppedSelfPort = 0; // STAs dropped because e1 == e0 (a chart wrapping round onto its own port)
+  int toBoundary = 0;      // candidates that end on the mesh boundary (open meshes)
 };
 
 // Which candidates' polylines meet each mesh face, as CSR arrays (int32 to keep it small).
@@ -76,7 +80,8 @@ struct CandidateSet {
 
 // One STA as the sweep of one port and side found it (before de-duplication).
 struct StaFind {
-  int port0 = -1, port1 = -1;
+  int port0 = -1, port1 = -1;   // port1 = -1: the STA ends on the mesh boundary (open meshes, ALGORITHM.md 9)
+  int halfedge1 = -1;           // e1 = v1 -> (X-1, Y) (a port, or the interior edge of a boundary vertex)
   StaSide side = StaSide::None; // the sweep's side (Left or Right, also for Y = 0)
   int X = 0, Y = 0;
 };

@@ -51,6 +51,7 @@ void writeSeparatricesObj(std::ostream& out, const LayoutCheck& layout) {
   std::vector<std::vector<OpenMesh::Vec3d>> lines;
   int current = -1;
   for (const LayoutArc& a : layout.arcs) {
+    if (a.candidate < 0) continue; // a piece of the mesh boundary (open meshes), no separatrix
     QL_ASSERT(!a.points.empty(), "arc geometry was not computed");
     if (a.candidate != current) {
       QL_ASSERT(a.candidate > current, "arcs are not grouped by candidate in ascending order");

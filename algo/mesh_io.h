@@ -7,7 +7,7 @@
 namespace ql {
 
 struct LoadOptions {
-  bool allowBoundary = false; // accept meshes with a boundary (ALGORITHM.md 9); otherwise reject them
+  bool allowBoundary = true; // accept meshes with a boundary (ALGORITHM.md 9); otherwise reject them
 };
 
 // Loads and validates a mesh; throws InputError with one line naming the element and the problem.

@@ -37,21 +37,37 @@ LayoutPipeline::LayoutPipeline(std::shared_ptr<const Mesh> mesh, const Candidate
   QL_ASSERT(initialSelection_.size() == initial_.separatrices.size(),
             "the Y = 0 candidates (" + std::to_string(initialSelection_.size()) + ") are not the " +
                 std::to_string(initial_.separatrices.size()) + " initial separatrices");
+  boundaryPorts_ = ql::boundaryPorts(candidates_, int(topo_.ports.size()));
+  // On a closed mesh the base complex is always a quad layout (ALGORITHM.md 3). On an open one it need not be (an
+  // annulus without corners is one patch), so it is checked once.
+  if (topo_.boundaryLoops > 0) {
+    const ArrangementOptions fast{false, false, false};
+    initialValid_ = checkLayout(*mesh_, topo_, candidates_, initialSelection_, fast).valid;
+  }
 }
 
 LayoutProblem LayoutPipeline::problem(int64_t alphaMilli) const {
-  LayoutProblem p;
-  p.numPorts = int(topo_.ports.size());
-  p.candidates.reserve(candidates_.candidates.size());
-  for (const Candidate& c : candidates_.candidates) {
-    MatchingEdge e;
-    e.a = c.port0;
-    e.b = c.port1;
-    e.weight = candidateEnergy(c.X, c.Y, alphaMilli);
-    p.candidates.push_back(e);
-  }
-  return p;
+  return layoutProblem(candidates_, int(topo_.ports.size()), boundaryPorts_, alphaMilli);
 }
+
+namespace {
+
+bool sharePort(const Candidate& a, const Candidate& b) {
+  return a.port0 == b.port0 || (b.port1 >= 0 && a.port0 == b.port1) || (a.port1 >= 0 && a.port1 == b.port0) ||
+         (a.port1 >= 0 && a.port1 == b.port1);
+}
+
+// The solver's selections with the boundary gadget's edges dropped (open meshes).
+void dropGadgetEdges(const BoundaryPorts& bp, SolverResult& r) {
+  if (!bp.active()) return;
+  r.best = candidatesOf(bp, r.best);
+  for (auto& t : r.ties)
+    t = candidatesOf(bp, t);
+  for (SolverStep& s : r.steps)
+    s.selection = candidatesOf(bp, s.selection);
+}
+
+} // namespace
 
 LayoutSolution LayoutPipeline::solve(int64_t alphaMilli, const SolverOptions& optionsIn) const {
   LayoutSolution sol;
@@ -61,7 +77,7 @@ LayoutSolution LayoutPipeline::solve(int64_t alphaMilli, const SolverOptions& op
   for (const auto& pr : overlaps_) {
     const Candidate& a = candidates_.candidates[pr.first];
     const Candidate& b = candidates_.candidates[pr.second];
-    if (a.port0 == b.port0 || a.port0 == b.port1 || a.port1 == b.port0 || a.port1 == b.port1) continue;
+    if (sharePort(a, b)) continue;
     options.initialCuts.push_back(SelectionCut{{pr.first, pr.second}, {}});
   }
   if (options.incumbent.empty()) {
@@ -73,11 +89,28 @@ LayoutSolution LayoutPipeline::solve(int64_t alphaMilli, const SolverOptions& op
       if (id >= 0 && id < int(inInitial.size()) && inInitial[id]) usable = false;
     for (int id : options.forceIn)
       if (id >= 0 && id < int(inInitial.size()) && !inInitial[id]) usable = false;
-    if (usable) options.incumbent = initialSelection_;
+    if (usable && initialValid_) options.incumbent = initialSelection_;
+  }
+  const int numCandidates = int(candidates_.candidates.size());
+  if (boundaryPorts_.active()) {
+    // Fixings and the incumbent name candidates; the solver sees the matchings of the extended graph.
+    for (const auto* ids : {&options.forceIn, &options.forceOut})
+      for (int id : *ids)
+        if (id < 0 || id >= numCandidates)
+          throw InputError("fixing names candidate " + std::to_string(id) + ", which does not exist (the mesh has " +
+                           std::to_string(numCandidates) + " candidates)");
+    if (!options.incumbent.empty()) {
+      std::vector<int> full = completeSelection(boundaryPorts_, candidates_, options.incumbent);
+      if (full.empty()) throw InputError("incumbent: its candidates do not cover every port exactly once");
+      options.incumbent = std::move(full);
+    }
   }
   const ArrangementOptions fast{false, false, true};
-  SelectionOracle oracle = [&](const std::vector<int>& selection) {
-    LayoutCheck check = checkLayout(*mesh_, topo_, candidates_, selection, fast);
+  SelectionOracle oracle = [&](const std::vector<int>& matching) {
+    const std::vector<int> selection =
+        boundaryPorts_.active() ? candidatesOf(boundaryPorts_, matching) : std::vector<int>();
+    LayoutCheck check =
+        checkLayout(*mesh_, topo_, candidates_, boundaryPorts_.active() ? selection : matching, fast);
     SelectionCheck out;
     out.valid = check.valid;
     for (const LayoutDefect& d : check.defects) out.cuts.push_back(d.cut);
@@ -85,6 +118,7 @@ LayoutSolution LayoutPipeline::solve(int64_t alphaMilli, const SolverOptions& op
   };
   auto t0 = std::chrono::steady_clock::now();
   sol.solver = solveLayout(problem(alphaMilli), oracle, options);
+  dropGadgetEdges(boundaryPorts_, sol.solver);
   sol.solveMs = msSince(t0);
   t0 = std::chrono::steady_clock::now();
   for (const auto& sel : sol.solver.ties) sol.ties.push_back(arrangement(sel, true));

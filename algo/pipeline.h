@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "algo/arrangement.h"
+#include "algo/boundary_ports.h"
 #include "algo/candidates.h"
 #include "algo/mesh.h"
 #include "algo/quad_topology.h"
@@ -41,9 +42,15 @@ public:
   const StageTimings& timings() const { return timings_; }
   // The candidate ids of the initial separatrices (the base complex selection, a valid incumbent).
   const std::vector<int>& initialSelection() const { return initialSelection_; }
+  // Whether the base complex is a quad layout: always on a closed mesh; on an open mesh not when, e.g., a boundary
+  // loop has no corner.
+  bool initialIsLayout() const { return initialValid_; }
 
-  // The integer program for a given alpha (weights = energies in thousandths).
+  // The integer program for a given alpha (weights = energies in thousandths). On an open mesh whose candidates
+  // reach the boundary its nodes and edges include the boundary gadget (boundary_ports.h) after the ports and
+  // candidates.
   LayoutProblem problem(int64_t alphaMilli) const;
+  const BoundaryPorts& boundaryPorts() const { return boundaryPorts_; }
   // Solves for alpha (thousandths) with the given options (incumbent and overlap cuts are added here).
   // Const and thread-compatible: several solves may run on one pipeline from different threads.
   LayoutSolution solve(int64_t alphaMilli, const SolverOptions& options) const;
@@ -57,6 +64,8 @@ private:
   CandidateSet candidates_;
   std::vector<std::pair<int, int>> overlaps_;
   std::vector<int> initialSelection_;
+  BoundaryPorts boundaryPorts_;
+  bool initialValid_ = true;
   StageTimings timings_;
 };
 

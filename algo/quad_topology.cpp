@@ -83,11 +83,18 @@ QuadTopology buildQuadTopology(const Mesh& mesh) {
     }
   }
   std::vector<char> seen(t.numHalfedges, 0);
+  t.boundaryLoopStart.assign(1, 0);
   for (int h = 0; h < t.numHalfedges; ++h) {
     if (t.face[h] >= 0 || seen[h]) continue;
     ++t.boundaryLoops;
-    for (int g = h; !seen[g]; g = t.next[g]) seen[g] = 1;
+    for (int g = h; !seen[g]; g = t.next[g]) {
+      QL_ASSERT(t.face[g] < 0, "boundary loop from halfedge " + std::to_string(h) + " leaves the boundary");
+      seen[g] = 1;
+      t.boundaryHalfedges.push_back(g);
+    }
+    t.boundaryLoopStart.push_back(int(t.boundaryHalfedges.size()));
   }
+  if (t.boundaryLoops == 0) t.boundaryLoopStart.clear();
   t.euler = t.numVertices - t.numEdges + t.numFaces;
   t.genus = (2 - t.euler - t.boundaryLoops) / 2;
   return t;

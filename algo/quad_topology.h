@@ -25,6 +25,11 @@ struct QuadTopology {
   int euler = 0;                           // V - E + F
   int genus = 0;                           // (2 - euler) / 2 for closed meshes
   int boundaryLoops = 0;
+  // The boundary halfedges (face -1, the outside on their left) loop by loop: loop k is
+  // boundaryHalfedges[boundaryLoopStart[k] .. boundaryLoopStart[k + 1]), in next() order from its smallest halfedge;
+  // loops ordered by that halfedge. Empty for closed meshes.
+  std::vector<int> boundaryHalfedges;
+  std::vector<int> boundaryLoopStart;
 
   static int opp(int h) { return h ^ 1; }
   int from(int h) const { return to[h ^ 1]; }

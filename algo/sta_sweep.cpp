@@ -55,19 +55,24 @@ std::vector<StaFind> sweepPort(const QuadTopology& topo, int port, StaSide side,
   marks.begin(topo.numVertices);
   const bool left = side == StaSide::Left;
   const int e0 = topo.ports[port];
+  // e1 leaves the blocking vertex v1 back along the walk: a port when v1 is irregular; when v1 is a regular boundary
+  // vertex (valence 3, reached along its one interior edge) the STA ends on the boundary (ALGORITHM.md 9).
   auto emit = [&](int e1, int X, int Y) {
-    int p1 = topo.portOfHalfedge[e1];
-    if (p1 < 0) return; // ends on the boundary: no port (open meshes)
+    const int p1 = topo.portOfHalfedge[e1];
+    QL_ASSERT(p1 >= 0 || (topo.boundaryVertex[topo.from(e1)] && !topo.irregular(topo.from(e1))),
+              "STA of port " + std::to_string(port) + " ends at vertex " + std::to_string(topo.from(e1)) +
+                  " without a port there");
     StaFind f;
     f.port0 = port;
     f.port1 = p1;
+    f.halfedge1 = e1;
     f.side = side;
     f.X = X;
     f.Y = Y;
     finds.push_back(f);
   };
 
-  // Row 0: straight from (1,0) to the first irregular vertex, whatever repeats on the way.
+  // Row 0: straight from (1,0) to the first irregular (or boundary) vertex, whatever repeats on the way.
   long ext = LONG_MAX;
   int h = e0; // halfedge arriving at column i
   int i = 1;
@@ -102,7 +107,7 @@ std::vector<StaFind> sweepPort(const QuadTopology& topo, int port, StaSide side,
     for (i = 2; i <= ext + 1; ++i) {
       int w = topo.to[h];
       if (blocks(topo, w)) {
-        if (topo.irregular(w)) emit(h ^ 1, i, j);
+        emit(h ^ 1, i, j);
         ext = i - 1;
         break;
       }

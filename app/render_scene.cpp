@@ -388,7 +388,9 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
         ++(left ? leftCount : rightCount)[size_t(f)];
       glm::vec4 lc = left ? leftLine : right ? rightLine : style.separatrixColor;
       geo.addPolyline(b.candidatePoints(c), packColor(lc));
-      otherPorts.push_back(c.port0 == view.port ? c.port1 : c.port0);
+      const int other = c.port0 == view.port ? c.port1 : c.port0;
+      if (other < 0) continue; // ends on the boundary (open meshes): no far port
+      otherPorts.push_back(other);
       otherColors.push_back(packColor(lc));
     }
     for (int f = 0; f < topo.numFaces; ++f) {

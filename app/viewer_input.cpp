@@ -119,7 +119,7 @@ void ViewerApp::pickAt(const glm::vec2& px) {
     }
     if (check)
       for (const LayoutArc& a : check->arcs)
-        ids.push_back(a.candidate);
+        if (a.candidate >= 0) ids.push_back(a.candidate); // not the boundary's arcs (open meshes)
     else if (solution_ && stage == Stage::Steps && nav_.step() >= 0 &&
              nav_.step() < int(solution_->solver.steps.size()))
       ids = solution_->solver.steps[size_t(nav_.step())].selection;

@@ -126,12 +126,13 @@ void ViewerApp::drawLeftPanel() {
       for (int id : mesh_->pipeline->candidates().ofPort[size_t(nav_.port())]) {
         const Candidate& c = cands[size_t(id)];
         char label[128];
-        std::snprintf(label, sizeof label, "#%d %s %dx%d -> port %d, En %.3f", id,
+        const int other = c.port0 == nav_.port() ? c.port1 : c.port0;
+        const std::string target = other < 0 ? std::string("boundary") : "port " + std::to_string(other);
+        std::snprintf(label, sizeof label, "#%d %s %dx%d -> %s, En %.3f", id,
                       c.side == StaSide::Left    ? "left "
                       : c.side == StaSide::Right ? "right"
                                                  : "init ",
-                      c.X, c.Y, c.port0 == nav_.port() ? c.port1 : c.port0,
-                      double(candidateEnergy(c.X, c.Y, alphaMilli_)) / 1000.0);
+                      c.X, c.Y, target.c_str(), double(candidateEnergy(c.X, c.Y, alphaMilli_)) / 1000.0);
         if (ImGui::Selectable(label, nav_.view().candidate == id)) nav_.setCandidate(id);
       }
       ImGui::EndListBox();
@@ -249,8 +250,9 @@ void ViewerApp::drawRightPanel() {
   fixingsWidget(fixings_, [this](int id) {
     if (!mesh_ || id >= int(mesh_->pipeline->candidates().candidates.size())) return std::string();
     const Candidate& c = mesh_->pipeline->candidates().candidates[size_t(id)];
-    return "ports " + std::to_string(c.port0) + "-" + std::to_string(c.port1) + ", " + std::to_string(c.X) + "x" +
-           std::to_string(c.Y);
+    const std::string ends = c.endsOnBoundary() ? "port " + std::to_string(c.port0) + " to the boundary"
+                                                : "ports " + std::to_string(c.port0) + "-" + std::to_string(c.port1);
+    return ends + ", " + std::to_string(c.X) + "x" + std::to_string(c.Y);
   });
   ImGui::End();
 }

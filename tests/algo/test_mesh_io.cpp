@@ -466,7 +466,7 @@ TEST(MeshIo, RejectsSeveralComponents) {
   expectRejected(dir.write("two.obj", objOf(points, faces)), {"2 connected components", "face 6"});
 }
 
-TEST(MeshIo, RejectsOpenMeshUnlessAllowed) {
+TEST(MeshIo, AcceptsOpenMeshUnlessClosedOnesAreAsked) {
   TempDir dir;
   // A 2 x 2 grid patch; vertex 0 is on its boundary.
   std::vector<std::array<double, 3>> points;
@@ -475,15 +475,25 @@ TEST(MeshIo, RejectsOpenMeshUnlessAllowed) {
       points.push_back({double(i), double(j), 0});
   const std::vector<std::vector<int>> faces{{0, 1, 4, 3}, {1, 2, 5, 4}, {3, 4, 7, 6}, {4, 5, 8, 7}};
   const std::string path = dir.write("grid.obj", objOf(points, faces));
+  EXPECT_EQ(ql::loadQuadMesh(path).n_faces(), 4u);
+  ql::LoadOptions closedOnly;
+  closedOnly.allowBoundary = false;
   try {
-    ql::loadQuadMesh(path);
-    ADD_FAILURE() << "the open grid was accepted";
+    ql::loadQuadMesh(path, closedOnly);
+    ADD_FAILURE() << "the open grid was accepted as closed";
   } catch (const ql::InputError& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": open meshes are not supported yet (boundary at vertex 0)");
+    EXPECT_EQ(std::string(e.what()),
+              path + ": the mesh is open (boundary at vertex 0) and only closed meshes are accepted here");
   }
-  ql::LoadOptions options;
-  options.allowBoundary = true;
-  EXPECT_EQ(ql::loadQuadMesh(path, options).n_faces(), 4u);
+}
+
+TEST(MeshIo, RejectsOpenMeshPinchedAtABoundaryVertex) {
+  TempDir dir;
+  // Two squares sharing only vertex 2: the boundary passes it twice (two fans).
+  const std::vector<std::array<double, 3>> points{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                                                  {2, 1, 0}, {2, 2, 0}, {1, 2, 0}};
+  const std::vector<std::vector<int>> faces{{0, 1, 2, 3}, {2, 4, 5, 6}};
+  expectRejected(dir.write("pinched.obj", objOf(points, faces)), {"vertex 2", "non-manifold"});
 }
 
 TEST(MeshIo, ValidateQuadMeshChecksInMemoryMeshes) {
@@ -585,7 +595,7 @@ TEST(MeshIo, EveryRealMeshLoads) {
   }
 }
 
-TEST(MeshIo, RealOpenMeshesNeedAllowBoundary) {
+TEST(MeshIo, RealOpenMeshesLoad) {
   QL_SKIP_WITHOUT_MESHES();
   const fs::path open = fs::path(qltest::meshDir()) / "open";
   if (!fs::is_directory(open)) GTEST_SKIP() << "no folder " << open << ": skipping";
@@ -595,10 +605,10 @@ TEST(MeshIo, RealOpenMeshesNeedAllowBoundary) {
     ++count;
     const std::string path = entry.path().string();
     SCOPED_TRACE(path);
-    expectRejected(path, {"open meshes are not supported yet (boundary at vertex "});
-    ql::LoadOptions options;
-    options.allowBoundary = true;
-    EXPECT_NO_THROW(ql::loadQuadMesh(path, options));
+    EXPECT_NO_THROW(ql::loadQuadMesh(path));
+    ql::LoadOptions closedOnly;
+    closedOnly.allowBoundary = false;
+    expectRejected(path, {"the mesh is open (boundary at vertex "}, closedOnly);
   }
   EXPECT_EQ(count, 2);
 }
