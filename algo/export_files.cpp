@@ -50,6 +50,10 @@ void writeRunFiles(const std::string& dir, const LayoutPipeline& pl, const Layou
     files["patches.txt"] = toText([&](std::ostream& o) { writePatchesTxt(o, best); });
     files["separatrices.obj"] = toText([&](std::ostream& o) { writeSeparatricesObj(o, best); });
     std::ostringstream lp;
+    const BoundaryPorts& bp = pl.boundaryPorts();
+    if (bp.active())
+      lp << "\\ open mesh: constraints p" << bp.numPorts << " and up and variables x" << bp.firstAuxEdge()
+         << " and up are the boundary gadget (zero cost), which lets a candidate to the boundary cover one port\n";
     writeLp(lp, pl.problem(sol->alphaMilli), sol->solver.cutPool, options.forceIn, options.forceOut);
     files["bip.lp"] = lp.str();
     for (size_t k = 0; k < sol->ties.size() && k < sol->solver.ties.size(); ++k) {

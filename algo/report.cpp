@@ -25,6 +25,7 @@ std::string buildReport(const LayoutPipeline& pl, const LayoutSolution* sol, con
   w.value("faces", t.numFaces);
   w.value("euler", t.euler);
   w.value("genus", t.genus);
+  w.value("boundary_loops", t.boundaryLoops);
   w.value("irregular_vertices", int(t.irregularVertices.size()));
   std::map<int, int> hist;
   for (int v : t.irregularVertices) ++hist[t.valence[v]];
@@ -48,6 +49,7 @@ std::string buildReport(const LayoutPipeline& pl, const LayoutSolution* sol, con
   w.value("wid_pos", cs.widPositive);
   w.value("sta_left", cs.staLeft);
   w.value("sta_right", cs.staRight);
+  w.value("to_boundary", cs.toBoundary);
   w.value("overlap_pairs", int(pl.overlapPairs().size()));
   w.endObject();
 

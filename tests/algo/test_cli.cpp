@@ -194,6 +194,67 @@ TEST(Cli, GlpsolReadsBipLpAndFindsTheSameEnergy) {
   EXPECT_DOUBLE_EQ(objective, energy * 1000) << text.substr(0, 400);
 }
 
+// A U of unit cells (6 x 4 without the middle 2 x 2 at the top): an open mesh whose two reflex corners are
+// boundary vertices of valence 4. `solve` lays it out, the report names the boundary, the files are written, and
+// glpsol reads bip.lp (with the boundary gadget) and finds the same optimum.
+TEST(Cli, OpenMeshIsLaidOutAndItsBipLpHasTheSameOptimum) {
+  TempDir tmp;
+  const fs::path mesh = tmp.path / "u.obj", out = tmp.path / "run";
+  {
+    std::ofstream o(mesh);
+    for (int y = 0; y <= 4; ++y)
+      for (int x = 0; x <= 6; ++x)
+        o << "v " << x << " " << y << " 0\n";
+    auto id = [](int x, int y) { return y * 7 + x + 1; };
+    for (int y = 0; y < 4; ++y)
+      for (int x = 0; x < 6; ++x)
+        if (!(y >= 2 && x >= 2 && x < 4))
+          o << "f " << id(x, y) << " " << id(x + 1, y) << " " << id(x + 1, y + 1) << " " << id(x, y + 1) << "\n";
+  }
+  // Written as a full grid, the vertices (3, 3) and (3, 4) inside the notch are used by no face: the loader says so.
+  RunResult bad = run("solve " + mesh.string(), tmp);
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("not used by any face"), std::string::npos) << bad.err;
+  {
+    std::ofstream o(mesh);
+    std::vector<std::pair<int, int>> pts;
+    auto id = [&](int x, int y) {
+      for (size_t i = 0; i < pts.size(); ++i)
+        if (pts[i] == std::make_pair(x, y)) return int(i) + 1;
+      pts.emplace_back(x, y);
+      return int(pts.size());
+    };
+    std::ostringstream faces;
+    for (int y = 0; y < 4; ++y)
+      for (int x = 0; x < 6; ++x)
+        if (!(y >= 2 && x >= 2 && x < 4))
+          faces << "f " << id(x, y) << " " << id(x + 1, y) << " " << id(x + 1, y + 1) << " " << id(x, y + 1) << "\n";
+    for (const auto& p : pts)
+      o << "v " << p.first << " " << p.second << " 0\n";
+    o << faces.str();
+  }
+  RunResult r = run("solve " + mesh.string() + " --no-timings --out " + out.string(), tmp);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("\"boundary_loops\": 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"ports\": 4"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"optimal\": true"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"valid\": true"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("\"to_boundary\": 0"), std::string::npos) << r.out;
+  for (const char* f : {"base_complex.obj", "patches.txt", "separatrices.obj", "bip.lp"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  if (std::system("command -v glpsol >/dev/null 2>&1") != 0) GTEST_SKIP() << "glpsol (glpk-utils) is not installed";
+  size_t pos = r.out.find("\"energy\": ", r.out.find("\"layout\""));
+  ASSERT_NE(pos, std::string::npos);
+  const double energy = std::stod(r.out.substr(pos + 10));
+  const fs::path sol = tmp.path / "glpsol.txt";
+  ASSERT_EQ(std::system(("glpsol --lp " + (out / "bip.lp").string() + " -o " + sol.string() + " >/dev/null 2>&1").c_str()),
+            0);
+  const std::string text = readFile(sol);
+  pos = text.find("Objective:");
+  ASSERT_NE(pos, std::string::npos) << text.substr(0, 400);
+  EXPECT_DOUBLE_EQ(std::stod(text.substr(text.find('=', pos) + 1)), energy * 1000) << text.substr(0, 400);
+}
+
 TEST(Cli, TableHasThePaperColumnsAndOneRowPerMesh) {
   TempDir tmp;
   RunResult r = run("table default default --time-limit 20", tmp);
