@@ -95,7 +95,8 @@ void printSolveHelp() {
   std::printf(
       "usage: quadlayout solve MESH [options]\n"
       "Computes the optimal quad patch layout of MESH and prints one JSON report on stdout.\n"
-      "MESH: an OBJ, OFF, PLY or OM file of a closed all-quad mesh, or 'default'.\n"
+      "MESH: an OBJ, OFF, PLY or OM file of an all-quad mesh (closed, or open: its boundary is kept as layout\n"
+      "      arcs), or 'default'.\n"
       "\n"
       "  --alpha A          weight of L_wid in En = L_ext + alpha L_wid, A >= 1, up to 3 decimals (default 1)\n"
       "  --max-wid W        sweep STAs up to L_wid = W (default unlimited)\n"
