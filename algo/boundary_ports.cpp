@@ -36,7 +36,7 @@ LayoutProblem layoutProblem(const CandidateSet& set, int numPorts, const Boundar
     MatchingEdge e;
     e.a = c.port0;
     e.b = c.endsOnBoundary() ? numPorts + bp.terminalOfPort[size_t(c.port0)] : c.port1;
-    e.weight = candidateEnergy(c.X, c.Y, alphaMilli);
+    e.weight = candidateEnergy(c, alphaMilli);
     p.candidates.push_back(e);
   }
   if (!bp.active()) return p;

@@ -212,6 +212,14 @@ void visitGeodesic(const QuadTopology& t, const Candidate& c, AddFace& addFace) 
 
 } // namespace
 
+const char* toString(LengthMode m) { return m == LengthMode::Geometric ? "geometric" : "edges"; }
+
+LengthMode parseLengthMode(const std::string& text) {
+  if (text == "edges") return LengthMode::Edges;
+  if (text == "geometric") return LengthMode::Geometric;
+  throw InputError("length '" + text + "' is not 'edges' or 'geometric'");
+}
+
 CandidateSet findCandidates(const QuadTopology& topo, const CandidateOptions& options) {
   QL_ASSERT(options.alphaMilli >= 1000, "alpha below 1");
   struct Keyed {
@@ -264,7 +272,7 @@ CandidateSet findCandidates(const QuadTopology& topo, const CandidateOptions& op
     c.side = k.Y == 0 ? StaSide::None : k.sweepSide;
     c.X = k.X;
     c.Y = k.Y;
-    c.energy = candidateEnergy(c.X, c.Y, options.alphaMilli);
+    c.energy = candidateEnergy(c, options.alphaMilli);
     set.ofPort[c.port0].push_back(c.id);
     if (c.port1 >= 0) set.ofPort[c.port1].push_back(c.id);
     else ++set.stats.toBoundary;
@@ -339,7 +347,7 @@ CandidateIndex buildCandidateIndex(const QuadTopology& topo, const std::vector<C
 
 void setAlpha(CandidateSet& set, int64_t alphaMilli) {
   QL_ASSERT(alphaMilli >= 1000, "alpha below 1");
-  for (Candidate& c : set.candidates) c.energy = candidateEnergy(c.X, c.Y, alphaMilli);
+  for (Candidate& c : set.candidates) c.energy = candidateEnergy(c, alphaMilli);
 }
 
 OpenMesh::Vec3d facePointPosition(const Mesh& mesh, const QuadTopology& topo, int face, const FacePoint& p) {

@@ -2,6 +2,7 @@
 // not stored: candidatePieces generates them from the candidate's chart (X, Y, side) when they are needed.
 #pragma once
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "algo/quad_topology.h"
@@ -10,6 +11,12 @@
 namespace ql {
 
 enum class StaSide : int8_t { None = 0, Left = 1, Right = 2 }; // None for Y = 0 (initial separatrices)
+
+// How L_ext and L_wid are measured (ALGORITHM.md 4): as edge counts (the paper), or on the surface (beyond the paper).
+enum class LengthMode : int8_t { Edges = 0, Geometric = 1 };
+const char* toString(LengthMode m); // "edges", "geometric"
+// Parses "edges" or "geometric"; throws InputError otherwise.
+LengthMode parseLengthMode(const std::string& text);
 
 // A point of the surface inside or on the boundary of one mesh face, in that face's frame
 // (see QuadTopology: corner 0 at (0,0), 1 at (1,0), 2 at (1,1), 3 at (0,1)).
@@ -39,6 +46,10 @@ struct Candidate {
   StaSide side = StaSide::None;
   int X = 0, Y = 0;                   // corner in e0's chart: L_ext = X, L_wid = Y
   int64_t energy = 0;                 // En = L_ext + alpha L_wid, in thousandths (exact)
+  // --length geometric: L_ext and L_wid measured on the surface (the means of the STA rectangle's two sides along
+  // x and along y), in thousandths of the mesh's mean edge length, rounded to integers once; -1: the edge counts X
+  // and Y are the lengths.
+  int64_t extMilli = -1, widMilli = -1;
   // For tests and hand-made candidates only: when non-empty, these pieces are the candidate's polyline instead of
   // the geodesic generated from its chart. findCandidates leaves it empty.
   std::vector<PolylinePiece> explicitPieces;
@@ -47,6 +58,7 @@ struct Candidate {
 struct CandidateOptions {
   int maxWid = -1;           // largest L_wid swept (-1: unlimited)
   int64_t alphaMilli = 1000; // alpha in thousandths (alpha >= 1)
+  LengthMode length = LengthMode::Edges; // Geometric: the pipeline measures the lengths (candidate_lengths.h)
 };
 
 struct CandidateStats {
@@ -118,6 +130,13 @@ void setAlpha(CandidateSet& set, int64_t alphaMilli);
 
 // Energy in thousandths of a candidate with the given extents.
 inline int64_t candidateEnergy(int X, int Y, int64_t alphaMilli) { return 1000 * int64_t(X) + alphaMilli * int64_t(Y); }
+
+// Energy in thousandths of a candidate: from its measured lengths when it has them (alpha L_wid rounded half up to
+// a thousandth, in integers), else from X and Y.
+inline int64_t candidateEnergy(const Candidate& c, int64_t alphaMilli) {
+  if (c.extMilli < 0) return candidateEnergy(c.X, c.Y, alphaMilli);
+  return c.extMilli + (alphaMilli * c.widMilli + 500) / 1000;
+}
 
 // The candidate's geodesic in 3D, for display and export: v0, then the end of each piece, with
 // `samplesPerPiece` points per face piece (bilinear in each face).

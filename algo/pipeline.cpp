@@ -4,6 +4,7 @@
 #include <cctype>
 #include <chrono>
 
+#include "algo/candidate_lengths.h"
 #include "algo/error.h"
 
 namespace ql {
@@ -17,7 +18,7 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 } // namespace
 
 LayoutPipeline::LayoutPipeline(std::shared_ptr<const Mesh> mesh, const CandidateOptions& options)
-    : mesh_(std::move(mesh)) {
+    : mesh_(std::move(mesh)), lengthMode_(options.length) {
   QL_ASSERT(mesh_ != nullptr, "pipeline without a mesh");
   auto t0 = std::chrono::steady_clock::now();
   topo_ = buildQuadTopology(*mesh_);
@@ -27,6 +28,7 @@ LayoutPipeline::LayoutPipeline(std::shared_ptr<const Mesh> mesh, const Candidate
   timings_.initial = msSince(t0);
   t0 = std::chrono::steady_clock::now();
   candidates_ = findCandidates(topo_, options);
+  if (options.length == LengthMode::Geometric) measureGeometricLengths(*mesh_, topo_, candidates_, options.alphaMilli);
   timings_.sta = msSince(t0);
   t0 = std::chrono::steady_clock::now();
   overlaps_ = findOverlapPairs(topo_, candidates_);

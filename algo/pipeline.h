@@ -40,6 +40,8 @@ public:
   const CandidateSet& candidates() const { return candidates_; }
   const std::vector<std::pair<int, int>>& overlapPairs() const { return overlaps_; }
   const StageTimings& timings() const { return timings_; }
+  // How the candidates' lengths were measured (CandidateOptions::length).
+  LengthMode lengthMode() const { return lengthMode_; }
   // The candidate ids of the initial separatrices (the base complex selection, a valid incumbent).
   const std::vector<int>& initialSelection() const { return initialSelection_; }
   // Whether the base complex is a quad layout: always on a closed mesh; on an open mesh not when, e.g., a boundary
@@ -59,6 +61,7 @@ public:
 
 private:
   std::shared_ptr<const Mesh> mesh_;
+  LengthMode lengthMode_ = LengthMode::Edges;
   QuadTopology topo_;
   InitialLayout initial_;
   CandidateSet candidates_;

@@ -44,6 +44,7 @@ std::string buildReport(const LayoutPipeline& pl, const LayoutSolution* sol, con
 
   const CandidateStats& cs = pl.candidates().stats;
   w.beginObject("candidates");
+  w.value("length", toString(pl.lengthMode()));
   w.value("count", cs.count);
   w.value("wid0", cs.wid0);
   w.value("wid_pos", cs.widPositive);
@@ -110,7 +111,7 @@ std::string buildCandidatesJson(const LayoutPipeline& pl, int64_t alphaMilli) {
                        ", \"port1\": " + std::to_string(c.port1) + ", \"vertex0\": " + std::to_string(c.vertex0) +
                        ", \"vertex1\": " + std::to_string(c.vertex1) + ", \"side\": \"" + sideName(c.side) +
                        "\", \"X\": " + std::to_string(c.X) + ", \"Y\": " + std::to_string(c.Y) +
-                       ", \"energy\": " + JsonWriter::milliText(candidateEnergy(c.X, c.Y, alphaMilli)) + "}";
+                       ", \"energy\": " + JsonWriter::milliText(candidateEnergy(c, alphaMilli)) + "}";
     w.raw("", line);
   }
   w.endArray();

@@ -22,7 +22,7 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 }
 
 const std::vector<OptionSpec> kSolveOptions = {
-    {"alpha", true},      {"max-wid", true},   {"out", true},        {"solver", true},
+    {"alpha", true},      {"max-wid", true},   {"length", true},     {"out", true},        {"solver", true},
     {"time-limit", true}, {"node-limit", true}, {"memory-limit", true}, {"ties", true},      {"force-in", true},
     {"force-out", true},  {"plain-nogood", false}, {"no-timings", false}, {"stages-only", false}, {"help", false}};
 
@@ -44,6 +44,11 @@ SolveSettings readSettings(const ParsedArgs& a) {
   if (a.has("alpha")) s.alphaMilli = parseAlphaMilli(a.get("alpha"));
   s.candidates.alphaMilli = s.alphaMilli;
   if (a.has("max-wid")) s.candidates.maxWid = int(parseInteger("max-wid", a.get("max-wid"), 0, 1000000000));
+  if (a.has("length")) {
+    const std::string m = a.get("length");
+    if (m != "edges" && m != "geometric") throw UsageError("option --length: '" + m + "' is not one of edges, geometric");
+    s.candidates.length = parseLengthMode(m);
+  }
   if (a.has("solver")) {
     std::string m = a.get("solver");
     if (m == "bnb") s.solver.method = SolverMethod::BranchAndBound;
@@ -100,6 +105,8 @@ void printSolveHelp() {
       "\n"
       "  --alpha A          weight of L_wid in En = L_ext + alpha L_wid, A >= 1, up to 3 decimals (default 1)\n"
       "  --max-wid W        sweep STAs up to L_wid = W (default unlimited)\n"
+      "  --length L         edges (L_ext, L_wid as edge counts, the paper; default) or geometric (measured on\n"
+      "                     the surface: the STA rectangle's mean side lengths, in mean edge lengths)\n"
       "  --solver S         bnb (our branch-and-bound, default) or glpk-nogood (the paper's loop with GLPK)\n"
       "  --plain-nogood     glpk-nogood: add only the paper's Eqn. 4 cuts, not the defect cuts\n"
       "  --time-limit S     stop after S seconds and report the incumbent and the gap (default 60; 0: none)\n"
@@ -118,7 +125,8 @@ void printSolveHelp() {
 
 void printTableHelp() {
   std::printf(
-      "usage: quadlayout table MESH... [--alpha A] [--time-limit S (default 60, 0: none)] [--solver S]\n"
+      "usage: quadlayout table MESH... [--alpha A] [--length L] [--time-limit S (default 60, 0: none)]\n"
+      "                                [--solver S] [--max-wid W]\n"
       "Solves each mesh and prints a Markdown table with the paper's Table 1 columns (model, N1, N2, M, T)\n"
       "plus irregular vertices, ports, candidates, energy and whether the optimum was proven.\n"
       "T is the time in seconds from the loaded mesh to the proven layout.\n");
@@ -156,8 +164,8 @@ int runSolve(const std::vector<std::string>& args) {
 }
 
 int runTable(const std::vector<std::string>& args) {
-  std::vector<OptionSpec> specs = {{"alpha", true}, {"time-limit", true}, {"solver", true}, {"max-wid", true},
-                                   {"help", false}};
+  std::vector<OptionSpec> specs = {{"alpha", true},   {"time-limit", true}, {"solver", true},
+                                   {"max-wid", true}, {"length", true},     {"help", false}};
   ParsedArgs a = parseArgs(args, specs);
   if (a.positional.empty()) throw UsageError("table needs at least one MESH");
   SolveSettings s = readSettings(a);

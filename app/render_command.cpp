@@ -20,7 +20,7 @@ const std::vector<OptionSpec> kRenderOptions = {
     {"view", true},   {"save-view", true}, {"transparent", false}, {"port", true},       {"step", true},
     {"tie", true},    {"candidate", true}, {"supersample", true},  {"flat", false},      {"no-wireframe", false},
     {"up", true},     {"backend", true},   {"time-limit", true},   {"node-limit", true}, {"max-wid", true},
-    {"ortho", false}, {"help", false}};
+    {"length", true}, {"ortho", false},    {"help", false}};
 
 void printRenderHelp() {
   std::printf("usage: quadlayout render MESH --stage STAGE --out FILE.png [options]\n"
@@ -45,6 +45,7 @@ void printRenderHelp() {
               "  --tie K               ties: which equal-optimal layout, 0 = the optimum (default 0)\n"
               "  --alpha A             energy weight of L_wid, A >= 1 (default 1)\n"
               "  --max-wid W           sweep STAs up to L_wid = W (default unlimited)\n"
+              "  --length L            edges (default) or geometric: how L_ext and L_wid are measured\n"
               "  --time-limit S        stop the solver after S seconds and show its best layout\n"
               "  --node-limit N        stop the solver after N nodes\n"
               "  --backend B           offscreen backend: osmesa or auto (default auto)\n"
@@ -111,6 +112,12 @@ int runRender(const std::vector<std::string>& args) {
     view.alphaMilli = alphaMilli;
     candidateOptions.alphaMilli = alphaMilli;
     if (a.has("max-wid")) candidateOptions.maxWid = int(parseInteger("max-wid", a.get("max-wid"), 0, 1000000000));
+    if (a.has("length")) {
+      const std::string m = a.get("length");
+      if (m != "edges" && m != "geometric")
+        throw UsageError("option --length: '" + m + "' is not one of edges, geometric");
+      candidateOptions.length = parseLengthMode(m);
+    }
     if (a.has("time-limit")) solverOptions.timeLimitSeconds = parseSeconds("time-limit", a.get("time-limit"));
     if (a.has("node-limit"))
       solverOptions.nodeLimit = parseInteger("node-limit", a.get("node-limit"), 1, 4000000000000000000LL);

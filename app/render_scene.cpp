@@ -412,7 +412,7 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
     std::vector<int64_t> energy(cands.size());
     int64_t lo = INT64_MAX, hi = INT64_MIN;
     for (size_t i = 0; i < cands.size(); ++i) {
-      energy[i] = candidateEnergy(cands[i].X, cands[i].Y, view.alphaMilli);
+      energy[i] = candidateEnergy(cands[i], view.alphaMilli);
       lo = std::min(lo, energy[i]), hi = std::max(hi, energy[i]);
     }
     LineLayer& l = b.lines(style.candidateWidth);

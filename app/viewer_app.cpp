@@ -450,7 +450,9 @@ void ViewerApp::syncScene() {
 
 void ViewerApp::openMesh(const std::string& source) {
   pendingSource_ = source;
-  requestedGeneration_ = worker_->requestLoad(source, meshMaker(source));
+  CandidateOptions options;
+  options.length = geometricLengths_ ? LengthMode::Geometric : LengthMode::Edges;
+  requestedGeneration_ = worker_->requestLoad(source, meshMaker(source), options);
   solvePending_ = false;
   requestRedraw();
 }

@@ -120,6 +120,7 @@ private:
   std::string solveStatus_;
   double lastSolveMs_ = 0;
   float alpha_ = 1.0f;
+  bool geometricLengths_ = false; // load with CandidateOptions::length = Geometric
   int64_t alphaMilli_ = 1000;
   std::unique_ptr<LayoutFile> pendingLayout_; // applied once its mesh is loaded
 

@@ -117,12 +117,13 @@ void ViewerApp::pickAt(const glm::vec2& px) {
       int k = stage == Stage::Ties ? nav_.tie() : 0;
       if (k < int(solution_->ties.size())) check = &solution_->ties[size_t(k)];
     }
-    if (check)
+    if (check) {
       for (const LayoutArc& a : check->arcs)
         if (a.candidate >= 0) ids.push_back(a.candidate); // not the boundary's arcs (open meshes)
-    else if (solution_ && stage == Stage::Steps && nav_.step() >= 0 &&
-             nav_.step() < int(solution_->solver.steps.size()))
+    } else if (solution_ && stage == Stage::Steps && nav_.step() >= 0 &&
+               nav_.step() < int(solution_->solver.steps.size())) {
       ids = solution_->solver.steps[size_t(nav_.step())].selection;
+    }
     for (int id : fixings_.in())
       ids.push_back(id);
     for (int id : fixings_.out())

@@ -132,7 +132,7 @@ void ViewerApp::drawLeftPanel() {
                       c.side == StaSide::Left    ? "left "
                       : c.side == StaSide::Right ? "right"
                                                  : "init ",
-                      c.X, c.Y, target.c_str(), double(candidateEnergy(c.X, c.Y, alphaMilli_)) / 1000.0);
+                      c.X, c.Y, target.c_str(), double(candidateEnergy(c, alphaMilli_)) / 1000.0);
         if (ImGui::Selectable(label, nav_.view().candidate == id)) nav_.setCandidate(id);
       }
       ImGui::EndListBox();
@@ -144,6 +144,10 @@ void ViewerApp::drawLeftPanel() {
     alphaMilli_ = std::max<int64_t>(1000, int64_t(std::lround(double(alpha_) * 1000.0)));
     requestSolve(); // live: cancels the running solve and restarts with the new alpha
   }
+  if (ImGui::Checkbox("measured lengths", &geometricLengths_) && mesh_)
+    openMesh(mesh_->source); // the candidates are measured again: the mesh is reloaded
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("L_ext and L_wid measured on the surface (--length geometric) instead of counted in edges");
   if (solvePending_) {
     const SolveProgress& p = worker_->progress();
     const int64_t inc = p.incumbent.load(), bound = p.bound.load();

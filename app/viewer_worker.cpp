@@ -125,12 +125,12 @@ void ViewerWorker::notifyProgress() {
   if (now - last >= 100 && lastProgressWakeMs_.compare_exchange_strong(last, now)) notify();
 }
 
-int ViewerWorker::requestLoad(const std::string& source, std::function<Mesh()> make) {
+int ViewerWorker::requestLoad(const std::string& source, std::function<Mesh()> make, CandidateOptions options) {
   const int generation = ++generation_;
   loading_.store(true);
   compute_.drop(kSolve);
   compute_.cancelRunning(kSolve);
-  compute_.post(kLoad, [this, generation, source, make = std::move(make)](const std::atomic<bool>&) {
+  compute_.post(kLoad, [this, generation, source, make = std::move(make), options](const std::atomic<bool>&) {
     LoadOutcome out;
     out.generation = generation;
     out.source = source;
@@ -139,7 +139,7 @@ int ViewerWorker::requestLoad(const std::string& source, std::function<Mesh()> m
       auto mesh = std::make_shared<const Mesh>(make());
       double loadMs = msSince(t0);
       t0 = std::chrono::steady_clock::now();
-      auto pipeline = std::make_shared<const LayoutPipeline>(mesh);
+      auto pipeline = std::make_shared<const LayoutPipeline>(mesh, options);
       auto display = std::make_shared<const MeshDisplay>(buildMeshDisplay(*mesh, pipeline->topology()));
       auto loaded = std::make_shared<LoadedMesh>();
       loaded->generation = generation;

@@ -107,7 +107,7 @@ public:
 
   // Loads a new mesh (built by `make`, which may throw InputError) and builds its pipeline and display.
   // Cancels a running solve and drops queued solves: they belong to the old mesh. Returns the generation.
-  int requestLoad(const std::string& source, std::function<Mesh()> make);
+  int requestLoad(const std::string& source, std::function<Mesh()> make, CandidateOptions options = {});
   // Solves `mesh` for the request; cancels a running solve and replaces a queued one. Returns the solve id.
   int requestSolve(std::shared_ptr<const LoadedMesh> mesh, const SolveRequest& request);
   // Builds the scene of `view` (the newest request replaces a queued one). Returns the scene id.

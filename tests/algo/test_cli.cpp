@@ -81,8 +81,8 @@ TEST(Cli, HelpListsEveryCommandAndOption) {
   for (const char* word : {"solve", "table", "view", "render"}) EXPECT_NE(r.out.find(word), std::string::npos) << word;
   r = run("solve --help", tmp);
   EXPECT_EQ(r.exitCode, 0);
-  for (const char* opt : {"--alpha", "--max-wid", "--out", "--solver", "--time-limit", "--node-limit", "--memory-limit",
-                          "--ties", "--force-in", "--force-out"})
+  for (const char* opt : {"--alpha", "--max-wid", "--length", "--out", "--solver", "--time-limit", "--node-limit",
+                          "--memory-limit", "--ties", "--force-in", "--force-out"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
 }
 
@@ -93,7 +93,8 @@ TEST(Cli, UsageErrorsExitTwoWithOneLine) {
                        "solve default --max-wid -1",   "solve default --ties 0",  "solve default --solver cplex",
                        "solve default --time-limit -3", "solve a b",              "frobnicate",
                        "solve default --force-in 1,x", "solve default --force-in 999999",
-                       "solve default --memory-limit -1", "solve default --memory-limit lots"};
+                       "solve default --memory-limit -1", "solve default --memory-limit lots",
+                       "solve default --length metres", "table default --length", "render default --stage mesh --out x.png --length 2"};
   for (const char* args : bad) {
     RunResult r = run(args, tmp);
     EXPECT_EQ(r.exitCode, 2) << args;
@@ -253,6 +254,26 @@ TEST(Cli, OpenMeshIsLaidOutAndItsBipLpHasTheSameOptimum) {
   pos = text.find("Objective:");
   ASSERT_NE(pos, std::string::npos) << text.substr(0, 400);
   EXPECT_DOUBLE_EQ(std::stod(text.substr(text.find('=', pos) + 1)), energy * 1000) << text.substr(0, 400);
+}
+
+// --length geometric measures the candidates on the surface: the report says so, and on the default mesh (whose
+// edges are not all equal) the energies differ from the edge counts' while the layout stays valid.
+TEST(Cli, GeometricLengthsAreReportedAndChangeTheEnergies) {
+  TempDir tmp;
+  RunResult edges = run("solve default --no-timings", tmp);
+  RunResult geometric = run("solve default --no-timings --length geometric", tmp);
+  ASSERT_EQ(edges.exitCode, 0) << edges.err;
+  ASSERT_EQ(geometric.exitCode, 0) << geometric.err;
+  EXPECT_NE(edges.out.find("\"length\": \"edges\""), std::string::npos);
+  EXPECT_NE(geometric.out.find("\"length\": \"geometric\""), std::string::npos);
+  EXPECT_NE(geometric.out.find("\"valid\": true"), std::string::npos) << geometric.out;
+  auto energy = [](const std::string& out) {
+    const size_t pos = out.find("\"energy\": ", out.find("\"layout\""));
+    return pos == std::string::npos ? -1.0 : std::stod(out.substr(pos + 10));
+  };
+  EXPECT_GT(energy(edges.out), 0);
+  EXPECT_GT(energy(geometric.out), 0);
+  EXPECT_NE(energy(edges.out), energy(geometric.out));
 }
 
 TEST(Cli, TableHasThePaperColumnsAndOneRowPerMesh) {
