@@ -26,47 +26,45 @@ struct Sides {
 Sides measureRectangle(const Mesh& mesh, const QuadTopology& t, const Candidate& c) {
   auto point = [&](int v) { return mesh.point(Mesh::VertexHandle(v)); };
   auto dist = [&](int a, int b) { return (point(a) - point(b)).norm(); };
+  auto length = [&](int h) { return dist(t.from(h), t.to[h]); };
   Sides s;
   const bool left = c.side == StaSide::Left;
-  // Row j: hx is the x-direction at (1, j) (from (1, j) to (2, j)); (0, j) lies behind (1, j).
+  auto up = [&](int h) { return left ? t.upLeft(h) : t.upRight(h); }; // the same x-edge one row up (its cell's far side)
+  // Row 0: e0 from (0, 0), then straight on to (X, 0). hx: the x-edge from (1, j) to (2, j); hLast: the x-edge that
+  // arrives at (X, j).
+  int h = c.halfedge0;
+  s.bottom = length(h);
   int hx = -1;
-  int prevFirst = -1, prevLast = -1; // (0, j-1) and (X, j-1)
-  for (int j = 0; j <= c.Y; ++j) {
-    int first, last;
-    double rowLength = 0;
-    if (j == 0) {
-      // Row 0: e0 from (0, 0) and on straight to (X, 0).
-      int h = c.halfedge0;
-      first = t.from(h);
-      rowLength += dist(t.from(h), t.to[h]);
-      for (int i = 1; i < c.X; ++i) {
-        h = t.straight(h);
-        if (i == 1) hx = h;
-        rowLength += dist(t.from(h), t.to[h]);
-      }
-      last = t.to[h];
-      if (c.X == 1) hx = -1; // a candidate of one edge (Y = 0 only)
-    } else {
-      QL_ASSERT(hx >= 0, "candidate " + std::to_string(c.id) + ": chart row without an x-direction");
-      hx = left ? t.upLeft(hx) : t.upRight(hx);
-      const int back = t.left(t.left(hx)); // (1, j) -> (0, j): (1, j) is regular
-      first = t.to[back];
-      rowLength += dist(t.from(hx), first);
-      int h = hx;
-      for (int i = 1; i < c.X; ++i) {
-        if (i > 1) h = t.straight(h);
-        if (j == c.Y) rowLength += dist(t.from(h), t.to[h]);
-      }
-      last = c.X == 1 ? t.from(hx) : t.to[h];
-      s.left += dist(prevFirst, first);
-      s.right += dist(prevLast, last);
-    }
-    if (j == 0) s.bottom = rowLength;
-    if (j == c.Y) s.top = rowLength;
-    prevFirst = first;
-    prevLast = last;
+  for (int i = 1; i < c.X; ++i) {
+    h = t.straight(h);
+    if (i == 1) hx = h;
+    s.bottom += length(h);
   }
-  QL_ASSERT(prevLast == c.vertex1, "candidate " + std::to_string(c.id) + ": the measured chart misses its far vertex");
+  int hLast = h;
+  int first = t.from(c.halfedge0), last = t.to[hLast]; // (0, j) and (X, j)
+  for (int j = 1; j <= c.Y; ++j) {
+    QL_ASSERT(hx >= 0, "candidate " + std::to_string(c.id) + ": chart row without an x-direction");
+    hx = up(hx);
+    hLast = up(hLast); // the cells of column X-1 lie in the rectangle: every x-edge of them is a mesh edge
+    const int nextFirst = t.to[t.left(t.left(hx))]; // behind (1, j), a regular vertex
+    s.left += dist(first, nextFirst);
+    s.right += dist(last, t.to[hLast]);
+    first = nextFirst;
+    last = t.to[hLast];
+  }
+  if (c.Y == 0) {
+    s.top = s.bottom;
+  } else {
+    // Row Y: from (0, Y) to (1, Y), then along to (X, Y).
+    s.top = dist(first, t.from(hx));
+    int g = hx;
+    for (int i = 1; i < c.X; ++i) {
+      if (i > 1) g = t.straight(g);
+      s.top += length(g);
+    }
+    QL_ASSERT(g == hLast, "candidate " + std::to_string(c.id) + ": row Y of its chart does not reach (X, Y)");
+  }
+  QL_ASSERT(last == c.vertex1, "candidate " + std::to_string(c.id) + ": the measured chart misses its far vertex");
   return s;
 }
 
