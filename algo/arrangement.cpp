@@ -650,23 +650,19 @@ LayoutCheck checkLayout(const Mesh& mesh, const QuadTopology& topo, const Candid
   b.hits.assign(b.numPolys(), {});
 
   LayoutCheck out;
+  // The vertex nodes: the irregular vertices, then the boundary node vertices (open meshes).
   auto irregularNodes = [&]() {
-    for (int v : topo.irregularVertices) {
+    auto add = [&](int v, bool irregular) {
       LayoutNode n;
-      n.irregular = true;
+      n.irregular = irregular;
+      n.boundary = !irregular;
       n.vertex = v;
       n.location = vertexLocation(v);
       if (options.computeGeometry) n.position = mesh.point(Mesh::VertexHandle(v));
       out.nodes.push_back(n);
-    }
-    for (int v : b.boundaryNodeVertex) {
-      LayoutNode n;
-      n.boundary = true;
-      n.vertex = v;
-      n.location = vertexLocation(v);
-      if (options.computeGeometry) n.position = mesh.point(Mesh::VertexHandle(v));
-      out.nodes.push_back(n);
-    }
+    };
+    for (int v : topo.irregularVertices) add(v, true);
+    for (int v : b.boundaryNodeVertex) add(v, false);
   };
   auto jointPosition = [&](int j, int i) { return locationPosition(mesh, topo, b.joints[j][i]); };
 
