@@ -329,8 +329,9 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
   char buf[256];
   switch (view.stage) {
   case Stage::Mesh: {
-    std::snprintf(buf, sizeof buf, "%d faces, %d vertices, %d irregular, genus %d", topo.numFaces, topo.numVertices,
-                  int(topo.irregularVertices.size()), topo.genus);
+    std::snprintf(buf, sizeof buf, "%d faces, %d vertices, %d irregular, genus %d%s", topo.numFaces, topo.numVertices,
+                  int(topo.irregularVertices.size()), topo.genus,
+                  topo.boundaryLoops > 0 ? (", " + std::to_string(topo.boundaryLoops) + " boundary loops").c_str() : "");
     b.scene.caption = buf;
     break;
   }
