@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <iterator>
+#include <random>
 #include <map>
 #include <set>
 #include <sstream>
@@ -112,8 +114,10 @@ int valenceOf(const Mesh& m, Mesh::VertexHandle vh) {
 // Checks an exported base complex of an open mesh: quads with four distinct corners, every edge in one or two
 // faces (two: used once each way), each node one fan, the input's Euler characteristic and number of boundary
 // loops, every irregular vertex a node of its own valence at its own position (boundary corners and boundary
-// vertices of valence >= 4 included), every other boundary node of valence 3 (a separatrix ending there) and every
-// other inner node of valence 4. Returns "" when everything holds.
+// vertices of valence >= 4 included), every other boundary node of valence 3 (a separatrix ends there) and every
+// other inner node of valence 4. Two nodes may be joined by several arcs, which the OBJ cannot tell apart: the arcs
+// between two nodes are counted as the larger of the two directed counts, the excess ones are on the boundary.
+// Returns "" when everything holds.
 std::string checkOpenBaseComplex(const std::string& text, const Mesh& mesh) {
   const ObjMesh d = parseObjText(text);
   const int V = int(d.v.size());
@@ -124,16 +128,25 @@ std::string checkOpenBaseComplex(const std::string& text, const Mesh& mesh) {
       return "face " + std::to_string(fi) + " is not a quad with four corners";
     for (int k = 0; k < 4; ++k) {
       if (f[k] < 0 || f[k] >= V) return "face " + std::to_string(fi) + " has a bad index";
-      if (++directed[{f[k], f[(k + 1) % 4]}] > 1) return "edge used twice the same way (orientation)";
+      ++directed[{f[k], f[(k + 1) % 4]}];
     }
   }
-  std::set<std::pair<int, int>> edges;
-  std::map<int, int> nextOnBoundary; // boundary edge a -> b where only b -> a is in a face
+  int numEdges = 0;
+  std::vector<int> degree(V, 0), faces(V, 0);
+  std::map<int, int> nextOnBoundary; // boundary arc b -> a where a face holds a -> b and no face b -> a
   for (const auto& kv : directed) {
-    edges.insert({std::min(kv.first.first, kv.first.second), std::max(kv.first.first, kv.first.second)});
-    if (!directed.count({kv.first.second, kv.first.first})) {
-      if (nextOnBoundary.count(kv.first.second)) return "node " + std::to_string(kv.first.second) + " is pinched";
-      nextOnBoundary[kv.first.second] = kv.first.first;
+    const int a = kv.first.first, b = kv.first.second;
+    const auto back = directed.find({b, a});
+    const int there = kv.second, again = back == directed.end() ? 0 : back->second;
+    if (a < b || again == 0) {
+      const int arcs = std::max(there, again);
+      numEdges += arcs;
+      degree[a] += arcs;
+      degree[b] += arcs;
+    }
+    for (int k = 0; k < there - again; ++k) {
+      if (nextOnBoundary.count(b)) return "node " + std::to_string(b) + " is pinched";
+      nextOnBoundary[b] = a;
     }
   }
   int loops = 0;
@@ -146,11 +159,6 @@ std::string checkOpenBaseComplex(const std::string& text, const Mesh& mesh) {
       if (!nextOnBoundary.count(nextOnBoundary.at(x))) return "open boundary chain";
     }
   }
-  std::vector<int> degree(V, 0), faces(V, 0);
-  for (const auto& e : edges) {
-    ++degree[e.first];
-    ++degree[e.second];
-  }
   for (const auto& f : d.f)
     for (int x : f)
       ++faces[x];
@@ -160,9 +168,8 @@ std::string checkOpenBaseComplex(const std::string& text, const Mesh& mesh) {
     if (degree[v] != faces[v] + (onBoundary ? 1 : 0)) return "node " + std::to_string(v) + " is not one fan";
   }
   const int chi = int(mesh.n_vertices()) - int(mesh.n_edges()) + int(mesh.n_faces());
-  if (V - int(edges.size()) + int(d.f.size()) != chi)
-    return "Euler characteristic " + std::to_string(V - int(edges.size()) + int(d.f.size())) + " != " +
-           std::to_string(chi);
+  if (V - numEdges + int(d.f.size()) != chi)
+    return "Euler characteristic " + std::to_string(V - numEdges + int(d.f.size())) + " != " + std::to_string(chi);
   int meshLoops = 0;
   {
     std::set<int> done;
@@ -432,4 +439,72 @@ TEST(OpenMeshes, RealOpenMeshesAreSolvedAndExported) {
     LayoutSolution glpk = solveWith(pl, SolverMethod::GlpkNoGood, 60);
     if (glpk.solver.status == SolverStatus::Optimal) EXPECT_EQ(glpk.solver.energy, ours.solver.energy) << path;
   }
+}
+
+namespace {
+
+// A random polyomino: grown cell by cell from the centre of an n x n square, then up to two cells taken out (holes
+// or notches). Empty when the shape is pinched at a vertex or falls apart (no manifold mesh).
+std::set<Cell> randomPolyomino(std::mt19937& rng) {
+  const int n = 4 + int(rng() % 8);
+  std::set<Cell> cells{{n / 2, n / 2}};
+  const size_t target = size_t(n * n * 3 / 5);
+  const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
+  while (cells.size() < target) {
+    auto it = cells.begin();
+    std::advance(it, rng() % cells.size());
+    const int k = int(rng() % 4);
+    const Cell c{it->first + dx[k], it->second + dy[k]};
+    if (c.first >= 0 && c.first < n && c.second >= 0 && c.second < n) cells.insert(c);
+  }
+  for (int holes = int(rng() % 3); holes > 0; --holes) {
+    auto it = cells.begin();
+    std::advance(it, rng() % cells.size());
+    cells.erase(it);
+  }
+  for (const Cell& c : cells)
+    for (int sy : {-1, 1}) {
+      const Cell diagonal{c.first + 1, c.second + sy};
+      if (cells.count(diagonal) && !cells.count({c.first + 1, c.second}) && !cells.count({c.first, c.second + sy}))
+        return {};
+    }
+  std::set<Cell> reached{*cells.begin()};
+  std::vector<Cell> stack{*cells.begin()};
+  while (!stack.empty()) {
+    const Cell c = stack.back();
+    stack.pop_back();
+    for (int k = 0; k < 4; ++k) {
+      const Cell d{c.first + dx[k], c.second + dy[k]};
+      if (cells.count(d) && reached.insert(d).second) stack.push_back(d);
+    }
+  }
+  return reached.size() == cells.size() ? cells : std::set<Cell>();
+}
+
+} // namespace
+
+// Random planar open meshes with notches and holes (a fixed seed): every layout is valid and passes the checker,
+// and GLPK's loop reaches our optimal energy.
+TEST(OpenMeshes, RandomPolyominoesAreLaidOutAlikeByBothSolvers) {
+  std::mt19937 rng(20261213);
+  int shapes = 0, compared = 0;
+  while (shapes < 100) {
+    const std::set<Cell> cells = randomPolyomino(rng);
+    if (cells.empty()) continue;
+    ++shapes;
+    auto mesh = std::make_shared<Mesh>(gridMesh(cells));
+    LayoutPipeline pl(mesh);
+    SolverOptions so;
+    so.nodeLimit = 5000;
+    LayoutSolution ours = pl.solve(1000, so);
+    ASSERT_NE(ours.best(), nullptr) << "shape " << shapes;
+    EXPECT_TRUE(ours.best()->valid) << "shape " << shapes;
+    EXPECT_EQ(checkOpenBaseComplex(baseComplexText(*ours.best()), *mesh), "") << "shape " << shapes;
+    if (ours.solver.status != SolverStatus::Optimal) continue;
+    LayoutSolution glpk = solveWith(pl, SolverMethod::GlpkNoGood, 20);
+    if (glpk.solver.status != SolverStatus::Optimal) continue;
+    EXPECT_EQ(glpk.solver.energy, ours.solver.energy) << "shape " << shapes;
+    ++compared;
+  }
+  EXPECT_GE(compared, 80);
 }
