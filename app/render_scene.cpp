@@ -331,7 +331,7 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
   case Stage::Mesh: {
     std::snprintf(buf, sizeof buf, "%d faces, %d vertices, %d irregular, genus %d%s", topo.numFaces, topo.numVertices,
                   int(topo.irregularVertices.size()), topo.genus,
-                  topo.boundaryLoops > 0 ? (", " + std::to_string(topo.boundaryLoops) + " boundary loops").c_str() : "");
+                  topo.boundaryLoops > 0 ? (", boundary loops " + std::to_string(topo.boundaryLoops)).c_str() : "");
     b.scene.caption = buf;
     break;
   }

@@ -77,6 +77,7 @@ std::function<Mesh()> meshMaker(const std::string& source) {
 
 ViewerApp::ViewerApp(const ViewerOptions& options) : options_(options) {
   settings_ = loadSettings();
+  geometricLengths_ = options.geometricLengths;
   style_.wireframe = settings_.wireframe;
   style_.shading = settings_.flatShading ? Shading::Flat : Shading::Smooth;
   style_.background = glm::vec4(1, 1, 1, 1);

@@ -24,6 +24,7 @@ struct ViewerOptions {
   std::string smokeTestOut;     // --smoke-test OUT.png: drive every stage, screenshot, quit
   double smokeTimeoutSeconds = 120;
   bool hidden = false;          // --hidden: do not show the window (smoke tests)
+  bool geometricLengths = false; // --length geometric: measure L_ext and L_wid on the surface (the UI's checkbox)
   double quitAfterSeconds = 0;  // --quit-after S: close after S seconds (timing runs)
   bool frameStats = false;      // --frame-stats: print the UI thread's frame times at exit
   std::string captureWindowOut; // --capture-window OUT.png: with --smoke-test, also save the window (UI too),

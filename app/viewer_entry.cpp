@@ -15,6 +15,7 @@ void printViewHelp() {
               "Opens the viewer window on MESH (OBJ, OFF, PLY, OM), a saved .qlayout file, or 'default'.\n"
               "\n"
               "  --view FILE          start with the camera of FILE (as saved by the viewer or render --save-view)\n"
+              "  --length L           edges (default) or geometric: how L_ext and L_wid are measured\n"
               "  --smoke-test OUT.png steps through every stage, saves a screenshot through the GUI, and exits\n"
               "  --timeout S          smoke test: give up after S seconds (default 120)\n"
               "  --hidden             do not show the window (with --smoke-test)\n"
@@ -57,6 +58,13 @@ int runViewer(const std::vector<std::string>& args) {
       o.captureWindowOut = value("--capture-window");
     } else if (a == "--hidden") {
       o.hidden = true;
+    } else if (a == "--length") {
+      const std::string m = value("--length");
+      if (m != "edges" && m != "geometric") {
+        std::fprintf(stderr, "quadlayout view: option --length: '%s' is not one of edges, geometric\n", m.c_str());
+        return 2;
+      }
+      o.geometricLengths = m == "geometric";
     } else if (!a.empty() && a[0] == '-') {
       std::fprintf(stderr, "quadlayout view: unknown option '%s' (try quadlayout view --help)\n", a.c_str());
       return 2;

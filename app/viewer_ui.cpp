@@ -196,8 +196,8 @@ void ViewerApp::drawRightPanel() {
     const QuadTopology& t = mesh_->pipeline->topology();
     ImGui::Text("%d faces, %d vertices, genus %d", t.numFaces, t.numVertices, t.genus);
     if (t.boundaryLoops > 0)
-      ImGui::Text("open: %d boundary loops, %d candidates end on the boundary", t.boundaryLoops,
-                  mesh_->pipeline->candidates().stats.toBoundary);
+      ImGui::TextWrapped("open mesh: boundary loops %d, candidates to the boundary %d", t.boundaryLoops,
+                         mesh_->pipeline->candidates().stats.toBoundary);
     ImGui::Text("%d irregular vertices, %d ports", int(t.irregularVertices.size()), int(t.ports.size()));
     ImGui::Text("N1 = %d, %d candidates", mesh_->pipeline->initial().numPatches,
                 int(mesh_->pipeline->candidates().candidates.size()));

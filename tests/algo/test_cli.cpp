@@ -94,7 +94,8 @@ TEST(Cli, UsageErrorsExitTwoWithOneLine) {
                        "solve default --time-limit -3", "solve a b",              "frobnicate",
                        "solve default --force-in 1,x", "solve default --force-in 999999",
                        "solve default --memory-limit -1", "solve default --memory-limit lots",
-                       "solve default --length metres", "table default --length", "render default --stage mesh --out x.png --length 2"};
+                       "solve default --length metres", "table default --length", "render default --stage mesh --out x.png --length 2",
+                       "view default --length metres"};
   for (const char* args : bad) {
     RunResult r = run(args, tmp);
     EXPECT_EQ(r.exitCode, 2) << args;
