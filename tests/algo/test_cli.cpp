@@ -94,8 +94,7 @@ TEST(Cli, UsageErrorsExitTwoWithOneLine) {
                        "solve default --time-limit -3", "solve a b",              "frobnicate",
                        "solve default --force-in 1,x", "solve default --force-in 999999",
                        "solve default --memory-limit -1", "solve default --memory-limit lots",
-                       "solve default --length metres", "table default --length", "render default --stage mesh --out x.png --length 2",
-                       "view default --length metres"};
+                       "solve default --length metres", "table default --length"};
   for (const char* args : bad) {
     RunResult r = run(args, tmp);
     EXPECT_EQ(r.exitCode, 2) << args;
@@ -255,6 +254,18 @@ TEST(Cli, OpenMeshIsLaidOutAndItsBipLpHasTheSameOptimum) {
   pos = text.find("Objective:");
   ASSERT_NE(pos, std::string::npos) << text.substr(0, 400);
   EXPECT_DOUBLE_EQ(std::stod(text.substr(text.find('=', pos) + 1)), energy * 1000) << text.substr(0, 400);
+}
+
+// The viewer and the renderer take --length too (when the build has them).
+TEST(Cli, ViewAndRenderRejectABadLength) {
+  TempDir tmp;
+  if (run("render --help", tmp).exitCode != 0) GTEST_SKIP() << "built without the viewer and the renderer";
+  for (const char* args : {"render default --stage mesh --out x.png --length 2", "view default --length metres"}) {
+    RunResult r = run(args, tmp);
+    EXPECT_EQ(r.exitCode, 2) << args;
+    EXPECT_EQ(countLines(r.err), 1) << args << ": " << r.err;
+    EXPECT_NE(r.err.find("--length"), std::string::npos) << r.err;
+  }
 }
 
 // --length geometric measures the candidates on the surface: the report says so, and on the default mesh (whose
