@@ -411,7 +411,9 @@ TEST(OpenMeshes, BoundaryGadgetCompletesEachSelectionInExactlyOneWay) {
             EXPECT_EQ(matchingsOfSelection.count(sel), 1u) << "an exact cover without a matching";
           }
         }
-      if (C <= 20) EXPECT_EQ(covers, int(matchingsOfSelection.size())) << "K " << K;
+      if (C <= 20) {
+        EXPECT_EQ(covers, int(matchingsOfSelection.size())) << "K " << K;
+      }
     }
   }
 }
@@ -437,7 +439,9 @@ TEST(OpenMeshes, RealOpenMeshesAreSolvedAndExported) {
     EXPECT_EQ(checkOpenBaseComplex(baseComplexText(*ours.best()), pl.mesh()), "") << path;
     if (ours.solver.status != SolverStatus::Optimal) continue;
     LayoutSolution glpk = solveWith(pl, SolverMethod::GlpkNoGood, 60);
-    if (glpk.solver.status == SolverStatus::Optimal) EXPECT_EQ(glpk.solver.energy, ours.solver.energy) << path;
+    if (glpk.solver.status == SolverStatus::Optimal) {
+      EXPECT_EQ(glpk.solver.energy, ours.solver.energy) << path;
+    }
   }
 }
 
