@@ -488,10 +488,10 @@ std::set<Cell> randomPolyomino(std::mt19937& rng) {
 } // namespace
 
 // Random planar open meshes with notches and holes (a fixed seed): every layout is valid and passes the checker,
-// and GLPK's loop reaches our optimal energy.
+// ties are different selections, and GLPK's loop reaches our optimal energy.
 TEST(OpenMeshes, RandomPolyominoesAreLaidOutAlikeByBothSolvers) {
   std::mt19937 rng(20261213);
-  int shapes = 0, compared = 0;
+  int shapes = 0, compared = 0, withTies = 0;
   while (shapes < 100) {
     const std::set<Cell> cells = randomPolyomino(rng);
     if (cells.empty()) continue;
@@ -500,9 +500,17 @@ TEST(OpenMeshes, RandomPolyominoesAreLaidOutAlikeByBothSolvers) {
     LayoutPipeline pl(mesh);
     SolverOptions so;
     so.nodeLimit = 5000;
+    so.maxTies = 16;
     LayoutSolution ours = pl.solve(1000, so);
     ASSERT_NE(ours.best(), nullptr) << "shape " << shapes;
     EXPECT_TRUE(ours.best()->valid) << "shape " << shapes;
+    // Equal-energy layouts are different selections (one matching per selection: no tie repeats).
+    std::set<std::vector<int>> distinct(ours.solver.ties.begin(), ours.solver.ties.end());
+    EXPECT_EQ(distinct.size(), ours.solver.ties.size()) << "shape " << shapes;
+    withTies += ours.solver.ties.size() > 1;
+    for (size_t k = 0; k < ours.ties.size(); ++k) {
+      EXPECT_TRUE(ours.ties[k].valid) << "shape " << shapes << " tie " << k;
+    }
     EXPECT_EQ(checkOpenBaseComplex(baseComplexText(*ours.best()), *mesh), "") << "shape " << shapes;
     if (ours.solver.status != SolverStatus::Optimal) continue;
     LayoutSolution glpk = solveWith(pl, SolverMethod::GlpkNoGood, 20);
@@ -511,4 +519,5 @@ TEST(OpenMeshes, RandomPolyominoesAreLaidOutAlikeByBothSolvers) {
     ++compared;
   }
   EXPECT_GE(compared, 80);
+  EXPECT_GT(withTies, 0) << "no shape had equal-energy layouts: the tie check saw nothing";
 }
