@@ -78,22 +78,35 @@ uint64_t locationKey(const SurfaceLocation& l) {
   return (uint64_t(l.kind) << 32) | uint64_t(uint32_t(l.id));
 }
 
-// Per-thread piece storage reused by successive checks (several checks may run at once on different threads); lent
-// to Built::pieces during a check.
-thread_local std::vector<PolylinePiece> pieceScratch;
+// Per-thread storage reused by successive checks (several checks may run at once on different threads), lent to
+// the largest arrays of Built during a check: on the large meshes they would otherwise be fresh memory each time.
+struct CheckScratch {
+  std::vector<PolylinePiece> pieces;
+  std::vector<int> cycleDarts, cycleStart, cycleOfDart;
+};
+thread_local CheckScratch checkScratch;
 
-// Lends the thread's piece storage to b for the duration of one check.
-class PieceLease {
+// Lends the thread's storage to b for the duration of one check.
+class ScratchLease {
 public:
-  explicit PieceLease(Built& b) : b_(b) { b_.pieces.swap(pieceScratch); }
-  ~PieceLease() {
+  explicit ScratchLease(Built& b) : b_(b) { swapAll(); }
+  ~ScratchLease() {
     b_.pieces.clear();
-    b_.pieces.swap(pieceScratch);
+    b_.cycleDarts.clear();
+    b_.cycleStart.clear();
+    b_.cycleOfDart.clear();
+    swapAll();
   }
-  PieceLease(const PieceLease&) = delete;
-  PieceLease& operator=(const PieceLease&) = delete;
+  ScratchLease(const ScratchLease&) = delete;
+  ScratchLease& operator=(const ScratchLease&) = delete;
 
 private:
+  void swapAll() {
+    b_.pieces.swap(checkScratch.pieces);
+    b_.cycleDarts.swap(checkScratch.cycleDarts);
+    b_.cycleStart.swap(checkScratch.cycleStart);
+    b_.cycleOfDart.swap(checkScratch.cycleOfDart);
+  }
   Built& b_;
 };
 
@@ -517,8 +530,12 @@ void makeArcs(Built& b) {
 void traceFaces(Built& b, int numNodes, std::vector<int>& dartNode) {
   const int A = b.numArcs(), D = 2 * A;
   dartNode.assign(D, -1);
-  std::vector<const NodeHit*> dartHit(D, nullptr);
-  std::vector<char> dartBack(D, 0);
+  // Per-thread scratch, reused by successive checks.
+  thread_local std::vector<const NodeHit*> dartHit;
+  thread_local std::vector<char> dartBack;
+  thread_local std::vector<int> start, list, fill, posInNode;
+  dartHit.assign(D, nullptr);
+  dartBack.assign(D, 0);
   for (int j = 0; j < b.numPolys(); ++j)
     for (int a = b.firstArc[j]; a < b.firstArc[j + 1]; ++a) {
       const int k = a - b.firstArc[j];
@@ -528,15 +545,16 @@ void traceFaces(Built& b, int numNodes, std::vector<int>& dartNode) {
       dartNode[2 * a] = b.hits[j][k].node;
       dartNode[2 * a + 1] = b.hits[j][k + 1].node;
     }
-  std::vector<int> start(numNodes + 1, 0);
+  start.assign(numNodes + 1, 0);
   for (int d = 0; d < D; ++d)
     ++start[dartNode[d] + 1];
   for (int v = 0; v < numNodes; ++v)
     start[v + 1] += start[v];
-  std::vector<int> list(D), fill(start.begin(), start.end() - 1);
+  list.resize(D);
+  fill.assign(start.begin(), start.end() - 1);
   for (int d = 0; d < D; ++d)
     list[fill[dartNode[d]]++] = d;
-  std::vector<int> posInNode(D);
+  posInNode.resize(D);
   b.nodeValence.assign(numNodes, 0);
   for (int v = 0; v < numNodes; ++v) {
     auto first = list.begin() + start[v], last = list.begin() + start[v + 1];
@@ -556,30 +574,32 @@ void traceFaces(Built& b, int numNodes, std::vector<int>& dartNode) {
       posInNode[list[i]] = i - start[v];
   }
   b.cycleOfDart.assign(D, -1);
-  b.cycles.clear();
+  b.cycleDarts.clear();
+  b.cycleDarts.reserve(D); // every dart is in one traced face
+  b.cycleStart.assign(1, 0);
   auto outside = [&](int d) { return (d & 1) == 0 && b.arcPoly[d / 2] >= b.numSelected; };
   for (int pass = 0; pass < 2; ++pass) {
     for (int d0 = 0; d0 < D; ++d0) {
       if (b.cycleOfDart[d0] >= 0 || outside(d0) != (pass == 1)) continue;
-      const int c = int(b.cycles.size());
-      b.cycles.emplace_back();
+      const int c = b.numCycles();
       int d = d0;
       do {
         QL_ASSERT(outside(d) == (pass == 1), "a traced face mixes the outside and the inside of the boundary");
         b.cycleOfDart[d] = c;
-        b.cycles[c].push_back(d);
+        b.cycleDarts.push_back(d);
         const int tw = d ^ 1, v = dartNode[tw], m = start[v + 1] - start[v];
         d = list[start[v] + (posInNode[tw] + m - 1) % m];
       } while (d != d0);
+      b.cycleStart.push_back(int(b.cycleDarts.size()));
     }
-    if (pass == 0) b.numPatchCycles = int(b.cycles.size());
+    if (pass == 0) b.numPatchCycles = b.numCycles();
   }
 }
 
 std::vector<int> cutCandidates(const Built& b, const std::vector<int>& cycles) {
   std::vector<int> s;
   for (int c : cycles)
-    for (int d : b.cycles[c])
+    for (int d : b.cycle(c))
       if (b.arcPoly[d / 2] < b.numSelected) s.push_back(b.selection[b.arcPoly[d / 2]]);
   std::sort(s.begin(), s.end());
   s.erase(std::unique(s.begin(), s.end()), s.end());
@@ -641,7 +661,7 @@ LayoutCheck checkLayout(const Mesh& mesh, const QuadTopology& topo, const Candid
   b.numIrregular = int(topo.irregularVertices.size());
   b.numSelected = int(b.selection.size());
   const int P = b.numSelected;
-  PieceLease lease(b);
+  ScratchLease lease(b);
   gatherPieces(b);
   addBoundaryPolys(b);
   b.numVertexNodes = b.numIrregular + int(b.boundaryNodeVertex.size());
@@ -739,7 +759,7 @@ LayoutCheck checkLayout(const Mesh& mesh, const QuadTopology& topo, const Candid
   std::vector<char> repeated(F, 0);
   for (int c = 0; c < F; ++c) {
     LayoutPatch& p = out.patches[c];
-    for (int d : b.cycles[c]) {
+    for (int d : b.cycle(c)) {
       p.nodes.push_back(dartNode[d]);
       p.arcs.push_back(d / 2);
     }
@@ -762,7 +782,7 @@ LayoutCheck checkLayout(const Mesh& mesh, const QuadTopology& topo, const Candid
   if (!needRegions) {
     if (options.collectDefects && !out.valid)
       for (int c = 0; c < F; ++c)
-        if (b.cycles[c].size() != 4) {
+        if (b.cycle(c).size() != 4) {
           LayoutDefect d;
           d.kind = LayoutDefect::BadDiskPatch;
           d.patch = c;

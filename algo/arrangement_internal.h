@@ -71,8 +71,9 @@ struct Built {
   int numIrregular = 0;                             // nodes 0..numIrregular-1 are topo.irregularVertices
   int numVertexNodes = 0;                           // numIrregular + boundaryNodeVertex.size(); crossings follow
   std::vector<int> cycleOfDart;                     // per dart (2 * arc + 1 for the reverse): traced face
-  std::vector<std::vector<int>> cycles;             // per traced face: its darts in order; the patches first,
-                                                    // then the outside of each boundary loop (open meshes)
+  std::vector<int> cycleDarts;                      // the traced faces' darts, face after face, each in order;
+  std::vector<int> cycleStart;                      // face c: cycleDarts[cycleStart[c] .. cycleStart[c + 1]); the
+                                                    // patches first, then the outside of each boundary loop
   int numPatchCycles = 0;                           // traced faces that are patches (not a boundary's outside)
   std::vector<Touch> touches;                       // touching points (no node)
 
@@ -80,6 +81,18 @@ struct Built {
   const PolylinePiece& piece(int poly, int i) const { return pieces[size_t(pieceStart[poly] + i)]; }
   int numPieces(int poly) const { return pieceStart[poly + 1] - pieceStart[poly]; }
   int numPolys() const { return int(pieceStart.size()) - 1; }
+  // The traced faces and the darts of face c, in order.
+  struct DartRange {
+    const int* first;
+    const int* last;
+    const int* begin() const { return first; }
+    const int* end() const { return last; }
+    size_t size() const { return size_t(last - first); }
+  };
+  int numCycles() const { return int(cycleStart.size()) - 1; }
+  DartRange cycle(int c) const {
+    return {cycleDarts.data() + cycleStart[size_t(c)], cycleDarts.data() + cycleStart[size_t(c) + 1]};
+  }
   // The candidate of poly j, or -1 for a boundary loop.
   int polyCandidate(int j) const { return j < numSelected ? selection[size_t(j)] : -1; }
   // The arc of poly j holding position pos, which must lie strictly between two nodes.

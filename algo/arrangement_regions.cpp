@@ -71,7 +71,7 @@ RegionFinder::RegionFinder(const Built& built) : b_(built) {
   regionOfCell_.assign(t.numFaces + total, -1);
   for (const DirtyFace& df : dirty_)
     regionOfCell_[df.face] = kSplitFace;
-  regionOfCycle_.assign(b_.cycles.size(), -1);
+  regionOfCycle_.assign(size_t(b_.numCycles()), -1);
   for (const Touch& tc : b_.touches)
     addTouch(tc);
   for (size_t i = 0; i < bridges_.size(); ++i) {
@@ -470,7 +470,7 @@ void RegionFinder::flood(int cell) {
 
 int RegionFinder::regionOfCycle(int cycle) {
   if (regionOfCycle_[cycle] >= 0) return regionOfCycle_[cycle];
-  const int cell = leftCellOfDart(b_.cycles[cycle][0]);
+  const int cell = leftCellOfDart(*b_.cycle(cycle).begin());
   if (regionOfCell_[cell] < 0) flood(cell);
   QL_ASSERT(regionOfCycle_[cycle] == regionOfCell_[cell],
             "traced face " + std::to_string(cycle) + " not found on the border of its region");
