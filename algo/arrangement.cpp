@@ -83,6 +83,10 @@ uint64_t locationKey(const SurfaceLocation& l) {
 struct CheckScratch {
   std::vector<PolylinePiece> pieces;
   std::vector<int> cycleDarts, cycleStart, cycleOfDart;
+  // traceFaces' own arrays (not lent: used only inside it)
+  std::vector<const NodeHit*> dartHit;
+  std::vector<char> dartBack;
+  std::vector<int> start, list, fill, posInNode;
 };
 thread_local CheckScratch checkScratch;
 
@@ -109,6 +113,11 @@ private:
   }
   Built& b_;
 };
+
+// True when vertex v is a vertex node: irregular, or one of b's boundary node vertices.
+bool isVertexNode(const Built& b, int v) {
+  return b.topo->irregular(v) || std::binary_search(b.boundaryNodeVertex.begin(), b.boundaryNodeVertex.end(), v);
+}
 
 // Materializes the pieces of the selected candidates into b.pieces, poly after poly.
 void gatherPieces(Built& b) {
@@ -150,15 +159,12 @@ void addBoundaryPolys(Built& b) {
   std::sort(b.boundaryNodeVertex.begin(), b.boundaryNodeVertex.end());
   b.boundaryNodeVertex.erase(std::unique(b.boundaryNodeVertex.begin(), b.boundaryNodeVertex.end()),
                              b.boundaryNodeVertex.end());
-  auto isNode = [&](int v) {
-    return t.irregular(v) || std::binary_search(b.boundaryNodeVertex.begin(), b.boundaryNodeVertex.end(), v);
-  };
   std::vector<int> loopStarts;
   for (int k = 0; k < t.boundaryLoops; ++k) {
     const int first = t.boundaryLoopStart[k], len = t.boundaryLoopStart[k + 1] - first;
     int start = -1;
     for (int i = 0; i < len && start < 0; ++i)
-      if (isNode(t.from(t.boundaryHalfedges[first + i]))) start = i;
+      if (isVertexNode(b, t.from(t.boundaryHalfedges[first + i]))) start = i;
     if (start < 0) {
       start = 0;
       loopStarts.push_back(t.from(t.boundaryHalfedges[first]));
@@ -501,8 +507,7 @@ void makeArcs(Built& b) {
     if (j >= b.numSelected) {
       for (int i = 1; i < n; ++i) {
         const int v = b.joints[j][i].id;
-        if (!t.irregular(v) && !std::binary_search(b.boundaryNodeVertex.begin(), b.boundaryNodeVertex.end(), v))
-          continue;
+        if (!isVertexNode(b, v)) continue;
         NodeHit mid;
         mid.pos = PolyPos{i, Rat(0)};
         mid.node = vertexNode(b, v);
@@ -515,7 +520,8 @@ void makeArcs(Built& b) {
     for (size_t k = 1; k < hs.size(); ++k)
       QL_ASSERT(comparePos(hs[k - 1].pos, hs[k].pos) < 0,
                 "two nodes at one position of " +
-                    (j < b.numSelected ? candidateText(b.selection[j]) : "boundary loop " + std::to_string(j - b.numSelected)));
+                    (j < b.numSelected ? candidateText(b.selection[j])
+                                       : "boundary loop " + std::to_string(j - b.numSelected)));
     b.firstArc[j] = int(b.arcPoly.size());
     for (size_t k = 0; k + 1 < hs.size(); ++k)
       b.arcPoly.push_back(j);
@@ -530,10 +536,12 @@ void makeArcs(Built& b) {
 void traceFaces(Built& b, int numNodes, std::vector<int>& dartNode) {
   const int A = b.numArcs(), D = 2 * A;
   dartNode.assign(D, -1);
-  // Per-thread scratch, reused by successive checks.
-  thread_local std::vector<const NodeHit*> dartHit;
-  thread_local std::vector<char> dartBack;
-  thread_local std::vector<int> start, list, fill, posInNode;
+  std::vector<const NodeHit*>& dartHit = checkScratch.dartHit;
+  std::vector<char>& dartBack = checkScratch.dartBack;
+  std::vector<int>& start = checkScratch.start;
+  std::vector<int>& list = checkScratch.list;
+  std::vector<int>& fill = checkScratch.fill;
+  std::vector<int>& posInNode = checkScratch.posInNode;
   dartHit.assign(D, nullptr);
   dartBack.assign(D, 0);
   for (int j = 0; j < b.numPolys(); ++j)

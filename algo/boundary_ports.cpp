@@ -50,7 +50,8 @@ LayoutProblem layoutProblem(const CandidateSet& set, int numPorts, const Boundar
   return p;
 }
 
-std::vector<int> completeSelection(const BoundaryPorts& bp, const CandidateSet& set, const std::vector<int>& selection) {
+std::vector<int> completeSelection(const BoundaryPorts& bp, const CandidateSet& set,
+                                   const std::vector<int>& selection) {
   std::vector<int> out(selection);
   std::sort(out.begin(), out.end());
   if (!bp.active()) return out;
@@ -61,8 +62,10 @@ std::vector<int> completeSelection(const BoundaryPorts& bp, const CandidateSet& 
     if (id < 0 || id >= bp.numCandidates) return {};
     const Candidate& c = set.candidates[size_t(id)];
     ++coverPort[size_t(c.port0)];
-    if (c.endsOnBoundary()) taken[size_t(bp.terminalOfPort[size_t(c.port0)])] = 1;
-    else ++coverPort[size_t(c.port1)];
+    if (c.endsOnBoundary())
+      taken[size_t(bp.terminalOfPort[size_t(c.port0)])] = 1;
+    else
+      ++coverPort[size_t(c.port1)];
   }
   for (int n : coverPort)
     if (n != 1) return {};

@@ -15,9 +15,9 @@
 namespace ql {
 
 struct BoundaryPorts {
-  int numPorts = 0;              // mesh ports (nodes 0..numPorts-1)
-  int numCandidates = 0;         // candidates (edges 0..numCandidates-1 keep their ids)
-  int numTerminals = 0;          // K, the phantom terminal included
+  int numPorts = 0;                // mesh ports (nodes 0..numPorts-1)
+  int numCandidates = 0;           // candidates (edges 0..numCandidates-1 keep their ids)
+  int numTerminals = 0;            // K, the phantom terminal included
   std::vector<int> terminalOfPort; // per port: its terminal index (0..K-1), or -1
   // Node ids: terminal i is numPorts + i; a_i is numPorts + K + 2i, b_i the next one.
   // Edge ids after the candidates: per terminal i, t_i - a_i then t_i - b_i; then the path edges in path order.

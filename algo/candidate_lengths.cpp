@@ -29,7 +29,8 @@ Sides measureRectangle(const Mesh& mesh, const QuadTopology& t, const Candidate&
   auto length = [&](int h) { return dist(t.from(h), t.to[h]); };
   Sides s;
   const bool left = c.side == StaSide::Left;
-  auto up = [&](int h) { return left ? t.upLeft(h) : t.upRight(h); }; // the same x-edge one row up (its cell's far side)
+  // The same x-edge one row up (the far side of its cell).
+  auto up = [&](int h) { return left ? t.upLeft(h) : t.upRight(h); };
   // Row 0: e0 from (0, 0), then straight on to (X, 0). hx: the x-edge from (1, j) to (2, j); hLast: the x-edge that
   // arrives at (X, j).
   int h = c.halfedge0;
@@ -68,7 +69,9 @@ Sides measureRectangle(const Mesh& mesh, const QuadTopology& t, const Candidate&
   return s;
 }
 
-int64_t milli(double length, double unit) { return std::llround(1000.0 * length / unit); }
+int64_t milli(double length, double unit) {
+  return std::llround(1000.0 * length / unit);
+}
 
 } // namespace
 

@@ -217,7 +217,7 @@ const char* toString(LengthMode m) { return m == LengthMode::Geometric ? "geomet
 LengthMode parseLengthMode(const std::string& text) {
   if (text == "edges") return LengthMode::Edges;
   if (text == "geometric") return LengthMode::Geometric;
-  throw InputError("length '" + text + "' is not 'edges' or 'geometric'");
+  throw InputError("--length '" + text + "' is not one of edges, geometric");
 }
 
 CandidateSet findCandidates(const QuadTopology& topo, const CandidateOptions& options) {

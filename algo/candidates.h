@@ -15,7 +15,7 @@ enum class StaSide : int8_t { None = 0, Left = 1, Right = 2 }; // None for Y = 0
 // How L_ext and L_wid are measured (ALGORITHM.md 4): as edge counts (the paper), or on the surface (beyond the paper).
 enum class LengthMode : int8_t { Edges = 0, Geometric = 1 };
 const char* toString(LengthMode m); // "edges", "geometric"
-// Parses "edges" or "geometric"; throws InputError otherwise.
+// Parses "edges" or "geometric" (the value of --length); throws InputError naming --length otherwise.
 LengthMode parseLengthMode(const std::string& text);
 
 // A point of the surface inside or on the boundary of one mesh face, in that face's frame

@@ -975,7 +975,8 @@ void validateSoup(const Soup& s, const std::string& name, const LoadOptions& opt
     for (int h = 0; h < numCorners; ++h)
       if (mate[h] < 0) boundaryVertex = std::min({boundaryVertex, c[h], c[nextCorner(h)]});
     if (boundaryVertex != INT_MAX)
-      fail(name, "the mesh is open (boundary at vertex " + std::to_string(boundaryVertex) + ") and only closed meshes are accepted here");
+      fail(name, "the mesh is open (boundary at vertex " + std::to_string(boundaryVertex) +
+                     ") and only closed meshes are accepted here");
   }
 }
 

@@ -109,10 +109,9 @@ LayoutSolution LayoutPipeline::solve(int64_t alphaMilli, const SolverOptions& op
   }
   const ArrangementOptions fast{false, false, true};
   SelectionOracle oracle = [&](const std::vector<int>& matching) {
-    const std::vector<int> selection =
-        boundaryPorts_.active() ? candidatesOf(boundaryPorts_, matching) : std::vector<int>();
-    LayoutCheck check =
-        checkLayout(*mesh_, topo_, candidates_, boundaryPorts_.active() ? selection : matching, fast);
+    LayoutCheck check = boundaryPorts_.active()
+                            ? checkLayout(*mesh_, topo_, candidates_, candidatesOf(boundaryPorts_, matching), fast)
+                            : checkLayout(*mesh_, topo_, candidates_, matching, fast);
     SelectionCheck out;
     out.valid = check.valid;
     for (const LayoutDefect& d : check.defects) out.cuts.push_back(d.cut);

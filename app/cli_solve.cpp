@@ -44,11 +44,7 @@ SolveSettings readSettings(const ParsedArgs& a) {
   if (a.has("alpha")) s.alphaMilli = parseAlphaMilli(a.get("alpha"));
   s.candidates.alphaMilli = s.alphaMilli;
   if (a.has("max-wid")) s.candidates.maxWid = int(parseInteger("max-wid", a.get("max-wid"), 0, 1000000000));
-  if (a.has("length")) {
-    const std::string m = a.get("length");
-    if (m != "edges" && m != "geometric") throw UsageError("option --length: '" + m + "' is not one of edges, geometric");
-    s.candidates.length = parseLengthMode(m);
-  }
+  if (a.has("length")) s.candidates.length = parseLengthMode(a.get("length"));
   if (a.has("solver")) {
     std::string m = a.get("solver");
     if (m == "bnb") s.solver.method = SolverMethod::BranchAndBound;

@@ -112,12 +112,7 @@ int runRender(const std::vector<std::string>& args) {
     view.alphaMilli = alphaMilli;
     candidateOptions.alphaMilli = alphaMilli;
     if (a.has("max-wid")) candidateOptions.maxWid = int(parseInteger("max-wid", a.get("max-wid"), 0, 1000000000));
-    if (a.has("length")) {
-      const std::string m = a.get("length");
-      if (m != "edges" && m != "geometric")
-        throw UsageError("option --length: '" + m + "' is not one of edges, geometric");
-      candidateOptions.length = parseLengthMode(m);
-    }
+    if (a.has("length")) candidateOptions.length = parseLengthMode(a.get("length"));
     if (a.has("time-limit")) solverOptions.timeLimitSeconds = parseSeconds("time-limit", a.get("time-limit"));
     if (a.has("node-limit"))
       solverOptions.nodeLimit = parseInteger("node-limit", a.get("node-limit"), 1, 4000000000000000000LL);

@@ -59,12 +59,7 @@ int runViewer(const std::vector<std::string>& args) {
     } else if (a == "--hidden") {
       o.hidden = true;
     } else if (a == "--length") {
-      const std::string m = value("--length");
-      if (m != "edges" && m != "geometric") {
-        std::fprintf(stderr, "quadlayout view: option --length: '%s' is not one of edges, geometric\n", m.c_str());
-        return 2;
-      }
-      o.geometricLengths = m == "geometric";
+      o.geometricLengths = parseLengthMode(value("--length")) == LengthMode::Geometric; // InputError: exit 2
     } else if (!a.empty() && a[0] == '-') {
       std::fprintf(stderr, "quadlayout view: unknown option '%s' (try quadlayout view --help)\n", a.c_str());
       return 2;

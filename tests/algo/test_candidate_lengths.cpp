@@ -91,7 +91,8 @@ TEST(CandidateLengths, OnAnUnevenPlanarGridTheyAreTheRectangleSides) {
   ASSERT_EQ(b.solver.status, SolverStatus::Optimal) << b.solver.failure;
   EXPECT_EQ(a.solver.energy, b.solver.energy);
   int64_t sum = 0;
-  for (int id : a.solver.best) sum += candidateEnergy(pl.candidates().candidates[size_t(id)], 2500);
+  for (int id : a.solver.best)
+    sum += candidateEnergy(pl.candidates().candidates[size_t(id)], 2500);
   EXPECT_EQ(sum, a.solver.energy);
   ASSERT_NE(a.best(), nullptr);
   EXPECT_TRUE(a.best()->valid);

@@ -248,8 +248,8 @@ TEST(Cli, OpenMeshIsLaidOutAndItsBipLpHasTheSameOptimum) {
   ASSERT_NE(pos, std::string::npos);
   const double energy = std::stod(r.out.substr(pos + 10));
   const fs::path sol = tmp.path / "glpsol.txt";
-  ASSERT_EQ(std::system(("glpsol --lp " + (out / "bip.lp").string() + " -o " + sol.string() + " >/dev/null 2>&1").c_str()),
-            0);
+  const std::string glpsol = "glpsol --lp " + (out / "bip.lp").string() + " -o " + sol.string() + " >/dev/null 2>&1";
+  ASSERT_EQ(std::system(glpsol.c_str()), 0);
   const std::string text = readFile(sol);
   pos = text.find("Objective:");
   ASSERT_NE(pos, std::string::npos) << text.substr(0, 400);

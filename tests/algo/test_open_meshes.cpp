@@ -5,8 +5,8 @@
 
 #include <functional>
 #include <iterator>
-#include <random>
 #include <map>
+#include <random>
 #include <set>
 #include <sstream>
 
@@ -285,8 +285,10 @@ TEST(OpenMeshes, LShapeIsCutIntoItsThreeBlocks) {
     for (const Cell& c : cells) { // gridMesh adds the faces in this order
       const Cell block{c.first / 2, c.second / 2};
       auto it = labelOfBlock.find(block);
-      if (it == labelOfBlock.end()) labelOfBlock[block] = lc.patchOfFace[size_t(f)];
-      else EXPECT_EQ(it->second, lc.patchOfFace[size_t(f)]) << "face " << f;
+      if (it == labelOfBlock.end())
+        labelOfBlock[block] = lc.patchOfFace[size_t(f)];
+      else
+        EXPECT_EQ(it->second, lc.patchOfFace[size_t(f)]) << "face " << f;
       ++f;
     }
     std::set<int> labels;
@@ -298,6 +300,74 @@ TEST(OpenMeshes, LShapeIsCutIntoItsThreeBlocks) {
 
 // Without any corner or irregular vertex a tube is one annulus: no selection (there is only the empty one) is a
 // quad layout, and the solver says so instead of returning the base complex.
+// Fixings and incumbents name candidates; on an open mesh the pipeline maps them onto the extended matching graph,
+// so an unknown id or an incumbent that is no exact cover of the ports is a clear InputError, not a solver fault.
+TEST(OpenMeshes, BadFixingsAndIncumbentsAreInputErrors) {
+  std::set<Cell> cells = rectangle(4, 4);
+  for (int i = 2; i < 4; ++i)
+    for (int j = 2; j < 4; ++j)
+      cells.erase({i, j});
+  LayoutPipeline pl(std::make_shared<Mesh>(gridMesh(cells)));
+  ASSERT_TRUE(pl.boundaryPorts().active());
+  const int n = int(pl.candidates().candidates.size());
+  SolverOptions in, out, partial;
+  in.forceIn = {n}; // the first gadget edge's id: not a candidate
+  out.forceOut = {-1};
+  partial.incumbent = {pl.initialSelection().front()}; // covers one of the two ports
+  for (const SolverOptions* o : {&in, &out, &partial}) {
+    try {
+      pl.solve(1000, *o);
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_TRUE(m.find("does not exist") != std::string::npos || m.find("exactly once") != std::string::npos) << m;
+    }
+  }
+}
+
+// Hand-made polylines on the boundary of a small L (cells (0,0), (1,0), (0,1)): the edge from the reflex corner
+// (1,1) to the corner (2,1) runs along the boundary, which overlaps a fixed arc (a cut of that candidate alone); a
+// polyline that passes through the regular boundary vertex (1,0) is rejected with the vertex named.
+TEST(OpenMeshes, PolylinesAlongOrThroughTheBoundaryAreRejected) {
+  const Mesh mesh = gridMesh({{0, 0}, {1, 0}, {0, 1}});
+  const QuadTopology topo = buildQuadTopology(mesh);
+  auto vertexAt = [&](double x, double y) -> Mesh::VertexHandle {
+    for (auto vh : mesh.vertices())
+      if (mesh.point(vh)[0] == x && mesh.point(vh)[1] == y) return vh;
+    return Mesh::VertexHandle();
+  };
+  auto halfedge = [&](double x0, double y0, double x1, double y1) {
+    return mesh.find_halfedge(vertexAt(x0, y0), vertexAt(x1, y1)).idx();
+  };
+  ASSERT_TRUE(topo.irregular(vertexAt(1, 1).idx()));
+  ASSERT_TRUE(topo.irregular(vertexAt(2, 1).idx()));
+  ASSERT_FALSE(topo.irregular(vertexAt(1, 0).idx()));
+  CandidateSet set;
+  auto add = [&](std::vector<int> halfedges) {
+    Candidate c;
+    c.id = int(set.candidates.size());
+    c.X = int(halfedges.size());
+    for (int h : halfedges)
+      c.explicitPieces.emplace_back().halfedge = h;
+    set.candidates.push_back(c);
+  };
+  add({halfedge(1, 1, 2, 1)});                       // along the boundary, corner to corner
+  add({halfedge(1, 1, 1, 0), halfedge(1, 0, 2, 0)}); // through the boundary vertex (1, 0)
+  LayoutCheck along = checkLayout(mesh, topo, set, {0});
+  EXPECT_FALSE(along.valid);
+  ASSERT_EQ(along.defects.size(), 1u);
+  EXPECT_EQ(along.defects[0].kind, LayoutDefect::Overlap);
+  EXPECT_EQ(along.defects[0].cut.S, std::vector<int>{0});
+  try {
+    checkLayout(mesh, topo, set, {1});
+    ADD_FAILURE() << "a polyline through a boundary vertex was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("passes through boundary vertex " + std::to_string(vertexAt(1, 0).idx())),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(OpenMeshes, TubeWithoutCornersHasNoLayout) {
   auto mesh = std::make_shared<Mesh>(tubeMesh(8, 3));
   LayoutPipeline pl(mesh);
