@@ -948,7 +948,7 @@ void validateSoup(const Soup& s, const std::string& name, const LoadOptions& opt
     }
     ++numComponents;
   }
-  if (numComponents > 1)
+  if (numComponents > 1 && !options.allowComponents)
     fail(name, "the mesh has " + std::to_string(numComponents) + " connected components (" +
                    faceLabel(s, secondComponentFace) + " is not connected to face 0)");
   if (conflictFace >= 0)

@@ -7,7 +7,8 @@
 namespace ql {
 
 struct LoadOptions {
-  bool allowBoundary = true; // accept meshes with a boundary (ALGORITHM.md 9); otherwise reject them
+  bool allowBoundary = true;   // accept meshes with a boundary (ALGORITHM.md 9); otherwise reject them
+  bool allowComponents = true; // accept several connected components (laid out one by one); otherwise reject them
 };
 
 // Loads and validates a mesh; throws InputError with one line naming the element and the problem.

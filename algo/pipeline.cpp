@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "algo/candidate_lengths.h"
+#include "algo/component_solve.h"
 #include "algo/error.h"
 
 namespace ql {
@@ -71,28 +72,8 @@ void dropGadgetEdges(const BoundaryPorts& bp, SolverResult& r) {
 
 } // namespace
 
-LayoutSolution LayoutPipeline::solve(int64_t alphaMilli, const SolverOptions& optionsIn) const {
-  LayoutSolution sol;
-  sol.alphaMilli = alphaMilli;
+SolverResult LayoutPipeline::solveWhole(int64_t alphaMilli, const SolverOptions& optionsIn) const {
   SolverOptions options = optionsIn;
-  // Overlap pairs as cuts (7.1, cut 1); pairs sharing a port are already excluded by the matching itself.
-  for (const auto& pr : overlaps_) {
-    const Candidate& a = candidates_.candidates[pr.first];
-    const Candidate& b = candidates_.candidates[pr.second];
-    if (sharePort(a, b)) continue;
-    options.initialCuts.push_back(SelectionCut{{pr.first, pr.second}, {}});
-  }
-  if (options.incumbent.empty()) {
-    // The base complex is a valid incumbent unless the user's fixings exclude it.
-    bool usable = true;
-    std::vector<char> inInitial(candidates_.candidates.size(), 0);
-    for (int id : initialSelection_) inInitial[id] = 1;
-    for (int id : options.forceOut)
-      if (id >= 0 && id < int(inInitial.size()) && inInitial[id]) usable = false;
-    for (int id : options.forceIn)
-      if (id >= 0 && id < int(inInitial.size()) && !inInitial[id]) usable = false;
-    if (usable && initialValid_) options.incumbent = initialSelection_;
-  }
   const int numCandidates = int(candidates_.candidates.size());
   if (boundaryPorts_.active()) {
     // Fixings and the incumbent name candidates; the solver sees the matchings of the extended graph.
@@ -117,9 +98,77 @@ LayoutSolution LayoutPipeline::solve(int64_t alphaMilli, const SolverOptions& op
     for (const LayoutDefect& d : check.defects) out.cuts.push_back(d.cut);
     return out;
   };
+  SolverResult r = solveLayout(problem(alphaMilli), oracle, options);
+  dropGadgetEdges(boundaryPorts_, r);
+  return r;
+}
+
+int LayoutPipeline::componentWithoutPorts() const {
+  if (topo_.components < 2) return -1;
+  std::vector<char> hasPort(topo_.components, 0), open(topo_.components, 0);
+  for (int h : topo_.ports) hasPort[topo_.vertexComponent(topo_.from(h))] = 1;
+  for (int h : topo_.boundaryHalfedges) open[topo_.faceComponent[topo_.face[h ^ 1]]] = 1;
+  for (int k = 0; k < topo_.components; ++k)
+    if (!hasPort[k] && !open[k]) return k;
+  return -1;
+}
+
+LayoutSolution LayoutPipeline::solve(int64_t alphaMilli, const SolverOptions& optionsIn) const {
+  LayoutSolution sol;
+  sol.alphaMilli = alphaMilli;
+  SolverOptions options = optionsIn;
+  // Overlap pairs as cuts (7.1, cut 1); pairs sharing a port are already excluded by the matching itself.
+  for (const auto& pr : overlaps_) {
+    const Candidate& a = candidates_.candidates[pr.first];
+    const Candidate& b = candidates_.candidates[pr.second];
+    if (sharePort(a, b)) continue;
+    options.initialCuts.push_back(SelectionCut{{pr.first, pr.second}, {}});
+  }
+  const bool userIncumbent = !options.incumbent.empty();
+  if (!userIncumbent) {
+    // The base complex is a valid incumbent unless the user's fixings exclude it.
+    bool usable = true;
+    std::vector<char> inInitial(candidates_.candidates.size(), 0);
+    for (int id : initialSelection_) inInitial[id] = 1;
+    for (int id : options.forceOut)
+      if (id >= 0 && id < int(inInitial.size()) && inInitial[id]) usable = false;
+    for (int id : options.forceIn)
+      if (id >= 0 && id < int(inInitial.size()) && !inInitial[id]) usable = false;
+    if (usable && initialValid_) options.incumbent = initialSelection_;
+  }
   auto t0 = std::chrono::steady_clock::now();
-  sol.solver = solveLayout(problem(alphaMilli), oracle, options);
-  dropGadgetEdges(boundaryPorts_, sol.solver);
+  const int bare = componentWithoutPorts();
+  if (bare >= 0) {
+    // A closed component without an irregular vertex is a torus of regular quads: one patch, never a disk.
+    sol.solver.status = SolverStatus::Infeasible;
+    sol.solver.failure = "component " + std::to_string(bare + 1) + " of " + std::to_string(topo_.components) +
+                         " (face " + std::to_string(topo_.componentFirstFace[bare]) +
+                         ") has no irregular vertex: it stays one patch that is not a disk, so the mesh has no quad "
+                         "layout";
+  } else if (topo_.components > 1 && initialValid_) {
+    // One component at a time, the others held at a valid selection (component_solve.h).
+    ComponentBlocks blocks;
+    blocks.count = topo_.components;
+    blocks.firstFace = topo_.componentFirstFace;
+    blocks.background = userIncumbent ? options.incumbent : initialSelection_;
+    const LayoutProblem whole = problem(alphaMilli);
+    for (const Candidate& c : candidates_.candidates) {
+      blocks.ofCandidate.push_back(topo_.vertexComponent(c.vertex0));
+      blocks.weight.push_back(whole.candidates[c.id].weight);
+    }
+    // The ids are checked here: the components' solves see only their own share of them.
+    const int numCandidates = int(candidates_.candidates.size());
+    for (const auto* ids : {&options.forceIn, &options.forceOut, &options.incumbent})
+      for (int id : *ids)
+        if (id < 0 || id >= numCandidates)
+          throw InputError(std::string(ids == &options.incumbent ? "incumbent" : "fixing") + " names candidate " +
+                           std::to_string(id) + ", which does not exist (the mesh has " +
+                           std::to_string(numCandidates) + " candidates)");
+    sol.solver = solveByComponents(blocks, options,
+                                   [&](const SolverOptions& o) { return solveWhole(alphaMilli, o); });
+  } else {
+    sol.solver = solveWhole(alphaMilli, options);
+  }
   sol.solveMs = msSince(t0);
   t0 = std::chrono::steady_clock::now();
   for (const auto& sel : sol.solver.ties) sol.ties.push_back(arrangement(sel, true));

@@ -53,13 +53,19 @@ public:
   // candidates.
   LayoutProblem problem(int64_t alphaMilli) const;
   const BoundaryPorts& boundaryPorts() const { return boundaryPorts_; }
-  // Solves for alpha (thousandths) with the given options (incumbent and overlap cuts are added here).
+  // Solves for alpha (thousandths) with the given options (incumbent and overlap cuts are added here). A mesh of
+  // several components is solved one component at a time (component_solve.h) when its base complex is valid.
   // Const and thread-compatible: several solves may run on one pipeline from different threads.
   LayoutSolution solve(int64_t alphaMilli, const SolverOptions& options) const;
   // Full arrangement (geometry and labels) of any selection, e.g. a solver step for display.
   LayoutCheck arrangement(const std::vector<int>& selection, bool withLabels = true) const;
 
 private:
+  // One solve of the whole mesh; the result names candidates only (the gadget's edges dropped).
+  SolverResult solveWhole(int64_t alphaMilli, const SolverOptions& options) const;
+  // A closed component without ports (a torus of regular quads, which has no quad layout), or -1.
+  int componentWithoutPorts() const;
+
   std::shared_ptr<const Mesh> mesh_;
   LengthMode lengthMode_ = LengthMode::Edges;
   QuadTopology topo_;

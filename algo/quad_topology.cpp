@@ -95,8 +95,31 @@ QuadTopology buildQuadTopology(const Mesh& mesh) {
     t.boundaryLoopStart.push_back(int(t.boundaryHalfedges.size()));
   }
   if (t.boundaryLoops == 0) t.boundaryLoopStart.clear();
+  // Components: faces joined across interior edges.
+  t.faceComponent.assign(t.numFaces, -1);
+  t.components = 0;
+  std::vector<int> queue;
+  for (int f0 = 0; f0 < t.numFaces; ++f0) {
+    if (t.faceComponent[f0] >= 0) continue;
+    t.componentFirstFace.push_back(f0);
+    t.faceComponent[f0] = t.components;
+    queue.assign(1, f0);
+    for (size_t qi = 0; qi < queue.size(); ++qi) {
+      const int h0 = t.faceHalfedge[queue[qi]];
+      int h = h0;
+      do {
+        const int g = t.face[h ^ 1];
+        if (g >= 0 && t.faceComponent[g] < 0) {
+          t.faceComponent[g] = t.components;
+          queue.push_back(g);
+        }
+        h = t.next[h];
+      } while (h != h0);
+    }
+    ++t.components;
+  }
   t.euler = t.numVertices - t.numEdges + t.numFaces;
-  t.genus = (2 - t.euler - t.boundaryLoops) / 2;
+  t.genus = (2 * t.components - t.euler - t.boundaryLoops) / 2;
   return t;
 }
 

@@ -23,8 +23,12 @@ struct QuadTopology {
   std::vector<int> portOfHalfedge;         // halfedge -> port index, or -1
   std::vector<int> irregularVertices;      // ascending vertex indices
   int euler = 0;                           // V - E + F
-  int genus = 0;                           // (2 - euler) / 2 for closed meshes
+  int genus = 0;                           // summed over the components: (2 * components - euler - loops) / 2
   int boundaryLoops = 0;
+  // Connected components (ALGORITHM.md 1: processed one by one), numbered by their smallest face.
+  int components = 1;
+  std::vector<int> faceComponent;          // per face
+  std::vector<int> componentFirstFace;     // per component: its smallest face
   // The boundary halfedges (face -1, the outside on their left) loop by loop: loop k is
   // boundaryHalfedges[boundaryLoopStart[k] .. boundaryLoopStart[k + 1]), in next() order from its smallest halfedge;
   // loops ordered by that halfedge. Empty for closed meshes.
@@ -48,6 +52,11 @@ struct QuadTopology {
     int h = faceHalfedge[f];
     for (int i = 0; i < k; ++i) h = next[h];
     return h;
+  }
+  // The component of vertex v (every vertex lies on a face).
+  int vertexComponent(int v) const {
+    const int h = vertexHalfedge[v];
+    return faceComponent[face[h] >= 0 ? face[h] : face[h ^ 1]];
   }
   // Outgoing halfedges of v in counter-clockwise order, starting at vertexHalfedge[v].
   std::vector<int> outgoing(int v) const;

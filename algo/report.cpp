@@ -26,6 +26,7 @@ std::string buildReport(const LayoutPipeline& pl, const LayoutSolution* sol, con
   w.value("euler", t.euler);
   w.value("genus", t.genus);
   w.value("boundary_loops", t.boundaryLoops);
+  w.value("components", t.components);
   w.value("irregular_vertices", int(t.irregularVertices.size()));
   std::map<int, int> hist;
   for (int v : t.irregularVertices) ++hist[t.valence[v]];

@@ -329,9 +329,10 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
   char buf[256];
   switch (view.stage) {
   case Stage::Mesh: {
-    std::snprintf(buf, sizeof buf, "%d faces, %d vertices, %d irregular, genus %d%s", topo.numFaces, topo.numVertices,
-                  int(topo.irregularVertices.size()), topo.genus,
-                  topo.boundaryLoops > 0 ? (", boundary loops " + std::to_string(topo.boundaryLoops)).c_str() : "");
+    const std::string loops = topo.boundaryLoops > 0 ? ", boundary loops " + std::to_string(topo.boundaryLoops) : "";
+    const std::string parts = topo.components > 1 ? ", " + std::to_string(topo.components) + " components" : "";
+    std::snprintf(buf, sizeof buf, "%d faces, %d vertices, %d irregular, genus %d%s%s", topo.numFaces,
+                  topo.numVertices, int(topo.irregularVertices.size()), topo.genus, loops.c_str(), parts.c_str());
     b.scene.caption = buf;
     break;
   }

@@ -195,6 +195,9 @@ void ViewerApp::drawRightPanel() {
     sectionTitle("Mesh");
     const QuadTopology& t = mesh_->pipeline->topology();
     ImGui::Text("%d faces, %d vertices, genus %d", t.numFaces, t.numVertices, t.genus);
+    if (t.components > 1)
+      ImGui::TextWrapped("%d components, laid out one by one (the others held while one is searched)",
+                         t.components);
     if (t.boundaryLoops > 0)
       ImGui::TextWrapped("open mesh: boundary loops %d, candidates to the boundary %d", t.boundaryLoops,
                          mesh_->pipeline->candidates().stats.toBoundary);

@@ -9,6 +9,7 @@
 #include <string>
 #include <sys/wait.h>
 
+#include "algo/generators.h"
 #include "test_helpers.h"
 
 namespace fs = std::filesystem;
@@ -70,6 +71,45 @@ void writeTorusGrid(const fs::path& p, int m, int n) {
   for (int i = 0; i < m; ++i)
     for (int j = 0; j < n; ++j)
       o << "f " << id(i, j) << " " << id(i + 1, j) << " " << id(i + 1, j + 1) << " " << id(i, j + 1) << "\n";
+}
+
+// Writes the meshes side by side as one OBJ (part k moved by 4k along x).
+void writeSideBySide(const fs::path& p, const std::vector<ql::Mesh>& parts) {
+  std::ofstream o(p);
+  o.precision(17);
+  int base = 1;
+  for (size_t k = 0; k < parts.size(); ++k) {
+    for (auto vh : parts[k].vertices()) {
+      const auto q = parts[k].point(vh);
+      o << "v " << q[0] + 4.0 * double(k) << " " << q[1] << " " << q[2] << "\n";
+    }
+    for (auto fh : parts[k].faces()) {
+      o << "f";
+      for (auto vh : parts[k].fv_range(fh)) o << " " << vh.idx() + base;
+      o << "\n";
+    }
+    base += int(parts[k].n_vertices());
+  }
+}
+
+// The energy the report gives the layout.
+double layoutEnergy(const std::string& report) {
+  size_t pos = report.find("\"layout\"");
+  if (pos == std::string::npos) return -1;
+  pos = report.find("\"energy\": ", pos);
+  return pos == std::string::npos ? -1 : std::stod(report.substr(pos + 10));
+}
+
+// glpsol's optimum of a bip.lp, in energy units, or -1.
+double glpsolEnergy(const fs::path& lp, const TempDir& tmp) {
+  const fs::path sol = tmp.path / "glpsol.txt";
+  std::string cmd = "glpsol --lp " + lp.string() + " -o " + sol.string() + " >/dev/null 2>&1";
+  if (std::system(cmd.c_str()) != 0) return -1;
+  std::string text = readFile(sol);
+  size_t pos = text.find("Objective:");
+  if (pos == std::string::npos) return -1;
+  pos = text.find('=', pos);
+  return std::stod(text.substr(pos + 1)) / 1000; // bip.lp states energies in thousandths
 }
 
 } // namespace
@@ -308,4 +348,32 @@ TEST(Cli, StagesOnlyReportsTheStagesWithoutSolving) {
   EXPECT_NE(r.out.find("stages only"), std::string::npos);
   EXPECT_NE(r.out.find("\"candidates\""), std::string::npos);
   EXPECT_EQ(r.out.find("\"solver\""), std::string::npos);
+}
+
+// Several components: laid out one by one, reported, exported; one without an irregular vertex has no layout.
+TEST(Cli, SeveralComponentsAreLaidOutOrNamedWhenTheyCannotBe) {
+  TempDir tmp;
+  ql::TorusOptions twoPairs;
+  twoPairs.defectPairs = 2;
+  twoPairs.ringSegments = 16;
+  twoPairs.tubeSegments = 10;
+  writeSideBySide(tmp.path / "two.obj", {ql::makeSubdividedCube(3), ql::makeTorusWithDefects(twoPairs)});
+  const fs::path out = tmp.path / "run";
+  RunResult r = run("solve " + (tmp.path / "two.obj").string() + " --no-timings --out " + out.string(), tmp);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("\"components\": 2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"genus\": 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"optimal\": true"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(out / "base_complex.obj"));
+  if (std::system("command -v glpsol >/dev/null 2>&1") == 0)
+    EXPECT_DOUBLE_EQ(glpsolEnergy(out / "bip.lp", tmp), layoutEnergy(r.out));
+
+  ql::TorusOptions regular;
+  regular.defectPairs = 0;
+  writeSideBySide(tmp.path / "bare.obj", {ql::makeSubdividedCube(3), ql::makeTorusWithDefects(regular)});
+  r = run("solve " + (tmp.path / "bare.obj").string() + " --out " + (tmp.path / "bare").string(), tmp);
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_EQ(countLines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("component 2 of 2 (face 54) has no irregular vertex"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(tmp.path / "bare")) << "no output folder when there is no layout";
 }

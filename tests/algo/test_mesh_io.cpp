@@ -455,7 +455,7 @@ TEST(MeshIo, RejectsUnreferencedVertex) {
   expectRejected(dir.write("lonely.obj", objOf(points, faces)), {"vertex 3", "not used by any face"});
 }
 
-TEST(MeshIo, RejectsSeveralComponents) {
+TEST(MeshIo, AcceptsSeveralComponentsUnlessOneIsAsked) {
   TempDir dir;
   auto points = cubePoints();
   auto moved = cubePoints(3);
@@ -463,7 +463,12 @@ TEST(MeshIo, RejectsSeveralComponents) {
   auto faces = kCubeFaces;
   for (const auto& f : kCubeFaces)
     faces.push_back({f[0] + 8, f[1] + 8, f[2] + 8, f[3] + 8});
-  expectRejected(dir.write("two.obj", objOf(points, faces)), {"2 connected components", "face 6"});
+  const std::string path = dir.write("two.obj", objOf(points, faces));
+  const Mesh mesh = ql::loadQuadMesh(path);
+  EXPECT_EQ(mesh.n_faces(), 12u);
+  ql::LoadOptions oneOnly;
+  oneOnly.allowComponents = false;
+  expectRejected(path, {"2 connected components", "face 6"}, oneOnly);
 }
 
 TEST(MeshIo, AcceptsOpenMeshUnlessClosedOnesAreAsked) {

@@ -1,0 +1,266 @@
+// Meshes of several connected components, laid out one component at a time (component_solve.h): the same optimum
+// and the same ties as one search over the whole mesh, fixings per component, limits, and what has no layout.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <set>
+
+#include "algo/arrangement.h"
+#include "algo/generators.h"
+#include "algo/mesh_io.h"
+#include "algo/pipeline.h"
+#include "test_helpers.h"
+
+using namespace ql;
+
+namespace {
+
+// The meshes side by side as one mesh (part k moved by 4k along x); faces and vertices keep their order.
+Mesh disjointUnion(const std::vector<Mesh>& parts) {
+  Mesh out;
+  for (size_t k = 0; k < parts.size(); ++k) {
+    const Mesh& m = parts[k];
+    std::vector<Mesh::VertexHandle> map;
+    for (auto vh : m.vertices())
+      map.push_back(out.add_vertex(m.point(vh) + Mesh::Point(4.0 * double(k), 0, 0)));
+    for (auto fh : m.faces()) {
+      std::vector<Mesh::VertexHandle> f;
+      for (auto vh : m.fv_range(fh))
+        f.push_back(map[size_t(vh.idx())]);
+      out.add_face(f);
+    }
+  }
+  return out;
+}
+
+// One search over the whole mesh, as the pipeline runs it on a single component: the reference.
+SolverResult jointSolve(const LayoutPipeline& pl, SolverOptions o) {
+  for (const auto& pr : pl.overlapPairs())
+    o.initialCuts.push_back(SelectionCut{{pr.first, pr.second}, {}});
+  if (o.incumbent.empty() && o.forceIn.empty() && o.forceOut.empty()) o.incumbent = pl.initialSelection();
+  const ArrangementOptions fast{false, false, true};
+  SelectionOracle oracle = [&](const std::vector<int>& sel) {
+    LayoutCheck c = checkLayout(pl.mesh(), pl.topology(), pl.candidates(), sel, fast);
+    SelectionCheck out;
+    out.valid = c.valid;
+    for (const LayoutDefect& d : c.defects)
+      out.cuts.push_back(d.cut);
+    return out;
+  };
+  return solveLayout(pl.problem(1000), oracle, o);
+}
+
+std::shared_ptr<Mesh> twoCubes() {
+  return std::make_shared<Mesh>(disjointUnion({makeSubdividedCube(2), makeSubdividedCube(3)}));
+}
+
+Mesh torus(int defectPairs) {
+  TorusOptions o;
+  o.defectPairs = defectPairs;
+  o.ringSegments = std::max(16, 4 * defectPairs);
+  o.tubeSegments = std::max(10, 5 * defectPairs);
+  return makeTorusWithDefects(o);
+}
+
+// Measured with this solver, not assumed: the torus of 2 defect pairs has 4 equal-optimal layouts, the blob below
+// 2; tori of 3 and 4 pairs take 144 and 396 nodes.
+Mesh blob() {
+  SpiralBlobOptions o;
+  o.n = 4;
+  o.twist = 2;
+  return makeSpiralBlob(o);
+}
+
+} // namespace
+
+TEST(Components, TopologyCountsComponentsAndSumsTheGenus) {
+  TorusOptions torus;
+  const QuadTopology t = buildQuadTopology(disjointUnion({makeSubdividedCube(2), makeTorusWithDefects(torus)}));
+  EXPECT_EQ(t.components, 2);
+  EXPECT_EQ(t.genus, 1); // 0 + 1
+  ASSERT_EQ(t.componentFirstFace.size(), 2u);
+  EXPECT_EQ(t.componentFirstFace[0], 0);
+  EXPECT_EQ(t.componentFirstFace[1], 24); // the cube of n = 2 has 24 faces
+  for (int f = 0; f < t.numFaces; ++f)
+    EXPECT_EQ(t.faceComponent[f], f < 24 ? 0 : 1) << "face " << f;
+}
+
+// The optimum and every tie are those of one search over the whole mesh, in the same order.
+TEST(Components, SameOptimumAndTiesAsOneSearchOverTheWholeMesh) {
+  LayoutPipeline pl(std::make_shared<Mesh>(disjointUnion({torus(2), blob()})));
+  ASSERT_EQ(pl.topology().components, 2);
+  SolverOptions all;
+  all.maxTies = 1000;
+  const SolverResult ref = jointSolve(pl, all);
+  ASSERT_EQ(ref.status, SolverStatus::Optimal);
+  ASSERT_GT(ref.ties.size(), 6u) << "the two parts should have several equal-optimal layouts each";
+  ASSERT_LT(ref.ties.size(), 1000u);
+  const LayoutSolution ours = pl.solve(1000, all);
+  EXPECT_EQ(ours.solver.status, SolverStatus::Optimal);
+  EXPECT_EQ(ours.solver.energy, ref.energy);
+  EXPECT_EQ(ours.solver.ties, ref.ties);
+  EXPECT_EQ(ours.solver.best, ref.best);
+  ASSERT_NE(ours.best(), nullptr);
+  EXPECT_TRUE(ours.best()->valid);
+  // A few ties: the least of all of them, in order.
+  SolverOptions few;
+  few.maxTies = 5;
+  const LayoutSolution five = pl.solve(1000, few);
+  ASSERT_EQ(five.solver.ties.size(), 5u);
+  for (size_t k = 0; k < 5; ++k)
+    EXPECT_EQ(five.solver.ties[k], ref.ties[k]) << "tie " << k;
+  for (const LayoutCheck& lc : five.ties)
+    EXPECT_TRUE(lc.valid);
+  // GLPK's loop, component by component too, reaches the same energy.
+  SolverOptions glpk;
+  glpk.method = SolverMethod::GlpkNoGood;
+  glpk.timeLimitSeconds = 60;
+  EXPECT_EQ(pl.solve(1000, glpk).solver.energy, ref.energy);
+}
+
+TEST(Components, FixingsApplyInTheirOwnComponent) {
+  LayoutPipeline pl(twoCubes());
+  const QuadTopology& t = pl.topology();
+  // Out: a candidate of the first cube's optimum; in: a wide candidate of the second cube that it does not use.
+  const SolverResult free = jointSolve(pl, SolverOptions());
+  int out = -1, in = -1;
+  for (int id : free.best)
+    if (t.vertexComponent(pl.candidates().candidates[id].vertex0) == 0) {
+      out = id;
+      break;
+    }
+  for (const Candidate& c : pl.candidates().candidates)
+    if (t.vertexComponent(c.vertex0) == 1 && c.Y > 0 && !std::binary_search(free.best.begin(), free.best.end(), c.id)) {
+      in = c.id;
+      break;
+    }
+  ASSERT_GE(out, 0);
+  ASSERT_GE(in, 0);
+  SolverOptions o;
+  o.forceIn = {in};
+  o.forceOut = {out};
+  const SolverResult ref = jointSolve(pl, o);
+  const LayoutSolution ours = pl.solve(1000, o);
+  ASSERT_EQ(ours.solver.status, ref.status) << ref.failure << " / " << ours.solver.failure;
+  if (ref.status != SolverStatus::Optimal) return;
+  EXPECT_EQ(ours.solver.energy, ref.energy);
+  EXPECT_TRUE(std::binary_search(ours.solver.best.begin(), ours.solver.best.end(), in));
+  EXPECT_FALSE(std::binary_search(ours.solver.best.begin(), ours.solver.best.end(), out));
+  EXPECT_GE(ours.solver.energy, free.energy);
+}
+
+TEST(Components, ImpossibleFixingsNameTheComponentAndOnlyTheUsersIds) {
+  LayoutPipeline pl(twoCubes());
+  // Two candidates of the second cube at one port cannot both be in.
+  std::vector<int> atPort;
+  const Candidate* first = nullptr;
+  for (const Candidate& c : pl.candidates().candidates) {
+    if (pl.topology().vertexComponent(c.vertex0) != 1) continue;
+    if (!first) {
+      first = &c;
+      atPort.push_back(c.id);
+    } else if (c.port0 == first->port0 || c.port1 == first->port0) {
+      atPort.push_back(c.id);
+      break;
+    }
+  }
+  ASSERT_EQ(atPort.size(), 2u);
+  SolverOptions o;
+  o.forceIn = atPort;
+  const LayoutSolution ours = pl.solve(1000, o);
+  EXPECT_EQ(ours.solver.status, SolverStatus::Infeasible);
+  const std::string expected = "component 2 of 2 (face 24): no quad layout with forceIn {" + std::to_string(atPort[0]) +
+                               ", " + std::to_string(atPort[1]) + "} and forceOut {}";
+  EXPECT_EQ(ours.solver.failure, expected);
+}
+
+TEST(Components, LimitsAreSharedAndDeterministic) {
+  LayoutPipeline pl(std::make_shared<Mesh>(disjointUnion({torus(3), torus(4)})));
+  SolverOptions o;
+  o.nodeLimit = 40;
+  o.improveEvery = 0;
+  const LayoutSolution a = pl.solve(1000, o), b = pl.solve(1000, o);
+  EXPECT_EQ(a.solver.status, SolverStatus::LimitReached);
+  EXPECT_LE(a.solver.nodes, 40);
+  EXPECT_NE(a.solver.failure.find("component "), std::string::npos) << a.solver.failure;
+  EXPECT_EQ(a.solver.best, b.solver.best);
+  EXPECT_EQ(a.solver.nodes, b.solver.nodes);
+  EXPECT_EQ(a.solver.gap, b.solver.gap);
+  EXPECT_EQ(a.solver.cutPool, b.solver.cutPool);
+  ASSERT_NE(a.best(), nullptr);
+  EXPECT_TRUE(a.best()->valid) << "a limit still returns a valid layout of every component";
+  EXPECT_GT(a.solver.gap, 0);
+  // A cancelled solve stops and says so.
+  std::atomic<bool> cancel{true};
+  SolverOptions c;
+  c.cancel = &cancel;
+  EXPECT_EQ(pl.solve(1000, c).solver.status, SolverStatus::Cancelled);
+}
+
+TEST(Components, ClosedComponentWithoutIrregularVertexHasNoLayout) {
+  TorusOptions regular;
+  regular.defectPairs = 0;
+  LayoutPipeline pl(std::make_shared<Mesh>(disjointUnion({makeSubdividedCube(2), makeTorusWithDefects(regular)})));
+  ASSERT_EQ(pl.topology().components, 2);
+  const LayoutSolution sol = pl.solve(1000, SolverOptions());
+  EXPECT_EQ(sol.solver.status, SolverStatus::Infeasible);
+  EXPECT_EQ(sol.solver.failure.rfind("component 2 of 2 (face 24) has no irregular vertex", 0), 0u)
+      << sol.solver.failure;
+}
+
+// An open component (an L of unit cells) next to a closed one.
+TEST(Components, OpenAndClosedComponentsTogether) {
+  Mesh ell;
+  std::vector<Mesh::VertexHandle> v;
+  auto at = [&](int x, int y) { return ell.add_vertex(Mesh::Point(x, y, 0)); };
+  // 3 x 3 cells without the top right 2 x 2.
+  std::map<std::pair<int, int>, Mesh::VertexHandle> vertex;
+  auto vtx = [&](int x, int y) {
+    auto it = vertex.find({x, y});
+    return it != vertex.end() ? it->second : (vertex[{x, y}] = at(x, y));
+  };
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (i == 0 || j == 0)
+        ell.add_face(std::vector<Mesh::VertexHandle>{vtx(i, j), vtx(i + 1, j), vtx(i + 1, j + 1), vtx(i, j + 1)});
+  const Mesh cube = makeSubdividedCube(2);
+  LayoutPipeline alone(std::make_shared<Mesh>(ell)), cubeAlone(std::make_shared<Mesh>(cube));
+  LayoutPipeline both(std::make_shared<Mesh>(disjointUnion({cube, ell})));
+  ASSERT_EQ(both.topology().components, 2);
+  ASSERT_TRUE(both.initialIsLayout());
+  const LayoutSolution s = both.solve(1000, SolverOptions());
+  ASSERT_EQ(s.solver.status, SolverStatus::Optimal) << s.solver.failure;
+  EXPECT_EQ(s.solver.energy,
+            alone.solve(1000, SolverOptions()).solver.energy + cubeAlone.solve(1000, SolverOptions()).solver.energy);
+  ASSERT_NE(s.best(), nullptr);
+  EXPECT_TRUE(s.best()->valid);
+}
+
+// Real meshes side by side: the optimum is the sum of their own, found in about as many nodes as they take alone
+// (one search over the whole mesh multiplies their trees).
+TEST(Components, RealMeshesSideBySideAreSolvedOneByOne) {
+  QL_SKIP_WITHOUT_MESHES();
+  std::vector<Mesh> parts;
+  int64_t energy = 0, nodes = 0;
+  for (const char* name : {"duck_miq_8_quad", "cup_qf_1k", "igea_qf_1k"}) {
+    const std::string path = qltest::meshDir() + "/" + name + ".obj";
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent";
+    parts.push_back(loadQuadMesh(path));
+    LayoutPipeline pl(std::make_shared<Mesh>(parts.back()));
+    const LayoutSolution s = pl.solve(1000, SolverOptions());
+    ASSERT_EQ(s.solver.status, SolverStatus::Optimal) << name;
+    energy += s.solver.energy;
+    nodes += s.solver.nodes;
+  }
+  LayoutPipeline pl(std::make_shared<Mesh>(disjointUnion(parts)));
+  ASSERT_EQ(pl.topology().components, 3);
+  SolverOptions o;
+  o.timeLimitSeconds = 60;
+  const LayoutSolution s = pl.solve(1000, o);
+  ASSERT_EQ(s.solver.status, SolverStatus::Optimal) << s.solver.failure;
+  EXPECT_EQ(s.solver.energy, energy);
+  EXPECT_LE(s.solver.nodes, 2 * nodes + 1000);
+  ASSERT_NE(s.best(), nullptr);
+  EXPECT_TRUE(s.best()->valid);
+}
