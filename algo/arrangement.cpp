@@ -770,6 +770,7 @@ LayoutCheck checkLayout(const Mesh& mesh, const QuadTopology& topo, const Candid
     for (int d : b.cycle(c)) {
       p.nodes.push_back(dartNode[d]);
       p.arcs.push_back(d / 2);
+      p.forward.push_back(d % 2 == 0 ? 1 : 0);
     }
     std::vector<int> ns = p.nodes, as = p.arcs;
     std::sort(ns.begin(), ns.end());

@@ -36,7 +36,9 @@ struct LayoutArc {
 
 struct LayoutPatch {
   std::vector<int> nodes;     // corner nodes in traced order (counter-clockwise seen from outside)
-  std::vector<int> arcs;      // boundary arcs in traced order
+  std::vector<int> arcs;      // boundary arcs in traced order: arcs[k] joins nodes[k] and nodes[k + 1]
+  std::vector<char> forward;  // per side: 1 when it runs along its arc from node0 to node1 (the patch on the arc's
+                              // left, seen from outside), 0 when from node1 to node0
   bool quad = false;          // 4 darts on 4 distinct arcs and 4 distinct nodes
 };
 

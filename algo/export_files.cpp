@@ -49,6 +49,7 @@ void writeRunFiles(const std::string& dir, const LayoutPipeline& pl, const Layou
     files["base_complex.obj"] = toText([&](std::ostream& o) { writeBaseComplexObj(o, best); });
     files["patches.txt"] = toText([&](std::ostream& o) { writePatchesTxt(o, best); });
     files["separatrices.obj"] = toText([&](std::ostream& o) { writeSeparatricesObj(o, best); });
+    files["layout.json"] = toText([&](std::ostream& o) { writeLayoutJson(o, best); });
     std::ostringstream lp;
     const BoundaryPorts& bp = pl.boundaryPorts();
     if (bp.active())
@@ -62,6 +63,7 @@ void writeRunFiles(const std::string& dir, const LayoutPipeline& pl, const Layou
       files[d + "base_complex.obj"] = toText([&](std::ostream& o) { writeBaseComplexObj(o, tie); });
       files[d + "patches.txt"] = toText([&](std::ostream& o) { writePatchesTxt(o, tie); });
       files[d + "separatrices.obj"] = toText([&](std::ostream& o) { writeSeparatricesObj(o, tie); });
+      files[d + "layout.json"] = toText([&](std::ostream& o) { writeLayoutJson(o, tie); });
     }
   }
   namespace fs = std::filesystem;

@@ -64,6 +64,85 @@ void writeSeparatricesObj(std::ostream& out, const LayoutCheck& layout) {
   writePolylinesObj(out, lines, "quadlayout separatrices: " + std::to_string(lines.size()) + " polylines");
 }
 
+namespace {
+
+void writePoint(std::ostream& out, const OpenMesh::Vec3d& p) {
+  out << '[';
+  for (int k = 0; k < 3; ++k) {
+    if (k) out << ", ";
+    writeNumber(out, p[k]);
+  }
+  out << ']';
+}
+
+template <class T> void writeList(std::ostream& out, const std::vector<T>& values) {
+  out << '[';
+  for (size_t i = 0; i < values.size(); ++i)
+    out << (i ? ", " : "") << int(values[i]);
+  out << ']';
+}
+
+const char* nodeKind(const LayoutNode& n) {
+  return n.irregular ? "irregular" : n.boundary ? "boundary" : "crossing";
+}
+
+} // namespace
+
+void writeLayoutJson(std::ostream& out, const LayoutCheck& layout) {
+  const int numArcs = int(layout.arcs.size()), numPatches = int(layout.patches.size());
+  QL_ASSERT(!layout.patchOfFace.empty() || numPatches == 0, "patch labels were not computed");
+  // The patch on each side of each arc, from the patches' traced sides (a patch lies left of a forward side).
+  std::vector<int> left(numArcs, -1), right(numArcs, -1), faces(numPatches, 0);
+  for (int c = 0; c < numPatches; ++c) {
+    const LayoutPatch& p = layout.patches[c];
+    for (size_t k = 0; k < p.arcs.size(); ++k)
+      (p.forward[k] ? left : right)[p.arcs[k]] = c;
+  }
+  for (int label : layout.patchOfFace)
+    if (label >= 0 && label < numPatches) ++faces[label];
+
+  out << "{\n  \"valid\": " << (layout.valid ? "true" : "false")
+      << ",\n  \"counts\": {\"nodes\": " << layout.nodes.size() << ", \"arcs\": " << numArcs
+      << ", \"patches\": " << numPatches << "},\n";
+  out << "  \"nodes\": [";
+  for (size_t i = 0; i < layout.nodes.size(); ++i) {
+    const LayoutNode& n = layout.nodes[i];
+    out << (i ? ",\n    " : "\n    ") << "{\"position\": ";
+    writePoint(out, n.position);
+    out << ", \"valence\": " << n.valence << ", \"kind\": \"" << nodeKind(n) << "\", \"vertex\": " << n.vertex << '}';
+  }
+  out << (layout.nodes.empty() ? "],\n" : "\n  ],\n") << "  \"arcs\": [";
+  for (int a = 0; a < numArcs; ++a) {
+    const LayoutArc& arc = layout.arcs[a];
+    QL_ASSERT(!arc.points.empty(), "arc geometry was not computed");
+    out << (a ? ",\n    " : "\n    ") << "{\"nodes\": [" << arc.node0 << ", " << arc.node1
+        << "], \"candidate\": " << arc.candidate << ", \"left\": " << left[a] << ", \"right\": " << right[a]
+        << ", \"points\": [";
+    for (size_t i = 0; i < arc.points.size(); ++i) {
+      if (i) out << ", ";
+      writePoint(out, arc.points[i]);
+    }
+    out << "]}";
+  }
+  out << (numArcs == 0 ? "],\n" : "\n  ],\n") << "  \"patches\": [";
+  for (int c = 0; c < numPatches; ++c) {
+    const LayoutPatch& p = layout.patches[c];
+    std::vector<int> across;
+    for (size_t k = 0; k < p.arcs.size(); ++k)
+      across.push_back(p.forward[k] ? right[p.arcs[k]] : left[p.arcs[k]]);
+    out << (c ? ",\n    " : "\n    ") << "{\"corners\": ";
+    writeList(out, p.nodes);
+    out << ", \"sides\": ";
+    writeList(out, p.arcs);
+    out << ", \"forward\": ";
+    writeList(out, p.forward);
+    out << ", \"neighbours\": ";
+    writeList(out, across);
+    out << ", \"faces\": " << faces[c] << '}';
+  }
+  out << (numPatches == 0 ? "]\n" : "\n  ]\n") << "}\n";
+}
+
 void writePolylinesObj(std::ostream& out, const std::vector<std::vector<OpenMesh::Vec3d>>& polylines,
                        const std::string& comment) {
   out << "# " << comment << '\n';

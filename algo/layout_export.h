@@ -21,6 +21,13 @@ void writePatchesTxt(std::ostream& out, const LayoutCheck& layout);
 // Needs a layout built with computeGeometry.
 void writeSeparatricesObj(std::ostream& out, const LayoutCheck& layout);
 
+// The layout as JSON for fitting and texturing tools, one element per line: nodes (position, valence, kind, mesh
+// vertex), arcs (end nodes, candidate or -1 for a piece of the mesh boundary, the patches on their left and right
+// seen from outside or -1, polyline from node0 to node1) and patches (corners counter-clockwise, sides as arcs with
+// their direction, the patch across each side or -1, and how many mesh faces carry the patch's label). Patch k is
+// face k + 1 of base_complex.obj and label k of patches.txt. Needs a layout built with geometry and labels.
+void writeLayoutJson(std::ostream& out, const LayoutCheck& layout);
+
 // Polylines as OBJ: a `# comment` line, then per polyline its `v` lines and one `l` line (1-based).
 void writePolylinesObj(std::ostream& out, const std::vector<std::vector<OpenMesh::Vec3d>>& polylines,
                        const std::string& comment);

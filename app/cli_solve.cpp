@@ -113,7 +113,8 @@ void printSolveHelp() {
       "  --force-in I,J     candidate ids that must be in the layout (ids: see candidates.json)\n"
       "  --force-out K,L    candidate ids that must not be in the layout\n"
       "  --out DIR          also write report.json, candidates.json, initial_separatrices.obj,\n"
-      "                     base_complex.obj, patches.txt, separatrices.obj, bip.lp and tie_K/ into DIR\n"
+      "                     base_complex.obj, patches.txt, separatrices.obj, layout.json, bip.lp and\n"
+      "                     tie_K/ into DIR\n"
       "  --stages-only      stop after the stages (topology, initial separatrices, STAs): no solve\n"
       "  --no-timings       write all timings as 0, so that reports are byte-identical between runs\n"
       "                     (a solve stopped by --time-limit depends on the machine's speed; --node-limit does not)\n");

@@ -305,4 +305,99 @@ TEST(LayoutExport, NumbersRoundTripWithSeventeenDigits) {
   EXPECT_EQ(d.v[0], (std::array<double, 3>{0.1, 1.0 / 3.0, -123456.789012345678}));
 }
 
+// The integers of the list that follows `key` on a line of layout.json ("key": [1, 2, 3]), or of the number after it.
+std::vector<int> intsAfter(const std::string& line, const std::string& key) {
+  std::vector<int> out;
+  size_t pos = line.find("\"" + key + "\": ");
+  if (pos == std::string::npos) return out;
+  pos += key.size() + 4;
+  const bool list = line[pos] == '[';
+  const size_t end = list ? line.find(']', pos) : line.find_first_of(",}", pos);
+  std::istringstream in(line.substr(pos + (list ? 1 : 0), end - pos - (list ? 1 : 0)));
+  std::string item;
+  while (std::getline(in, item, ',')) out.push_back(std::stoi(item));
+  return out;
+}
+
+// Reads layout.json line by line and checks it against itself and against base_complex.obj: every side of a patch
+// is its arc in the stated direction between consecutive corners, the patch is on the side of the arc the arc says,
+// the patch across is the one on the arc's other side, the labels add up to the mesh faces, and patch k has the
+// corners of face k + 1 of base_complex.obj. Returns "" when everything holds.
+std::string checkLayoutJson(const std::string& json, const std::string& baseComplex, int meshFaces) {
+  struct Arc {
+    int node0, node1, candidate, left, right;
+  };
+  std::vector<Arc> arcs;
+  std::vector<std::vector<int>> corners, sides, forward, across;
+  std::vector<int> faces;
+  std::istringstream in(json);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.find("{\"nodes\": [") != std::string::npos) {
+      const std::vector<int> n = intsAfter(line, "nodes");
+      if (n.size() != 2) return "an arc line without two nodes: " + line.substr(0, 80);
+      arcs.push_back({n[0], n[1], intsAfter(line, "candidate").at(0), intsAfter(line, "left").at(0),
+                      intsAfter(line, "right").at(0)});
+    } else if (line.find("{\"corners\": ") != std::string::npos) {
+      corners.push_back(intsAfter(line, "corners"));
+      sides.push_back(intsAfter(line, "sides"));
+      forward.push_back(intsAfter(line, "forward"));
+      across.push_back(intsAfter(line, "neighbours"));
+      faces.push_back(intsAfter(line, "faces").at(0));
+    }
+  }
+  const ObjData obj = parseObj(baseComplex);
+  if (obj.f.size() != corners.size()) return "patch count differs from base_complex.obj";
+  int labelled = 0;
+  for (size_t c = 0; c < corners.size(); ++c) {
+    const std::string at = "patch " + std::to_string(c) + ": ";
+    const size_t n = corners[c].size();
+    if (sides[c].size() != n || forward[c].size() != n || across[c].size() != n) return at + "lists differ in size";
+    if (corners[c] != obj.f[c]) return at + "corners differ from base_complex.obj";
+    for (size_t k = 0; k < n; ++k) {
+      const int a = sides[c][k];
+      if (a < 0 || a >= int(arcs.size())) return at + "bad arc";
+      const Arc& arc = arcs[size_t(a)];
+      const int from = corners[c][k], to = corners[c][(k + 1) % n];
+      if (forward[c][k] ? (arc.node0 != from || arc.node1 != to) : (arc.node0 != to || arc.node1 != from))
+        return at + "side " + std::to_string(k) + " does not join its corners";
+      if ((forward[c][k] ? arc.left : arc.right) != int(c)) return at + "not on the side its arc names";
+      if (across[c][k] != (forward[c][k] ? arc.right : arc.left)) return at + "wrong neighbour";
+    }
+    labelled += faces[c];
+  }
+  if (labelled != meshFaces) return "labels count " + std::to_string(labelled) + " faces";
+  for (const Arc& arc : arcs)
+    if ((arc.left < 0 || arc.right < 0) != (arc.candidate < 0)) return "an arc without a patch on a side";
+  return "";
+}
+
 } // namespace
+
+TEST(LayoutExport, LayoutJsonAgreesWithItselfAndWithTheBaseComplex) {
+  std::vector<std::pair<std::string, Mesh>> meshes;
+  meshes.emplace_back("torus with defects", makeTorusWithDefects());
+  meshes.emplace_back("spiral blob", makeSpiralBlob());
+  if (!qltest::meshDir().empty())
+    for (const char* name : {"/fandisk_quad.obj", "/open/inspired_mesh_quads_conjugate_open.obj"}) {
+      const std::string p = qltest::meshDir() + name;
+      if (std::filesystem::exists(p)) meshes.emplace_back(p, loadQuadMesh(p));
+    }
+  for (auto& [name, mesh] : meshes) {
+    LayoutPipeline pl(std::make_shared<Mesh>(mesh));
+    SolverOptions so;
+    so.nodeLimit = 2000;
+    LayoutSolution sol = pl.solve(1000, so);
+    ASSERT_NE(sol.best(), nullptr) << name;
+    std::ostringstream json;
+    writeLayoutJson(json, *sol.best());
+    EXPECT_EQ(checkLayoutJson(json.str(), baseComplexText(*sol.best()), int(mesh.n_faces())), "") << name;
+    EXPECT_NE(json.str().find("\"valid\": true"), std::string::npos) << name;
+  }
+  // The checker sees a wrong direction.
+  Layout L = baseComplex(makeSubdividedCube(2));
+  L.check.patches[0].forward[0] ^= 1;
+  std::ostringstream broken;
+  writeLayoutJson(broken, L.check);
+  EXPECT_NE(checkLayoutJson(broken.str(), baseComplexText(L.check), 24), "");
+}
