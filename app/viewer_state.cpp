@@ -199,6 +199,7 @@ std::string LayoutFile::toText() const {
   char frac[8];
   std::snprintf(frac, sizeof frac, "%03d", int(alphaMilli % 1000));
   o << frac << '\n';
+  o << "length " << toString(length) << '\n';
   o << fixingsText;
   if (!fixingsText.empty() && fixingsText.back() != '\n') o << '\n';
   o << "selection";
@@ -236,6 +237,14 @@ LayoutFile LayoutFile::fromText(const std::string& text) {
       std::string a;
       ls >> a;
       f.alphaMilli = parseAlphaMilli(a);
+    } else if (key == "length") {
+      std::string m;
+      ls >> m;
+      try {
+        f.length = parseLengthMode(m);
+      } catch (const InputError&) {
+        throw bad("length '" + m + "' is not one of edges, geometric");
+      }
     } else if (key == "in" || key == "out") {
       fixings << line << '\n';
     } else if (key == "selection") {

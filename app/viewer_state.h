@@ -87,12 +87,14 @@ private:
 //   quadlayout-layout 1
 //   mesh PATH            (or "default")
 //   alpha 1.5
+//   length geometric     (optional; edges when absent)
 //   in 3 17
 //   out 5
 //   selection 0 4 9 ...
 struct LayoutFile {
   std::string mesh;
   int64_t alphaMilli = 1000;
+  LengthMode length = LengthMode::Edges; // how the candidates' lengths were measured (--length)
   std::string fixingsText;    // the "in" and "out" lines (FixingsModel::toText)
   std::vector<int> selection; // candidate ids of the layout when it was saved (informative)
 

@@ -130,9 +130,13 @@ TEST(LayoutFile, RoundTripsMeshAlphaFixingsAndSelection) {
   f.alphaMilli = 2125;
   f.fixingsText = "in 3 17\nout 5\n";
   f.selection = {0, 4, 9};
+  f.length = ql::LengthMode::Geometric;
   ql::LayoutFile g = ql::LayoutFile::fromText(f.toText());
   EXPECT_EQ(g.mesh, f.mesh);
   EXPECT_EQ(g.alphaMilli, 2125);
+  EXPECT_EQ(g.length, ql::LengthMode::Geometric);
+  // Files written before the length line existed read as edge counts.
+  EXPECT_EQ(ql::LayoutFile::fromText("quadlayout-layout 1\nmesh a\n").length, ql::LengthMode::Edges);
   EXPECT_EQ(g.fixingsText, f.fixingsText);
   EXPECT_EQ(g.selection, f.selection);
 }
@@ -143,6 +147,7 @@ TEST(LayoutFile, RejectsOtherFiles) {
   EXPECT_THROW(ql::LayoutFile::fromText("quadlayout-layout 2\nmesh a\n"), ql::InputError);
   EXPECT_THROW(ql::LayoutFile::fromText("quadlayout-layout 1\nalpha 1\n"), ql::InputError) << "no mesh";
   EXPECT_THROW(ql::LayoutFile::fromText("quadlayout-layout 1\nmesh a\nalpha 0.5\n"), ql::InputError);
+  EXPECT_THROW(ql::LayoutFile::fromText("quadlayout-layout 1\nmesh a\nlength metres\n"), ql::InputError);
 }
 
 TEST(ViewerSettings, RoundTripAndMalformedLinesIgnored) {
