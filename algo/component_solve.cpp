@@ -133,7 +133,8 @@ SolverResult solveByComponents(const ComponentBlocks& blocks, const SolverOption
   }
 
   int64_t nodesLeft = options.nodeLimit;
-  bool stopped = false; // cancelled or infeasible: no further solves
+  bool stopped = false;  // cancelled or infeasible: no further solves
+  std::string cancelled; // when cancelled: which component and the solver's words
   auto solveComponent = [&](int k, int componentsToCome) {
     SolverOptions o = options;
     o.forceIn = userIn[k];
@@ -169,11 +170,19 @@ SolverResult solveByComponents(const ComponentBlocks& blocks, const SolverOption
 
     ComponentState& c = comp[k];
     c.solved = true;
-    if (r.status == SolverStatus::Infeasible || r.status == SolverStatus::Cancelled) {
+    if (r.status == SolverStatus::Cancelled) {
+      // Like a cancelled solve of one component: the best layout so far, with what is known of the gap.
+      if (!r.best.empty()) c.part = partOf(blocks, r.best, k);
+      c.ties = {c.part};
+      c.optimal = false;
+      c.gap = r.gap;
+      cancelled = label(k) + ": " + r.failure;
+      stopped = true;
+      return;
+    }
+    if (r.status == SolverStatus::Infeasible) {
       out.status = r.status;
-      if (r.status == SolverStatus::Cancelled) {
-        out.failure = label(k) + ": " + r.failure;
-      } else if (r.failure.rfind("candidate ", 0) == 0) {
+      if (r.failure.rfind("candidate ", 0) == 0) {
         out.failure = label(k) + ": " + r.failure; // a fixing's own contradiction: names only the user's ids
       } else {
         SolverOptions user;
@@ -214,7 +223,7 @@ SolverResult solveByComponents(const ComponentBlocks& blocks, const SolverOption
       solveComponent(again[i], int(again.size() - i));
     }
   }
-  if (stopped) {
+  if (stopped && cancelled.empty()) { // infeasible
     out.best.clear();
     return out;
   }
@@ -228,11 +237,23 @@ SolverResult solveByComponents(const ComponentBlocks& blocks, const SolverOption
     out.energy += blocks.weight[id];
   out.status = SolverStatus::Optimal;
   out.gap = 0;
+  int notSearched = 0;
   for (int k = 0; k < n; ++k) {
     if (comp[k].optimal) continue;
     out.status = SolverStatus::LimitReached;
     out.gap += comp[k].gap;
-    out.failure += (out.failure.empty() ? "" : "; ") + label(k) + ": " + comp[k].failure;
+    if (!comp[k].solved) {
+      ++notSearched;
+      continue;
+    }
+    if (cancelled.empty())
+      out.failure += (out.failure.empty() ? "" : "; ") + label(k) + ": " + comp[k].failure;
+  }
+  if (!cancelled.empty()) {
+    // The components after the cancelled one keep their base complex; their gap is not known.
+    out.status = SolverStatus::Cancelled;
+    out.failure = cancelled;
+    if (notSearched > 0) out.failure += "; " + std::to_string(notSearched) + " components not searched";
   }
   std::vector<std::vector<std::vector<int>>> ties(n);
   for (int k = 0; k < n; ++k)

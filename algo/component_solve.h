@@ -30,8 +30,9 @@ using WholeSolve = std::function<SolverResult(const SolverOptions&)>;
 // - best is the union of the components' best parts, energy its energy, gap the sum of their gaps;
 // - ties are the up to maxTies least (as ascending id lists) unions of the components' ties;
 // - the counters are sums, the cut pool the union, the steps each component's in turn (whole selections);
-// - status: Cancelled or Infeasible when one component is, LimitReached when one is not proved, else Optimal;
-//   failure names the component ("component 2 of 3 (face 120): ...").
+// - status: Infeasible when one component is (no best then), Cancelled when a component's search was (best is
+//   the layout so far, the components after it keep their background part), LimitReached when one is not proved,
+//   else Optimal; failure names the component ("component 2 of 3 (face 120): ...").
 // The user's fixings and initial cuts go to the component their candidates lie in. Progress reports count all
 // nodes so far; their bound and incumbent are those of the whole selection with the other components held.
 SolverResult solveByComponents(const ComponentBlocks& blocks, const SolverOptions& options, const WholeSolve& solve);

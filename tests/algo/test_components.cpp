@@ -195,7 +195,11 @@ TEST(Components, LimitsAreSharedAndDeterministic) {
   std::atomic<bool> cancel{true};
   SolverOptions c;
   c.cancel = &cancel;
-  EXPECT_EQ(pl.solve(1000, c).solver.status, SolverStatus::Cancelled);
+  const LayoutSolution stopped = pl.solve(1000, c);
+  EXPECT_EQ(stopped.solver.status, SolverStatus::Cancelled);
+  EXPECT_EQ(stopped.solver.failure.rfind("component 1 of 2 (face 0): cancelled", 0), 0u) << stopped.solver.failure;
+  ASSERT_NE(stopped.best(), nullptr) << "a cancelled solve keeps the layout so far";
+  EXPECT_TRUE(stopped.best()->valid);
 }
 
 TEST(Components, ClosedComponentWithoutIrregularVertexHasNoLayout) {
