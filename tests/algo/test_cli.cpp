@@ -365,8 +365,9 @@ TEST(Cli, SeveralComponentsAreLaidOutOrNamedWhenTheyCannotBe) {
   EXPECT_NE(r.out.find("\"genus\": 1"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"optimal\": true"), std::string::npos) << r.out;
   EXPECT_TRUE(fs::exists(out / "base_complex.obj"));
-  if (std::system("command -v glpsol >/dev/null 2>&1") == 0)
+  if (std::system("command -v glpsol >/dev/null 2>&1") == 0) {
     EXPECT_DOUBLE_EQ(glpsolEnergy(out / "bip.lp", tmp), layoutEnergy(r.out));
+  }
 
   ql::TorusOptions regular;
   regular.defectPairs = 0;
