@@ -71,7 +71,8 @@ struct ComponentState {
   std::vector<int> part;              // its candidates in the current selection
   std::vector<std::vector<int>> ties; // its parts of the equal-optimal selections (part first)
   bool hasCandidates = false;
-  bool solved = false; // solved at least once
+  bool validPart = false; // `part` is a quad layout of the component
+  bool solved = false;    // solved at least once
   bool optimal = false;
   int64_t gap = 0;
   std::string failure; // when not optimal
@@ -100,7 +101,15 @@ SolverResult solveByComponents(const ComponentBlocks& blocks, const SolverOption
     comp[k].part = partOf(blocks, blocks.background, k);
     comp[k].ties = {comp[k].part};
     comp[k].optimal = !comp[k].hasCandidates; // nothing to choose
+    comp[k].validPart = blocks.backgroundValid.empty() || blocks.backgroundValid[k];
   }
+  for (int k = 0; k < n; ++k)
+    if (!comp[k].hasCandidates && !comp[k].validPart) {
+      SolverResult none;
+      none.failure = label(k) + " has no candidate and is no quad layout as it is (a boundary loop without a "
+                                "corner, say)";
+      return none; // Infeasible
+    }
   std::vector<std::vector<int>> userIn(n), userOut(n);
   for (int id : options.forceIn)
     if (id >= 0 && id < numCandidates) userIn[blocks.ofCandidate[id]].push_back(id);
@@ -145,7 +154,8 @@ SolverResult solveByComponents(const ComponentBlocks& blocks, const SolverOption
     std::vector<const std::vector<int>*> parts(n);
     for (int j = 0; j < n; ++j)
       parts[j] = &comp[j].part;
-    o.incumbent = unionOf(parts); // the solver drops it when it breaks the user's fixings
+    o.incumbent.clear();
+    if (comp[k].validPart) o.incumbent = unionOf(parts); // the solver drops it when it breaks the user's fixings
     if (options.timeLimitSeconds >= 0) o.timeLimitSeconds = std::max(0.0, secondsLeft() / componentsToCome);
     if (options.nodeLimit >= 0) o.nodeLimit = nodesLeft / componentsToCome;
     o.maxRecordedSteps = std::max<int64_t>(0, options.maxRecordedSteps - int64_t(out.steps.size()));
@@ -157,7 +167,7 @@ SolverResult solveByComponents(const ComponentBlocks& blocks, const SolverOption
         options.progress(q);
       };
 
-    SolverResult r = solve(o);
+    SolverResult r = solve(o, k);
     out.relaxations += r.relaxations;
     out.nodes += r.nodes;
     out.validityChecks += r.validityChecks;
@@ -172,7 +182,10 @@ SolverResult solveByComponents(const ComponentBlocks& blocks, const SolverOption
     c.solved = true;
     if (r.status == SolverStatus::Cancelled) {
       // Like a cancelled solve of one component: the best layout so far, with what is known of the gap.
-      if (!r.best.empty()) c.part = partOf(blocks, r.best, k);
+      if (!r.best.empty()) {
+        c.part = partOf(blocks, r.best, k);
+        c.validPart = true;
+      }
       c.ties = {c.part};
       c.optimal = false;
       c.gap = r.gap;
@@ -195,6 +208,7 @@ SolverResult solveByComponents(const ComponentBlocks& blocks, const SolverOption
     }
     if (!r.best.empty()) {
       c.part = partOf(blocks, r.best, k);
+      c.validPart = true;
       c.ties.clear();
       for (const auto& t : r.ties)
         c.ties.push_back(partOf(blocks, t, k));
@@ -246,8 +260,7 @@ SolverResult solveByComponents(const ComponentBlocks& blocks, const SolverOption
       ++notSearched;
       continue;
     }
-    if (cancelled.empty())
-      out.failure += (out.failure.empty() ? "" : "; ") + label(k) + ": " + comp[k].failure;
+    if (cancelled.empty()) out.failure += (out.failure.empty() ? "" : "; ") + label(k) + ": " + comp[k].failure;
   }
   if (!cancelled.empty()) {
     // The components after the cancelled one keep their base complex; their gap is not known.
@@ -255,6 +268,14 @@ SolverResult solveByComponents(const ComponentBlocks& blocks, const SolverOption
     out.failure = cancelled;
     if (notSearched > 0) out.failure += "; " + std::to_string(notSearched) + " components not searched";
   }
+  for (int k = 0; k < n; ++k)
+    if (!comp[k].validPart) {
+      // No layout of this component is known, so none of the mesh.
+      out.best.clear();
+      out.energy = 0;
+      out.gap = 0;
+      return out;
+    }
   std::vector<std::vector<std::vector<int>>> ties(n);
   for (int k = 0; k < n; ++k)
     ties[k] = comp[k].ties;

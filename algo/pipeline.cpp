@@ -7,6 +7,7 @@
 #include "algo/candidate_lengths.h"
 #include "algo/component_solve.h"
 #include "algo/error.h"
+#include "algo/layout_components.h"
 
 namespace ql {
 
@@ -43,9 +44,12 @@ LayoutPipeline::LayoutPipeline(std::shared_ptr<const Mesh> mesh, const Candidate
   boundaryPorts_ = ql::boundaryPorts(candidates_, int(topo_.ports.size()));
   // On a closed mesh the base complex is always a quad layout (ALGORITHM.md 3). On an open one it need not be (an
   // annulus without corners is one patch), so it is checked once.
+  initialValidByComponent_.assign(topo_.components, 1);
   if (topo_.boundaryLoops > 0) {
-    const ArrangementOptions fast{false, false, false};
-    initialValid_ = checkLayout(*mesh_, topo_, candidates_, initialSelection_, fast).valid;
+    const ArrangementOptions fast{false, false, topo_.components > 1};
+    const LayoutCheck check = checkLayout(*mesh_, topo_, candidates_, initialSelection_, fast);
+    initialValid_ = check.valid;
+    if (topo_.components > 1) initialValidByComponent_ = validComponents(check, topo_, candidates_);
   }
 }
 
@@ -72,7 +76,7 @@ void dropGadgetEdges(const BoundaryPorts& bp, SolverResult& r) {
 
 } // namespace
 
-SolverResult LayoutPipeline::solveWhole(int64_t alphaMilli, const SolverOptions& optionsIn) const {
+SolverResult LayoutPipeline::solveWhole(int64_t alphaMilli, const SolverOptions& optionsIn, int component) const {
   SolverOptions options = optionsIn;
   const int numCandidates = int(candidates_.candidates.size());
   if (boundaryPorts_.active()) {
@@ -95,12 +99,56 @@ SolverResult LayoutPipeline::solveWhole(int64_t alphaMilli, const SolverOptions&
                             : checkLayout(*mesh_, topo_, candidates_, matching, fast);
     SelectionCheck out;
     out.valid = check.valid;
-    for (const LayoutDefect& d : check.defects) out.cuts.push_back(d.cut);
+    if (component < 0 || check.valid) {
+      for (const LayoutDefect& d : check.defects) out.cuts.push_back(d.cut);
+      return out;
+    }
+    // Only this component is searched: the others' defects are not its concern. The held parts never overlap
+    // (heldSelection), so an overlap is this component's; were it another's, nothing here would have been traced
+    // and the selection stays invalid (a plain no-good).
+    out.valid = !check.defects.empty();
+    for (const LayoutDefect& d : check.defects) {
+      const bool mine = defectComponent(check, topo_, candidates_, d) == component;
+      if (mine) out.cuts.push_back(d.cut);
+      if (mine || d.kind == LayoutDefect::Overlap) out.valid = false;
+    }
     return out;
   };
   SolverResult r = solveLayout(problem(alphaMilli), oracle, options);
   dropGadgetEdges(boundaryPorts_, r);
   return r;
+}
+
+void LayoutPipeline::heldSelection(const std::vector<int>& incumbent, std::vector<int>& held,
+                                   std::vector<char>& valid) const {
+  std::vector<int> cover(topo_.ports.size(), 0);
+  for (int id : incumbent) {
+    const Candidate& c = candidates_.candidates[id];
+    ++cover[c.port0];
+    if (c.port1 >= 0) ++cover[c.port1];
+  }
+  for (int k : cover)
+    if (k != 1) throw InputError("incumbent: its candidates do not cover every port exactly once");
+  // The incumbent's part of each component is held while another is searched, but never one that overlaps
+  // itself: an arrangement with an overlap traces nothing, so no other component could be judged. Such a part is
+  // replaced by the base complex's.
+  const ArrangementOptions defectsOnly{false, false, true};
+  held = incumbent;
+  LayoutCheck check = checkLayout(*mesh_, topo_, candidates_, held, defectsOnly);
+  std::vector<char> overlapping(topo_.components, 0);
+  for (const LayoutDefect& d : check.defects)
+    if (d.kind == LayoutDefect::Overlap) overlapping[defectComponent(check, topo_, candidates_, d)] = 1;
+  if (std::find(overlapping.begin(), overlapping.end(), 1) != overlapping.end()) {
+    auto componentOf = [&](int id) { return topo_.vertexComponent(candidates_.candidates[id].vertex0); };
+    held.clear();
+    for (int id : incumbent)
+      if (!overlapping[componentOf(id)]) held.push_back(id);
+    for (int id : initialSelection_)
+      if (overlapping[componentOf(id)]) held.push_back(id);
+    std::sort(held.begin(), held.end());
+    check = checkLayout(*mesh_, topo_, candidates_, held, defectsOnly);
+  }
+  valid = validComponents(check, topo_, candidates_);
 }
 
 int LayoutPipeline::componentWithoutPorts() const {
@@ -145,12 +193,14 @@ LayoutSolution LayoutPipeline::solve(int64_t alphaMilli, const SolverOptions& op
                          " (face " + std::to_string(topo_.componentFirstFace[bare]) +
                          ") has no irregular vertex: it stays one patch that is not a disk, so the mesh has no quad "
                          "layout";
-  } else if (topo_.components > 1 && initialValid_) {
-    // One component at a time, the others held at a valid selection (component_solve.h).
+  } else if (topo_.components > 1) {
+    // One component at a time, the others held (component_solve.h).
     ComponentBlocks blocks;
     blocks.count = topo_.components;
     blocks.firstFace = topo_.componentFirstFace;
-    blocks.background = userIncumbent ? options.incumbent : initialSelection_;
+    blocks.background = initialSelection_;
+    blocks.backgroundValid = initialValidByComponent_;
+    if (userIncumbent) heldSelection(options.incumbent, blocks.background, blocks.backgroundValid);
     const LayoutProblem whole = problem(alphaMilli);
     for (const Candidate& c : candidates_.candidates) {
       blocks.ofCandidate.push_back(topo_.vertexComponent(c.vertex0));
@@ -164,8 +214,9 @@ LayoutSolution LayoutPipeline::solve(int64_t alphaMilli, const SolverOptions& op
           throw InputError(std::string(ids == &options.incumbent ? "incumbent" : "fixing") + " names candidate " +
                            std::to_string(id) + ", which does not exist (the mesh has " +
                            std::to_string(numCandidates) + " candidates)");
-    sol.solver = solveByComponents(blocks, options,
-                                   [&](const SolverOptions& o) { return solveWhole(alphaMilli, o); });
+    sol.solver = solveByComponents(blocks, options, [&](const SolverOptions& o, int component) {
+      return solveWhole(alphaMilli, o, component);
+    });
   } else {
     sol.solver = solveWhole(alphaMilli, options);
   }

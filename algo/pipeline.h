@@ -54,15 +54,19 @@ public:
   LayoutProblem problem(int64_t alphaMilli) const;
   const BoundaryPorts& boundaryPorts() const { return boundaryPorts_; }
   // Solves for alpha (thousandths) with the given options (incumbent and overlap cuts are added here). A mesh of
-  // several components is solved one component at a time (component_solve.h) when its base complex is valid.
+  // several components is solved one component at a time (component_solve.h).
   // Const and thread-compatible: several solves may run on one pipeline from different threads.
   LayoutSolution solve(int64_t alphaMilli, const SolverOptions& options) const;
   // Full arrangement (geometry and labels) of any selection, e.g. a solver step for display.
   LayoutCheck arrangement(const std::vector<int>& selection, bool withLabels = true) const;
 
 private:
-  // One solve of the whole mesh; the result names candidates only (the gadget's edges dropped).
-  SolverResult solveWhole(int64_t alphaMilli, const SolverOptions& options) const;
+  // One solve of the whole mesh; the result names candidates only (the gadget's edges dropped). With component >= 0
+  // the oracle judges that component only (the others are held by the fixings; their defects are ignored).
+  SolverResult solveWhole(int64_t alphaMilli, const SolverOptions& options, int component = -1) const;
+  // What a several-component solve holds from a user's incumbent (which must cover every port once): its parts,
+  // except those that overlap themselves, which become the base complex's; and which parts are quad layouts.
+  void heldSelection(const std::vector<int>& incumbent, std::vector<int>& held, std::vector<char>& valid) const;
   // A closed component without ports (a torus of regular quads, which has no quad layout), or -1.
   int componentWithoutPorts() const;
 
@@ -75,6 +79,7 @@ private:
   std::vector<int> initialSelection_;
   BoundaryPorts boundaryPorts_;
   bool initialValid_ = true;
+  std::vector<char> initialValidByComponent_; // per component: the base complex is a quad layout there
   StageTimings timings_;
 };
 

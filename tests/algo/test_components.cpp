@@ -8,6 +8,7 @@
 
 #include "algo/arrangement.h"
 #include "algo/generators.h"
+#include "algo/layout_components.h"
 #include "algo/mesh_io.h"
 #include "algo/pipeline.h"
 #include "test_helpers.h"
@@ -267,4 +268,125 @@ TEST(Components, RealMeshesSideBySideAreSolvedOneByOne) {
   EXPECT_LE(s.solver.nodes, 2 * nodes + 1000);
   ASSERT_NE(s.best(), nullptr);
   EXPECT_TRUE(s.best()->valid);
+}
+
+namespace {
+
+// Whether an arrangement reports an overlap (then nothing was traced).
+bool hasOverlap(const LayoutCheck& lc) {
+  for (const LayoutDefect& d : lc.defects)
+    if (d.kind == LayoutDefect::Overlap) return true;
+  return false;
+}
+
+// Two tori side by side and each alone; the union keeps each part's candidates in order (checked), so candidate
+// i of the second torus is candidate i + (the first's count) of the union.
+struct TwoTori {
+  Mesh a = torus(3), b = torus(4);
+  LayoutPipeline whole{std::make_shared<Mesh>(disjointUnion({a, b}))};
+  LayoutPipeline first{std::make_shared<Mesh>(a)}, second{std::make_shared<Mesh>(b)};
+  int offset = int(first.candidates().candidates.size());
+};
+
+} // namespace
+
+// validComponents says which components a selection lays out: the same as each part's own arrangement says.
+TEST(Components, ValidComponentsAgreeWithEachPartAlone) {
+  TwoTori t;
+  const auto& all = t.whole.candidates().candidates;
+  ASSERT_EQ(int(all.size()), t.offset + int(t.second.candidates().candidates.size()));
+  for (const Candidate& c : all) {
+    const bool inFirst = c.id < t.offset;
+    const Candidate& d =
+        inFirst ? t.first.candidates().candidates[c.id] : t.second.candidates().candidates[c.id - t.offset];
+    ASSERT_EQ(c.X, d.X);
+    ASSERT_EQ(c.Y, d.Y);
+    ASSERT_EQ(c.vertex0, d.vertex0 + (inFirst ? 0 : int(t.a.n_vertices())));
+  }
+  SolverOptions o;
+  o.recordSteps = true;
+  o.nodeLimit = 400;
+  o.improveEvery = 0;
+  const SolverResult r = jointSolve(t.whole, o);
+  const ArrangementOptions defects{false, false, true};
+  // The steps' selections, and each with one part swapped for the base complex's (mostly one valid part).
+  std::vector<std::vector<int>> selections;
+  const std::vector<int>& base = t.whole.initialSelection();
+  for (const SolverStep& step : r.steps) {
+    if (step.fractional) continue;
+    selections.push_back(step.selection);
+    for (int keepFirst : {0, 1}) {
+      std::vector<int> mix;
+      for (int id : step.selection)
+        if ((id < t.offset) == bool(keepFirst)) mix.push_back(id);
+      for (int id : base)
+        if ((id < t.offset) != bool(keepFirst)) mix.push_back(id);
+      std::sort(mix.begin(), mix.end());
+      selections.push_back(mix);
+    }
+  }
+  int mixed = 0, checked = 0;
+  for (const std::vector<int>& selection : selections) {
+    std::vector<int> inFirst, inSecond;
+    for (int id : selection)
+      (id < t.offset ? inFirst : inSecond).push_back(id < t.offset ? id : id - t.offset);
+    const LayoutCheck lc = checkLayout(t.whole.mesh(), t.whole.topology(), t.whole.candidates(), selection, defects);
+    const std::vector<char> v = validComponents(lc, t.whole.topology(), t.whole.candidates());
+    const bool firstOk = checkLayout(t.first.mesh(), t.first.topology(), t.first.candidates(), inFirst, defects).valid;
+    const bool secondOk =
+        checkLayout(t.second.mesh(), t.second.topology(), t.second.candidates(), inSecond, defects).valid;
+    ASSERT_EQ(v.size(), 2u);
+    if (hasOverlap(lc)) {
+      EXPECT_FALSE(v[0] || v[1]) << "with an overlap no component is known to be valid";
+    } else {
+      EXPECT_EQ(bool(v[0]), firstOk);
+      EXPECT_EQ(bool(v[1]), secondOk);
+      mixed += firstOk != secondOk;
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 20);
+  EXPECT_GT(mixed, 10) << "few selections lay out one torus but not the other: the test saw little";
+}
+
+// A held part that is no layout: the other component is still judged on its own, and the held one is searched
+// without an incumbent. The optimum is the same.
+TEST(Components, HeldPartsThatAreNoLayoutDoNotHideTheOthers) {
+  TwoTori t;
+  SolverOptions o;
+  o.recordSteps = true;
+  o.nodeLimit = 400;
+  o.improveEvery = 0;
+  const SolverResult r = jointSolve(t.whole, o);
+  const ArrangementOptions defects{false, false, true};
+  std::vector<int> badSecond;
+  for (const SolverStep& step : r.steps) {
+    if (step.fractional) continue;
+    std::vector<int> inSecond;
+    for (int id : step.selection)
+      if (id >= t.offset) inSecond.push_back(id - t.offset);
+    const LayoutCheck lc = checkLayout(t.second.mesh(), t.second.topology(), t.second.candidates(), inSecond, defects);
+    if (lc.valid || hasOverlap(lc)) continue;
+    for (int id : inSecond)
+      badSecond.push_back(id + t.offset);
+    break;
+  }
+  ASSERT_FALSE(badSecond.empty());
+  std::vector<int> incumbent = badSecond;
+  for (int id : t.whole.initialSelection())
+    if (id < t.offset) incumbent.push_back(id);
+  std::sort(incumbent.begin(), incumbent.end());
+  SolverOptions from;
+  from.incumbent = incumbent;
+  const LayoutSolution held = t.whole.solve(1000, from);
+  const LayoutSolution plain = t.whole.solve(1000, SolverOptions());
+  ASSERT_EQ(plain.solver.status, SolverStatus::Optimal);
+  ASSERT_EQ(held.solver.status, SolverStatus::Optimal) << held.solver.failure;
+  EXPECT_EQ(held.solver.energy, plain.solver.energy);
+  ASSERT_NE(held.best(), nullptr);
+  EXPECT_TRUE(held.best()->valid);
+  // An incumbent that does not cover every port is an input error.
+  SolverOptions partial;
+  partial.incumbent = badSecond;
+  EXPECT_THROW(t.whole.solve(1000, partial), InputError);
 }
