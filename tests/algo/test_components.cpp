@@ -286,6 +286,14 @@ struct TwoTori {
   LayoutPipeline whole{std::make_shared<Mesh>(disjointUnion({a, b}))};
   LayoutPipeline first{std::make_shared<Mesh>(a)}, second{std::make_shared<Mesh>(b)};
   int offset = int(first.candidates().candidates.size());
+  // 400 nodes of one search over both, every step recorded: selections that are no layout of either torus.
+  SolverResult recordedSteps() const {
+    SolverOptions o;
+    o.recordSteps = true;
+    o.nodeLimit = 400;
+    o.improveEvery = 0;
+    return jointSolve(whole, o);
+  }
 };
 
 } // namespace
@@ -303,11 +311,7 @@ TEST(Components, ValidComponentsAgreeWithEachPartAlone) {
     ASSERT_EQ(c.Y, d.Y);
     ASSERT_EQ(c.vertex0, d.vertex0 + (inFirst ? 0 : int(t.a.n_vertices())));
   }
-  SolverOptions o;
-  o.recordSteps = true;
-  o.nodeLimit = 400;
-  o.improveEvery = 0;
-  const SolverResult r = jointSolve(t.whole, o);
+  const SolverResult r = t.recordedSteps();
   const ArrangementOptions defects{false, false, true};
   // The steps' selections, and each with one part swapped for the base complex's (mostly one valid part).
   std::vector<std::vector<int>> selections;
@@ -353,11 +357,7 @@ TEST(Components, ValidComponentsAgreeWithEachPartAlone) {
 // without an incumbent. The optimum is the same.
 TEST(Components, HeldPartsThatAreNoLayoutDoNotHideTheOthers) {
   TwoTori t;
-  SolverOptions o;
-  o.recordSteps = true;
-  o.nodeLimit = 400;
-  o.improveEvery = 0;
-  const SolverResult r = jointSolve(t.whole, o);
+  const SolverResult r = t.recordedSteps();
   const ArrangementOptions defects{false, false, true};
   std::vector<int> badSecond;
   for (const SolverStep& step : r.steps) {
