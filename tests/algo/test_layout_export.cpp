@@ -139,6 +139,17 @@ std::string checkBaseComplexText(const std::string& text, const Mesh& mesh) {
   return "";
 }
 
+// The named meshes of the real meshes folder that are there (none when it is absent), with their paths.
+std::vector<std::pair<std::string, Mesh>> withRealMeshes(const std::vector<std::string>& names) {
+  std::vector<std::pair<std::string, Mesh>> meshes;
+  if (qltest::meshDir().empty()) return meshes;
+  for (const std::string& name : names) {
+    const std::string p = qltest::meshDir() + "/" + name;
+    if (std::filesystem::exists(p)) meshes.emplace_back(p, loadQuadMesh(p));
+  }
+  return meshes;
+}
+
 struct Layout {
   QuadTopology topo;
   CandidateSet set;
@@ -185,12 +196,8 @@ TEST(LayoutExport, BaseComplexObjOfRealMeshesIsAClosedQuadMesh) {
 
 // Optimal layouts use candidates with Y >= 1 (face pieces, crossings inside faces and on edges).
 TEST(LayoutExport, SolvedLayoutsAreClosedQuadMeshes) {
-  std::vector<std::pair<std::string, Mesh>> meshes;
-  meshes.emplace_back("torus with defects", makeTorusWithDefects());
-  if (!qltest::meshDir().empty()) {
-    std::string p = qltest::meshDir() + "/fandisk_qf_1k.obj";
-    if (std::filesystem::exists(p)) meshes.emplace_back(p, loadQuadMesh(p));
-  }
+  std::vector<std::pair<std::string, Mesh>> meshes = withRealMeshes({"fandisk_qf_1k.obj"});
+  meshes.emplace(meshes.begin(), "torus with defects", makeTorusWithDefects());
   for (auto& [name, mesh] : meshes) {
     LayoutPipeline pl(std::make_shared<Mesh>(mesh));
     SolverOptions so;
@@ -375,14 +382,10 @@ std::string checkLayoutJson(const std::string& json, const std::string& baseComp
 } // namespace
 
 TEST(LayoutExport, LayoutJsonAgreesWithItselfAndWithTheBaseComplex) {
-  std::vector<std::pair<std::string, Mesh>> meshes;
-  meshes.emplace_back("torus with defects", makeTorusWithDefects());
-  meshes.emplace_back("spiral blob", makeSpiralBlob());
-  if (!qltest::meshDir().empty())
-    for (const char* name : {"/fandisk_quad.obj", "/open/inspired_mesh_quads_conjugate_open.obj"}) {
-      const std::string p = qltest::meshDir() + name;
-      if (std::filesystem::exists(p)) meshes.emplace_back(p, loadQuadMesh(p));
-    }
+  std::vector<std::pair<std::string, Mesh>> meshes =
+      withRealMeshes({"fandisk_quad.obj", "open/inspired_mesh_quads_conjugate_open.obj"});
+  meshes.emplace(meshes.begin(), "torus with defects", makeTorusWithDefects());
+  meshes.emplace(meshes.begin() + 1, "spiral blob", makeSpiralBlob());
   for (auto& [name, mesh] : meshes) {
     LayoutPipeline pl(std::make_shared<Mesh>(mesh));
     SolverOptions so;
