@@ -219,10 +219,14 @@ SolverResult solveByComponents(const ComponentBlocks& blocks, const SolverOption
     c.failure = r.failure;
   };
 
-  // Round 1: every component with candidates, in order.
-  std::vector<int> todo;
+  // Round 1: every component with candidates, the fewest candidates first: small ones mostly finish well inside
+  // their share of a limit and leave the rest to the large ones.
+  std::vector<int> todo, candidatesIn(n, 0);
+  for (int id = 0; id < numCandidates; ++id)
+    ++candidatesIn[blocks.ofCandidate[id]];
   for (int k = 0; k < n; ++k)
     if (comp[k].hasCandidates) todo.push_back(k);
+  std::stable_sort(todo.begin(), todo.end(), [&](int a, int b) { return candidatesIn[a] < candidatesIn[b]; });
   for (size_t i = 0; i < todo.size() && !stopped; ++i)
     solveComponent(todo[i], int(todo.size() - i));
   // Round 2: what a limit left unproved, with what is left of the limit and the cuts found so far.

@@ -27,7 +27,7 @@ struct ComponentBlocks {
 // component, whose candidates are free while the fixings hold the others; the result names candidates only.
 using WholeSolve = std::function<SolverResult(const SolverOptions&, int component)>;
 
-// Solves component by component with `solve`, in component order, then once more for those not proved optimal
+// Solves component by component with `solve`, the fewest candidates first, then once more for those not proved optimal
 // while a time or node limit leaves room. A limit is shared out: each component gets what is left divided by the
 // components still to come. The result reads as one solve of the whole mesh:
 // - best is the union of the components' best parts (empty while one component has no valid part), energy its
