@@ -11,6 +11,7 @@
 #include "algo/layout_components.h"
 #include "algo/mesh_io.h"
 #include "algo/pipeline.h"
+#include "polyominoes.h"
 #include "test_helpers.h"
 
 using namespace ql;
@@ -216,19 +217,8 @@ TEST(Components, ClosedComponentWithoutIrregularVertexHasNoLayout) {
 
 // An open component (an L of unit cells) next to a closed one.
 TEST(Components, OpenAndClosedComponentsTogether) {
-  Mesh ell;
-  std::vector<Mesh::VertexHandle> v;
-  auto at = [&](int x, int y) { return ell.add_vertex(Mesh::Point(x, y, 0)); };
   // 3 x 3 cells without the top right 2 x 2.
-  std::map<std::pair<int, int>, Mesh::VertexHandle> vertex;
-  auto vtx = [&](int x, int y) {
-    auto it = vertex.find({x, y});
-    return it != vertex.end() ? it->second : (vertex[{x, y}] = at(x, y));
-  };
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      if (i == 0 || j == 0)
-        ell.add_face(std::vector<Mesh::VertexHandle>{vtx(i, j), vtx(i + 1, j), vtx(i + 1, j + 1), vtx(i, j + 1)});
+  const Mesh ell = qltest::gridMesh({{0, 0}, {1, 0}, {2, 0}, {0, 1}, {0, 2}});
   const Mesh cube = makeSubdividedCube(2);
   LayoutPipeline alone(std::make_shared<Mesh>(ell)), cubeAlone(std::make_shared<Mesh>(cube));
   LayoutPipeline both(std::make_shared<Mesh>(disjointUnion({cube, ell})));
@@ -389,4 +379,47 @@ TEST(Components, HeldPartsThatAreNoLayoutDoNotHideTheOthers) {
   SolverOptions partial;
   partial.incumbent = badSecond;
   EXPECT_THROW(t.whole.solve(1000, partial), InputError);
+}
+
+// Pairs of random polyominoes (open, often with several equal-optimal layouts) side by side: the energy is the sum
+// of their own, and the ties are exactly the pairs of their own ties, in ascending order.
+TEST(Components, RandomPolyominoPairsHaveThePairsOfTheirTies) {
+  std::mt19937 rng(20261213);
+  int pairs = 0, withTies = 0;
+  const int K = 64;
+  while (pairs < 100) {
+    const std::set<qltest::Cell> a = qltest::randomPolyomino(rng), b = qltest::randomPolyomino(rng);
+    if (a.empty() || b.empty()) continue;
+    ++pairs;
+    const Mesh ma = qltest::gridMesh(a), mb = qltest::gridMesh(b);
+    LayoutPipeline pa(std::make_shared<Mesh>(ma)), pb(std::make_shared<Mesh>(mb));
+    LayoutPipeline both(std::make_shared<Mesh>(disjointUnion({ma, mb})));
+    ASSERT_EQ(both.topology().components, 2);
+    SolverOptions o;
+    o.maxTies = K;
+    const SolverResult ra = pa.solve(1000, o).solver, rb = pb.solve(1000, o).solver;
+    const SolverResult r = both.solve(1000, o).solver;
+    ASSERT_EQ(ra.status, SolverStatus::Optimal);
+    ASSERT_EQ(rb.status, SolverStatus::Optimal);
+    ASSERT_EQ(r.status, SolverStatus::Optimal) << "pair " << pairs << ": " << r.failure;
+    EXPECT_EQ(r.energy, ra.energy + rb.energy) << "pair " << pairs;
+    if (int(ra.ties.size()) == K || int(rb.ties.size()) == K) continue; // their own lists may be cut short
+    // The union keeps each part's candidates in order: b's ids follow a's.
+    const int offset = int(pa.candidates().candidates.size());
+    ASSERT_EQ(int(both.candidates().candidates.size()), offset + int(pb.candidates().candidates.size()));
+    std::vector<std::vector<int>> expected;
+    for (const auto& ta : ra.ties)
+      for (const auto& tb : rb.ties) {
+        std::vector<int> t = ta;
+        for (int id : tb)
+          t.push_back(id + offset);
+        expected.push_back(t);
+      }
+    std::sort(expected.begin(), expected.end());
+    if (int(expected.size()) > K) expected.resize(K);
+    EXPECT_EQ(r.ties, expected) << "pair " << pairs;
+    EXPECT_EQ(r.best, expected.front()) << "pair " << pairs;
+    withTies += expected.size() > 1;
+  }
+  EXPECT_GT(withTies, 3) << "few pairs had equal-optimal layouts: the tie check saw little";
 }
