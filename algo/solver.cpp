@@ -2,6 +2,7 @@
 #include "algo/solver.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "algo/error.h"
 #include "algo/solver_internal.h"
@@ -71,6 +72,12 @@ bool normalizeCut(SelectionCut& cut) {
   for (int s : cut.S)
     if (std::binary_search(cut.C.begin(), cut.C.end(), s)) return false;
   return true;
+}
+
+std::string secondsText(double seconds) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", seconds);
+  return buf;
 }
 
 std::string idList(const std::vector<int>& ids) {

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "algo/error.h"
+#include "algo/json_writer.h"
 #include "algo/matching.h"
 #include "algo/solver.h"
 #include "algo/solver_internal.h"
@@ -909,17 +910,17 @@ void BranchAndBound::finish(Stop stop) {
     result_.status = stop == Stop::Cancel ? SolverStatus::Cancelled : SolverStatus::LimitReached;
     const int64_t least = heap_.front().bound;
     std::string why = stop == Stop::Cancel ? "cancelled"
-                      : stop == Stop::Time   ? "time limit of " + std::to_string(options_.timeLimitSeconds) + " s reached"
+                      : stop == Stop::Time   ? "time limit of " + secondsText(options_.timeLimitSeconds) + " s reached"
                       : stop == Stop::Memory ? "memory limit of " + std::to_string(options_.memoryLimitMB) +
                                                    " MB for the open nodes reached"
                                              : "node limit of " + std::to_string(options_.nodeLimit) + " reached";
-    why += " after " + std::to_string(result_.nodes) + " nodes, least open bound " + std::to_string(least);
+    why += " after " + std::to_string(result_.nodes) + " nodes, least open bound " + JsonWriter::milliText(least);
     if (haveIncumbent_) {
       result_.best = incumbent_;
       result_.energy = incumbentEnergy_;
       result_.ties = {incumbent_};
       result_.gap = incumbentEnergy_ - least;
-      why += ", incumbent " + std::to_string(incumbentEnergy_);
+      why += ", incumbent " + JsonWriter::milliText(incumbentEnergy_);
     } else {
       why += ", no valid selection found";
     }

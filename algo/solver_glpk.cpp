@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "algo/error.h"
+#include "algo/json_writer.h"
 #include "algo/matching.h"
 #include "algo/solver.h"
 #include "algo/solver_internal.h"
@@ -263,15 +264,15 @@ SolverResult solveGlpkNoGood(const LayoutProblem& problem, const SelectionOracle
     std::string why = cancelled ? "cancelled"
                       : stop == BipOutcome::NodeLimit
                           ? "limit of " + std::to_string(options.nodeLimit) + " BIP solves reached"
-                          : "time limit of " + std::to_string(options.timeLimitSeconds) + " s reached";
+                          : "time limit of " + secondsText(options.timeLimitSeconds) + " s reached";
     why += " after " + std::to_string(result.nodes) + " BIP solves";
-    why += ", lower bound " + std::to_string(lowerBound);
+    why += ", lower bound " + JsonWriter::milliText(lowerBound);
     if (haveIncumbent) {
       result.best = incumbent;
       result.energy = incumbentEnergy;
       result.ties = {incumbent};
       result.gap = incumbentEnergy - lowerBound;
-      why += ", incumbent " + std::to_string(incumbentEnergy);
+      why += ", incumbent " + JsonWriter::milliText(incumbentEnergy);
     } else {
       why += ", no valid selection found";
     }

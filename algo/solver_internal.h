@@ -18,6 +18,9 @@ void validateInput(const LayoutProblem& problem, const SolverOptions& options);
 // Sorted, duplicate-free copy of a cut; returns false when S and C share a candidate (never violated).
 bool normalizeCut(SelectionCut& cut);
 
+// Seconds for messages, with up to 4 significant digits: "60", "9.88", "0.25".
+std::string secondsText(double seconds);
+
 // "{1, 4, 7}" for messages.
 std::string idList(const std::vector<int>& ids);
 

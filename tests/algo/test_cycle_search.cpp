@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <chrono>
 #include <thread>
@@ -240,7 +241,9 @@ TEST(CycleSearch, ImprovesTheIncumbentWhenTheSearchStopsAtANodeLimit) {
   EXPECT_GE(res.improvements, 1);
   EXPECT_EQ(res.improvements, std::count_if(res.steps.begin(), res.steps.end(),
                                             [](const ql::SolverStep& st) { return st.fromSearch; }));
-  EXPECT_EQ(res.gap, res.energy - std::stoll(res.failure.substr(res.failure.find("least open bound ") + 17)));
+  // The failure text gives the bound in energy units (weights are thousandths).
+  const double bound = std::stod(res.failure.substr(res.failure.find("least open bound ") + 17));
+  EXPECT_EQ(res.gap, res.energy - std::llround(bound * 1000));
   o.improveEvery = 0;
   auto plain = ql::solveLayout(p, oracle, o);
   ASSERT_EQ(plain.status, SolverStatus::LimitReached);
