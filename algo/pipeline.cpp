@@ -195,6 +195,14 @@ LayoutSolution LayoutPipeline::solve(int64_t alphaMilli, const SolverOptions& op
                          "layout";
   } else if (topo_.components > 1) {
     // One component at a time, the others held (component_solve.h).
+    // The ids are checked here: the components' solves see only their own share of them.
+    const int numCandidates = int(candidates_.candidates.size());
+    for (const auto* ids : {&options.forceIn, &options.forceOut, &options.incumbent})
+      for (int id : *ids)
+        if (id < 0 || id >= numCandidates)
+          throw InputError(std::string(ids == &options.incumbent ? "incumbent" : "fixing") + " names candidate " +
+                           std::to_string(id) + ", which does not exist (the mesh has " +
+                           std::to_string(numCandidates) + " candidates)");
     ComponentBlocks blocks;
     blocks.count = topo_.components;
     blocks.firstFace = topo_.componentFirstFace;
@@ -206,14 +214,6 @@ LayoutSolution LayoutPipeline::solve(int64_t alphaMilli, const SolverOptions& op
       blocks.ofCandidate.push_back(topo_.vertexComponent(c.vertex0));
       blocks.weight.push_back(whole.candidates[c.id].weight);
     }
-    // The ids are checked here: the components' solves see only their own share of them.
-    const int numCandidates = int(candidates_.candidates.size());
-    for (const auto* ids : {&options.forceIn, &options.forceOut, &options.incumbent})
-      for (int id : *ids)
-        if (id < 0 || id >= numCandidates)
-          throw InputError(std::string(ids == &options.incumbent ? "incumbent" : "fixing") + " names candidate " +
-                           std::to_string(id) + ", which does not exist (the mesh has " +
-                           std::to_string(numCandidates) + " candidates)");
     sol.solver = solveByComponents(blocks, options, [&](const SolverOptions& o, int component) {
       return solveWhole(alphaMilli, o, component);
     });

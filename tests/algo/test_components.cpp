@@ -375,10 +375,18 @@ TEST(Components, HeldPartsThatAreNoLayoutDoNotHideTheOthers) {
   EXPECT_EQ(held.solver.energy, plain.solver.energy);
   ASSERT_NE(held.best(), nullptr);
   EXPECT_TRUE(held.best()->valid);
-  // An incumbent that does not cover every port is an input error.
+  // An incumbent that does not cover every port, or names a candidate that does not exist, and a fixing of an
+  // unknown candidate are input errors.
   SolverOptions partial;
   partial.incumbent = badSecond;
   EXPECT_THROW(t.whole.solve(1000, partial), InputError);
+  SolverOptions unknown;
+  unknown.incumbent = incumbent;
+  unknown.incumbent.back() = int(t.whole.candidates().candidates.size()) + 5;
+  EXPECT_THROW(t.whole.solve(1000, unknown), InputError);
+  SolverOptions badFixing;
+  badFixing.forceOut = {-1};
+  EXPECT_THROW(t.whole.solve(1000, badFixing), InputError);
 }
 
 // Pairs of random polyominoes (open, often with several equal-optimal layouts) side by side: the energy is the sum
