@@ -70,9 +70,8 @@ std::vector<std::vector<int>> combineTies(const std::vector<std::vector<std::vec
 struct ComponentState {
   std::vector<int> part;              // its candidates in the current selection
   std::vector<std::vector<int>> ties; // its parts of the equal-optimal selections (part first)
-  bool hasCandidates = false;
-  bool validPart = false; // `part` is a quad layout of the component
-  bool solved = false;    // solved at least once
+  bool validPart = false;             // `part` is a quad layout of the component
+  bool solved = false;                // solved at least once
   bool optimal = false;
   int64_t gap = 0;
   std::string failure; // when not optimal
@@ -94,17 +93,18 @@ SolverResult solveByComponents(const ComponentBlocks& blocks, const SolverOption
            std::to_string(blocks.firstFace[k]) + ")";
   };
 
-  std::vector<ComponentState> comp(n);
+  std::vector<int> candidatesIn(n, 0);
   for (int id = 0; id < numCandidates; ++id)
-    comp[blocks.ofCandidate[id]].hasCandidates = true;
+    ++candidatesIn[blocks.ofCandidate[id]];
+  std::vector<ComponentState> comp(n);
   for (int k = 0; k < n; ++k) {
     comp[k].part = partOf(blocks, blocks.background, k);
     comp[k].ties = {comp[k].part};
-    comp[k].optimal = !comp[k].hasCandidates; // nothing to choose
+    comp[k].optimal = candidatesIn[k] == 0; // nothing to choose
     comp[k].validPart = blocks.backgroundValid.empty() || blocks.backgroundValid[k];
   }
   for (int k = 0; k < n; ++k)
-    if (!comp[k].hasCandidates && !comp[k].validPart) {
+    if (candidatesIn[k] == 0 && !comp[k].validPart) {
       SolverResult none;
       none.failure = label(k) + " has no candidate and is no quad layout as it is (a boundary loop without a "
                                 "corner, say)";
@@ -221,11 +221,9 @@ SolverResult solveByComponents(const ComponentBlocks& blocks, const SolverOption
 
   // Round 1: every component with candidates, the fewest candidates first: small ones mostly finish well inside
   // their share of a limit and leave the rest to the large ones.
-  std::vector<int> todo, candidatesIn(n, 0);
-  for (int id = 0; id < numCandidates; ++id)
-    ++candidatesIn[blocks.ofCandidate[id]];
+  std::vector<int> todo;
   for (int k = 0; k < n; ++k)
-    if (comp[k].hasCandidates) todo.push_back(k);
+    if (candidatesIn[k] > 0) todo.push_back(k);
   std::stable_sort(todo.begin(), todo.end(), [&](int a, int b) { return candidatesIn[a] < candidatesIn[b]; });
   for (size_t i = 0; i < todo.size() && !stopped; ++i)
     solveComponent(todo[i], int(todo.size() - i));
@@ -282,7 +280,7 @@ SolverResult solveByComponents(const ComponentBlocks& blocks, const SolverOption
     }
   std::vector<std::vector<std::vector<int>>> ties(n);
   for (int k = 0; k < n; ++k)
-    ties[k] = comp[k].ties;
+    ties[k] = std::move(comp[k].ties);
   out.ties = combineTies(ties, out.status == SolverStatus::Optimal ? options.maxTies : 1);
   return out;
 }

@@ -8,6 +8,7 @@
 #include "algo/component_solve.h"
 #include "algo/error.h"
 #include "algo/layout_components.h"
+#include "algo/solver_internal.h"
 
 namespace ql {
 
@@ -119,16 +120,10 @@ SolverResult LayoutPipeline::solveWhole(int64_t alphaMilli, const SolverOptions&
   return r;
 }
 
-void LayoutPipeline::heldSelection(const std::vector<int>& incumbent, std::vector<int>& held,
-                                   std::vector<char>& valid) const {
-  std::vector<int> cover(topo_.ports.size(), 0);
-  for (int id : incumbent) {
-    const Candidate& c = candidates_.candidates[id];
-    ++cover[c.port0];
-    if (c.port1 >= 0) ++cover[c.port1];
-  }
-  for (int k : cover)
-    if (k != 1) throw InputError("incumbent: its candidates do not cover every port exactly once");
+void LayoutPipeline::heldSelection(const LayoutProblem& whole, const std::vector<int>& incumbent,
+                                   std::vector<int>& held, std::vector<char>& valid) const {
+  if (!detail::isPerfect(whole, completeSelection(boundaryPorts_, candidates_, incumbent)))
+    throw InputError("incumbent: its candidates do not cover every port exactly once");
   // The incumbent's part of each component is held while another is searched, but never one that overlaps
   // itself: an arrangement with an overlap traces nothing, so no other component could be judged. Such a part is
   // replaced by the base complex's.
@@ -208,8 +203,8 @@ LayoutSolution LayoutPipeline::solve(int64_t alphaMilli, const SolverOptions& op
     blocks.firstFace = topo_.componentFirstFace;
     blocks.background = initialSelection_;
     blocks.backgroundValid = initialValidByComponent_;
-    if (userIncumbent) heldSelection(options.incumbent, blocks.background, blocks.backgroundValid);
     const LayoutProblem whole = problem(alphaMilli);
+    if (userIncumbent) heldSelection(whole, options.incumbent, blocks.background, blocks.backgroundValid);
     for (const Candidate& c : candidates_.candidates) {
       blocks.ofCandidate.push_back(topo_.vertexComponent(c.vertex0));
       blocks.weight.push_back(whole.candidates[c.id].weight);

@@ -66,7 +66,8 @@ private:
   SolverResult solveWhole(int64_t alphaMilli, const SolverOptions& options, int component = -1) const;
   // What a several-component solve holds from a user's incumbent (which must cover every port once): its parts,
   // except those that overlap themselves, which become the base complex's; and which parts are quad layouts.
-  void heldSelection(const std::vector<int>& incumbent, std::vector<int>& held, std::vector<char>& valid) const;
+  void heldSelection(const LayoutProblem& whole, const std::vector<int>& incumbent, std::vector<int>& held,
+                     std::vector<char>& valid) const;
   // A closed component without ports (a torus of regular quads, which has no quad layout), or -1.
   int componentWithoutPorts() const;
 
