@@ -38,32 +38,26 @@ find_package(Threads REQUIRED)
 # Folder of the shared test meshes (read by tests and benchmarks, never copied).
 set(QUADLAYOUT_MESH_DIR "${CMAKE_SOURCE_DIR}/../shared/meshes" CACHE PATH "Folder of the real test meshes")
 
-# ---- algo: the library (no OpenGL, no ImGui) -------------------------------
-file(GLOB QL_ALGO_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/algo/*.cpp)
-add_library(quadlayout_algo STATIC ${QL_ALGO_SOURCES})
-target_include_directories(quadlayout_algo PUBLIC ${CMAKE_SOURCE_DIR} ${GLPK_INCLUDE_DIR} ${LEMON_INCLUDE_DIR})
-target_link_libraries(quadlayout_algo PUBLIC OpenMeshCore Eigen3::Eigen ${GLPK_LIBRARY} ${LEMON_LIBRARY} Threads::Threads)
-target_compile_definitions(quadlayout_algo PUBLIC _USE_MATH_DEFINES)
-target_compile_features(quadlayout_algo PUBLIC cxx_std_17)
+# ---- util and algo: the library (no OpenGL, no ImGui) -----------------------
+add_subdirectory(util)
+add_subdirectory(algo)
 
 if(QUADLAYOUT_BUILD_VIEWER)
   include(cmake/viewer.cmake OPTIONAL)
 endif()
 
 # ---- app: the quadlayout executable ----------------------------------------
-file(GLOB QL_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
-if(NOT QUADLAYOUT_BUILD_VIEWER OR NOT TARGET quadlayout_engine)
-  file(GLOB QL_APP_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/viewer_*.cpp ${CMAKE_SOURCE_DIR}/app/render_*.cpp)
-  if(QL_APP_VIEWER_SOURCES)
-    list(REMOVE_ITEM QL_APP_SOURCES ${QL_APP_VIEWER_SOURCES})
-  endif()
-  list(APPEND QL_APP_SOURCES ${CMAKE_SOURCE_DIR}/app/no_viewer/no_viewer.cpp)
+# app/cli is the command line; app/scene (what a stage draws) and app/viewer (the ImGui viewer) are libraries of
+# their own (cmake/viewer.cmake), linked by the executable and by the tests.
+file(GLOB QL_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/cli/*.cpp)
+if(TARGET quadlayout_viewer)
+  add_executable(quadlayout ${QL_APP_SOURCES})
+  target_link_libraries(quadlayout PRIVATE quadlayout_viewer)
+else()
+  list(REMOVE_ITEM QL_APP_SOURCES ${CMAKE_SOURCE_DIR}/app/cli/render_command.cpp)
+  add_executable(quadlayout ${QL_APP_SOURCES} ${CMAKE_SOURCE_DIR}/app/no_viewer/no_viewer.cpp)
 endif()
-add_executable(quadlayout ${QL_APP_SOURCES})
 target_link_libraries(quadlayout PRIVATE quadlayout_algo)
-if(TARGET quadlayout_engine)
-  target_link_libraries(quadlayout PRIVATE quadlayout_engine)
-endif()
 
 # ---- tests -----------------------------------------------------------------
 if(QUADLAYOUT_BUILD_TESTS)
@@ -79,6 +73,10 @@ if(QUADLAYOUT_BUILD_TESTS)
     QL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(test_algo quadlayout)
   gtest_discover_tests(test_algo PROPERTIES LABELS algo DISCOVERY_TIMEOUT 60)
+  # The one-way dependencies of the parts (tests/layering/check_layering.sh), and that a back edge is caught.
+  add_test(NAME layering COMMAND sh ${CMAKE_SOURCE_DIR}/tests/layering/check_layering.sh ${CMAKE_SOURCE_DIR})
+  add_test(NAME layering_self_test COMMAND sh ${CMAKE_SOURCE_DIR}/tests/layering/check_layering.sh --self-test)
+  set_tests_properties(layering layering_self_test PROPERTIES LABELS algo)
   include(cmake/tests_viewer.cmake OPTIONAL)
 endif()
 

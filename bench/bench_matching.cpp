@@ -7,8 +7,8 @@
 #include <random>
 #include <vector>
 
-#include "algo/matching.h"
-#include "algo/solver_relaxation.h"
+#include "algo/solve/matching.h"
+#include "algo/solve/relaxation.h"
 
 namespace {
 

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "algo/generators.h"
-#include "algo/mesh_io.h"
-#include "algo/pipeline.h"
+#include "algo/mesh/generators.h"
+#include "algo/mesh/mesh_io.h"
+#include "algo/pipeline/pipeline.h"
 
 namespace {
 

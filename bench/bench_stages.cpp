@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "algo/candidates.h"
-#include "algo/generators.h"
-#include "algo/mesh_io.h"
-#include "algo/quad_topology.h"
-#include "algo/separatrices.h"
+#include "algo/candidates/candidates.h"
+#include "algo/candidates/separatrices.h"
+#include "algo/mesh/generators.h"
+#include "algo/mesh/mesh_io.h"
+#include "algo/mesh/quad_topology.h"
 #include "alloc_counter.h"
 
 namespace {

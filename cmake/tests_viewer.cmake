@@ -4,16 +4,10 @@ if(NOT TARGET quadlayout_engine)
   return()
 endif()
 
-# The app's render files are compiled again into the tests (the app itself is an executable).
-set(QL_APP_RENDER_SOURCES
-  ${CMAKE_SOURCE_DIR}/app/render_scene.cpp
-  ${CMAKE_SOURCE_DIR}/app/render_palette.cpp
-  ${CMAKE_SOURCE_DIR}/app/render_headless.cpp)
-
 # ---- render: golden images and engine behaviour, through OSMesa -------------
 file(GLOB QL_TEST_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/render/*.cpp)
-add_executable(test_render ${QL_TEST_RENDER_SOURCES} ${QL_APP_RENDER_SOURCES})
-target_link_libraries(test_render PRIVATE quadlayout_algo quadlayout_engine GTest::gtest GTest::gtest_main)
+add_executable(test_render ${QL_TEST_RENDER_SOURCES})
+target_link_libraries(test_render PRIVATE quadlayout_scene GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_render PRIVATE
   QL_MESH_DIR="${QUADLAYOUT_MESH_DIR}"
   QL_BINARY="$<TARGET_FILE:quadlayout>"
@@ -31,22 +25,14 @@ endif()
 gtest_discover_tests(test_render PROPERTIES LABELS render ${QL_RENDER_TEST_ENV} DISCOVERY_TIMEOUT 60)
 
 # ---- ui: the UI models and widgets through hand-driven ImGui frames (no GL) --------------------------------
-set(QL_APP_UI_SOURCES
-  ${CMAKE_SOURCE_DIR}/app/viewer_state.cpp
-  ${CMAKE_SOURCE_DIR}/app/viewer_widgets.cpp
-  ${CMAKE_SOURCE_DIR}/app/viewer_picking.cpp
-  ${CMAKE_SOURCE_DIR}/app/render_headless.cpp
-  ${CMAKE_SOURCE_DIR}/app/render_scene.cpp
-  ${CMAKE_SOURCE_DIR}/app/render_palette.cpp)
 add_executable(test_ui ${CMAKE_SOURCE_DIR}/tests/ui/test_ui_state.cpp ${CMAKE_SOURCE_DIR}/tests/ui/test_ui_frames.cpp
-  ${CMAKE_SOURCE_DIR}/tests/ui/test_ui_picking.cpp ${QL_APP_UI_SOURCES})
-target_link_libraries(test_ui PRIVATE quadlayout_algo quadlayout_engine GTest::gtest GTest::gtest_main)
+  ${CMAKE_SOURCE_DIR}/tests/ui/test_ui_picking.cpp)
+target_link_libraries(test_ui PRIVATE quadlayout_viewer GTest::gtest GTest::gtest_main)
 gtest_discover_tests(test_ui PROPERTIES LABELS ui DISCOVERY_TIMEOUT 60)
 
 # The worker thread on its own (small enough for a ThreadSanitizer build: -DQUADLAYOUT_TSAN=ON).
-add_executable(test_worker ${CMAKE_SOURCE_DIR}/tests/ui/test_worker.cpp ${CMAKE_SOURCE_DIR}/app/viewer_worker.cpp
-  ${CMAKE_SOURCE_DIR}/app/render_scene.cpp ${CMAKE_SOURCE_DIR}/app/render_palette.cpp)
-target_link_libraries(test_worker PRIVATE quadlayout_algo quadlayout_engine GTest::gtest GTest::gtest_main)
+add_executable(test_worker ${CMAKE_SOURCE_DIR}/tests/ui/test_worker.cpp)
+target_link_libraries(test_worker PRIVATE quadlayout_viewer GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_worker PRIVATE QL_MESH_DIR="${QUADLAYOUT_MESH_DIR}")
 gtest_discover_tests(test_worker PROPERTIES LABELS ui DISCOVERY_TIMEOUT 60)
 

@@ -30,7 +30,17 @@ add_library(quadlayout_engine STATIC ${QL_ENGINE_SOURCES} ${QL_SHADER_CPP})
 target_include_directories(quadlayout_engine PUBLIC ${CMAKE_SOURCE_DIR} ${QL_GLM_INCLUDE_DIR} ${QL_GLCOREARB_INCLUDE_DIR})
 # GLFW and ImGui are used by engine/glfw_window.* and by the app's viewer files; GL itself is never linked:
 # every GL call goes through a table loaded from the active context (glfw or dlopen'ed OSMesa).
-target_link_libraries(quadlayout_engine PUBLIC PkgConfig::QL_IMGUI PkgConfig::QL_GLFW PkgConfig::QL_STB
+target_link_libraries(quadlayout_engine PUBLIC quadlayout_util PkgConfig::QL_IMGUI PkgConfig::QL_GLFW PkgConfig::QL_STB
   ${CMAKE_DL_LIBS} Threads::Threads)
 target_compile_features(quadlayout_engine PUBLIC cxx_std_17)
 target_compile_definitions(quadlayout_engine PUBLIC GLFW_INCLUDE_NONE QL_HAVE_VIEWER=1)
+
+# app/scene: what each stage of the method draws (meshes, polylines, colours, captions) and headless rendering;
+# app/viewer: the ImGui viewer, its state, files and worker thread. Both are libraries so that the executable and
+# the tests link the same objects.
+file(GLOB QL_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/scene/*.cpp)
+add_library(quadlayout_scene STATIC ${QL_SCENE_SOURCES})
+target_link_libraries(quadlayout_scene PUBLIC quadlayout_algo quadlayout_engine)
+file(GLOB QL_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/viewer/*.cpp)
+add_library(quadlayout_viewer STATIC ${QL_VIEWER_SOURCES})
+target_link_libraries(quadlayout_viewer PUBLIC quadlayout_scene)

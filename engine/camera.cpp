@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "engine/file_util.h"
+#include "util/file_util.h"
 
 namespace ql {
 namespace {
@@ -194,7 +194,7 @@ Camera loadCamera(const std::string& path, const Camera& defaults) {
 }
 
 void saveCamera(const std::string& path, const Camera& camera) {
-  writeBytesAtomically(path, camera.toJson());
+  writeFileAtomically(path, camera.toJson());
 }
 
 } // namespace ql

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "engine/file_util.h"
+#include "util/file_util.h"
 
 namespace ql {
 namespace {
@@ -38,7 +38,7 @@ void writePng(const std::string& path, const Image& image) {
   if (!stbi_write_png_to_func(&appendBytes, &bytes, image.width, image.height, channels,
                               opaque ? rgb.data() : image.rgba.data(), image.width * channels))
     throw std::runtime_error("cannot encode PNG " + path);
-  writeBytesAtomically(path, bytes);
+  writeFileAtomically(path, bytes);
 }
 
 Image readPng(const std::string& path) {

@@ -1,7 +1,7 @@
 // Stand-ins for the viewer entry points when quadlayout is built without engine/ (QUADLAYOUT_BUILD_VIEWER=OFF).
 #include <cstdio>
 
-#include "app/viewer_entry.h"
+#include "app/viewer/viewer_entry.h"
 
 namespace ql {
 

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "algo/mesh.h"
+#include "algo/mesh/mesh.h"
 
 namespace qltest {
 

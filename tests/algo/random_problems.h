@@ -8,9 +8,10 @@
 #include <thread>
 #include <cstdint>
 #include <random>
+#include <set>
 #include <vector>
 
-#include "algo/solver.h"
+#include "algo/solve/solver.h"
 
 namespace ql {
 namespace testing {
@@ -151,6 +152,50 @@ inline double cancelLatencyMs(const ql::LayoutProblem& p, const ql::SelectionOra
   worker.join();
   return ms;
 }
+
+// Solves with the given method.
+inline ql::SolverResult solve(const ql::LayoutProblem& p, const ql::SelectionOracle& oracle, ql::SolverOptions o,
+                              ql::SolverMethod m) {
+  o.method = m;
+  return ql::solveLayout(p, oracle, o);
+}
+
+// A square of four ports with the two perfect matchings {0, 2} and {1, 3}, plus a diagonal pair {4, 5}.
+inline ql::LayoutProblem square() {
+  ql::LayoutProblem p;
+  p.numPorts = 4;
+  p.candidates = {{0, 1, 10}, {1, 2, 20}, {2, 3, 10}, {3, 0, 20}, {0, 2, 5}, {1, 3, 5}};
+  return p;
+}
+
+// Brute-force reference: the optimal energy and all valid optimal selections (ascending), given a validity rule
+// and fixings.
+struct Reference {
+  bool feasible = false;
+  int64_t energy = 0;
+  std::set<Selection> optima;
+};
+template <class Valid>
+Reference reference(const ql::LayoutProblem& p, const std::vector<Selection>& matchings, const Valid& valid,
+                    const Selection& forceIn = {}, const Selection& forceOut = {}) {
+  Reference r;
+  for (const auto& m : matchings) {
+    if (!std::all_of(forceIn.begin(), forceIn.end(), [&](int id) { return contains(m, id); })) continue;
+    if (std::any_of(forceOut.begin(), forceOut.end(), [&](int id) { return contains(m, id); })) continue;
+    if (!valid(m)) continue;
+    int64_t e = energyOf(p, m);
+    if (!r.feasible || e < r.energy) {
+      r.feasible = true;
+      r.energy = e;
+      r.optima.clear();
+    }
+    if (e == r.energy) r.optima.insert(m);
+  }
+  return r;
+}
+
+// An oracle that accepts every selection.
+inline ql::SelectionCheck alwaysValid(const Selection&) { return {true, {}}; }
 
 } // namespace testing
 } // namespace ql

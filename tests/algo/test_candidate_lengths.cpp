@@ -5,9 +5,9 @@
 #include <map>
 #include <set>
 
-#include "algo/candidate_lengths.h"
-#include "algo/generators.h"
-#include "algo/pipeline.h"
+#include "algo/candidates/candidate_lengths.h"
+#include "algo/mesh/generators.h"
+#include "algo/pipeline/pipeline.h"
 
 using namespace ql;
 
@@ -54,7 +54,7 @@ TEST(CandidateLengths, OnEqualEdgesTheyAreTheEdgeCounts) {
       EXPECT_EQ(e.extMilli, -1);
       EXPECT_EQ(g.extMilli, 1000 * g.X) << "candidate " << i;
       EXPECT_EQ(g.widMilli, 1000 * g.Y) << "candidate " << i;
-      EXPECT_EQ(g.energy, e.energy) << "candidate " << i;
+      EXPECT_EQ(candidateEnergy(g, 1000), candidateEnergy(e, 1000)) << "candidate " << i;
     }
   }
 }
@@ -78,7 +78,7 @@ TEST(CandidateLengths, OnAnUnevenPlanarGridTheyAreTheRectangleSides) {
     const double along = std::abs(d | dir), across = (d - dir * (d | dir)).norm();
     EXPECT_NEAR(double(c.extMilli), 1000 * along / unit, 0.5 + 1e-6) << "candidate " << c.id;
     EXPECT_NEAR(double(c.widMilli), 1000 * across / unit, 0.5 + 1e-6) << "candidate " << c.id;
-    EXPECT_EQ(c.energy, c.extMilli + c.widMilli); // alpha = 1
+    EXPECT_EQ(candidateEnergy(c, 1000), c.extMilli + c.widMilli); // alpha = 1
     wide += c.Y > 0;
   }
   EXPECT_GT(wide, 0);

@@ -9,7 +9,7 @@
 #include <string>
 #include <sys/wait.h>
 
-#include "algo/generators.h"
+#include "algo/mesh/generators.h"
 #include "test_helpers.h"
 
 namespace fs = std::filesystem;

@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <set>
 
-#include "algo/arrangement.h"
-#include "algo/generators.h"
-#include "algo/layout_components.h"
-#include "algo/mesh_io.h"
-#include "algo/pipeline.h"
+#include "algo/arrangement/arrangement.h"
+#include "algo/arrangement/defect_components.h"
+#include "algo/mesh/generators.h"
+#include "algo/mesh/mesh_io.h"
+#include "algo/pipeline/pipeline.h"
 #include "polyominoes.h"
 #include "test_helpers.h"
 

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "algo/solver.h"
-#include "algo/solver_cycle_search.h"
-#include "algo/solver_internal.h"
+#include "algo/solve/cycle_search.h"
+#include "algo/solve/solver.h"
+#include "algo/solve/solver_internal.h"
 #include "random_problems.h"
 
 namespace {

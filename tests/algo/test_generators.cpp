@@ -6,9 +6,9 @@
 #include <map>
 #include <vector>
 
-#include "algo/error.h"
-#include "algo/generators.h"
-#include "algo/mesh_io.h"
+#include "algo/core/error.h"
+#include "algo/mesh/generators.h"
+#include "algo/mesh/mesh_io.h"
 
 namespace {
 

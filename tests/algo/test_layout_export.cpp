@@ -6,13 +6,13 @@
 #include <set>
 #include <sstream>
 
-#include "algo/arrangement.h"
-#include "algo/candidates.h"
-#include "algo/generators.h"
-#include "algo/layout_export.h"
-#include "algo/mesh_io.h"
-#include "algo/pipeline.h"
-#include "algo/quad_topology.h"
+#include "algo/arrangement/arrangement.h"
+#include "algo/candidates/candidates.h"
+#include "algo/mesh/generators.h"
+#include "algo/mesh/mesh_io.h"
+#include "algo/mesh/quad_topology.h"
+#include "algo/output/layout_writers.h"
+#include "algo/pipeline/pipeline.h"
 #include "test_helpers.h"
 
 using namespace ql;

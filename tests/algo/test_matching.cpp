@@ -7,10 +7,10 @@
 #include <random>
 #include <vector>
 
-#include "algo/error.h"
-#include "algo/matching.h"
-#include "algo/matching_warm.h"
-#include "algo/solver_relaxation.h"
+#include "algo/core/error.h"
+#include "algo/solve/matching.h"
+#include "algo/solve/matching_warm.h"
+#include "algo/solve/relaxation.h"
 
 namespace {
 

@@ -26,9 +26,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "algo/error.h"
-#include "algo/generators.h"
-#include "algo/mesh_io.h"
+#include "algo/core/error.h"
+#include "algo/mesh/generators.h"
+#include "algo/mesh/mesh_io.h"
 #include "tests/algo/test_helpers.h"
 
 namespace {

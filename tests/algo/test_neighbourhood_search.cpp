@@ -6,11 +6,11 @@
 #include <random>
 #include <vector>
 
-#include "algo/solver.h"
-#include "algo/solver_cycle_search.h"
-#include "algo/solver_internal.h"
-#include "algo/solver_neighbourhood.h"
-#include "algo/solver_slices.h"
+#include "algo/solve/cycle_search.h"
+#include "algo/solve/neighbourhood_search.h"
+#include "algo/solve/search_slices.h"
+#include "algo/solve/solver.h"
+#include "algo/solve/solver_internal.h"
 #include "random_problems.h"
 
 namespace {

@@ -10,11 +10,11 @@
 #include <set>
 #include <sstream>
 
-#include "algo/boundary_ports.h"
-#include "algo/generators.h"
-#include "algo/layout_export.h"
-#include "algo/mesh_io.h"
-#include "algo/pipeline.h"
+#include "algo/mesh/generators.h"
+#include "algo/mesh/mesh_io.h"
+#include "algo/output/layout_writers.h"
+#include "algo/pipeline/pipeline.h"
+#include "algo/solve/boundary_gadget.h"
 #include "polyominoes.h"
 #include "test_helpers.h"
 
@@ -244,7 +244,7 @@ TEST(OpenMeshes, LShapeIsCutIntoItsThreeBlocks) {
   int toBoundary = 0;
   for (const Candidate& c : pl.candidates().candidates) {
     toBoundary += c.endsOnBoundary();
-    EXPECT_GE(c.energy, 2000);
+    EXPECT_GE(candidateEnergy(c, 1000), 2000);
   }
   EXPECT_EQ(pl.candidates().stats.toBoundary, toBoundary);
   EXPECT_GE(toBoundary, 2);

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <random>
 
-#include "algo/rational.h"
+#include "algo/core/rational.h"
 
 namespace {
 

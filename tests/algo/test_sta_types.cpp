@@ -5,8 +5,8 @@
 #include <map>
 #include <tuple>
 
-#include "algo/candidates.h"
-#include "algo/quad_topology.h"
+#include "algo/candidates/candidates.h"
+#include "algo/mesh/quad_topology.h"
 
 using namespace ql;
 

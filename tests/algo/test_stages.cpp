@@ -8,12 +8,12 @@
 #include <string>
 #include <tuple>
 
-#include "algo/candidates.h"
-#include "algo/error.h"
-#include "algo/generators.h"
-#include "algo/mesh_io.h"
-#include "algo/quad_topology.h"
-#include "algo/separatrices.h"
+#include "algo/candidates/candidates.h"
+#include "algo/candidates/separatrices.h"
+#include "algo/core/error.h"
+#include "algo/mesh/generators.h"
+#include "algo/mesh/mesh_io.h"
+#include "algo/mesh/quad_topology.h"
 #include "test_helpers.h"
 
 using namespace ql;
@@ -182,7 +182,7 @@ TEST(Stages, CubeStasHandDerived) {
     EXPECT_EQ(cs.stats.wid0, 12);
     EXPECT_EQ(cs.stats.staLeft, 36);
     EXPECT_EQ(cs.stats.staRight, 36);
-    for (const Candidate& c : cs.candidates) EXPECT_EQ(c.energy, 1000 * n + 1000 * c.Y);
+    for (const Candidate& c : cs.candidates) EXPECT_EQ(candidateEnergy(c, 1000), 1000 * n + 1000 * c.Y);
   }
 }
 

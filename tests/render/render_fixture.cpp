@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <map>
 
-#include "algo/generators.h"
+#include "algo/mesh/generators.h"
 
 namespace qlrender {
 

@@ -6,9 +6,9 @@
 #include <memory>
 #include <string>
 
-#include "algo/pipeline.h"
-#include "app/render_headless.h"
-#include "app/render_scene.h"
+#include "algo/pipeline/pipeline.h"
+#include "app/scene/render_headless.h"
+#include "app/scene/render_scene.h"
 #include "engine/image.h"
 
 namespace qlrender {

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/render_palette.h"
+#include "app/scene/render_palette.h"
 #include "engine/camera.h"
 #include "engine/shader_sources.h"
 #include "tests/render/render_fixture.h"

@@ -6,7 +6,7 @@
 
 #include <functional>
 
-#include "app/viewer_widgets.h"
+#include "app/viewer/viewer_widgets.h"
 
 namespace {
 

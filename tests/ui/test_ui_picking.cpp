@@ -2,9 +2,9 @@
 // back-facing ports ignored, clicks far from everything pick nothing.
 #include <gtest/gtest.h>
 
-#include "algo/generators.h"
-#include "app/render_headless.h"
-#include "app/viewer_picking.h"
+#include "algo/mesh/generators.h"
+#include "app/scene/render_headless.h"
+#include "app/viewer/viewer_picking.h"
 
 namespace {
 

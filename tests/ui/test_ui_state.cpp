@@ -4,8 +4,8 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "algo/error.h"
-#include "app/viewer_state.h"
+#include "algo/core/error.h"
+#include "app/viewer/viewer_state.h"
 
 namespace {
 

@@ -7,10 +7,10 @@
 #include <filesystem>
 #include <thread>
 
-#include "algo/error.h"
-#include "algo/generators.h"
-#include "algo/mesh_io.h"
-#include "app/viewer_worker.h"
+#include "algo/core/error.h"
+#include "algo/mesh/generators.h"
+#include "algo/mesh/mesh_io.h"
+#include "app/viewer/viewer_worker.h"
 
 namespace {
 

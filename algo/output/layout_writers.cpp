@@ -1,0 +1,161 @@
+#include "algo/output/layout_writers.h"
+
+#include <charconv>
+#include <ostream>
+
+#include "algo/core/error.h"
+
+namespace ql {
+
+namespace {
+
+// x with 17 significant digits (round-trips every double), locale independent.
+void writeNumber(std::ostream& out, double x) {
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, 17);
+  QL_ASSERT(r.ec == std::errc(), "number formatting failed");
+  out.write(buf, r.ptr - buf);
+}
+
+void writeVertex(std::ostream& out, const OpenMesh::Vec3d& p) {
+  out << 'v';
+  for (int k = 0; k < 3; ++k) {
+    out << ' ';
+    writeNumber(out, p[k]);
+  }
+  out << '\n';
+}
+
+} // namespace
+
+void writeBaseComplexObj(std::ostream& out, const LayoutCheck& layout) {
+  out << "# quadlayout base complex: " << layout.nodes.size() << " nodes, " << layout.patches.size() << " patches"
+      << (layout.valid ? "" : " (not a valid quad layout)") << '\n';
+  for (const LayoutNode& n : layout.nodes)
+    writeVertex(out, n.position);
+  for (const LayoutPatch& p : layout.patches) {
+    out << 'f';
+    for (int v : p.nodes)
+      out << ' ' << (v + 1);
+    out << '\n';
+  }
+}
+
+void writePatchesTxt(std::ostream& out, const LayoutCheck& layout) {
+  QL_ASSERT(!layout.patchOfFace.empty() || layout.patches.empty(), "patch labels were not computed");
+  for (int p : layout.patchOfFace)
+    out << p << '\n';
+}
+
+void writeSeparatricesObj(std::ostream& out, const LayoutCheck& layout) {
+  std::vector<std::vector<OpenMesh::Vec3d>> lines;
+  int current = -1;
+  for (const LayoutArc& a : layout.arcs) {
+    if (a.candidate < 0) continue; // a piece of the mesh boundary (open meshes), no separatrix
+    QL_ASSERT(!a.points.empty(), "arc geometry was not computed");
+    if (a.candidate != current) {
+      QL_ASSERT(a.candidate > current, "arcs are not grouped by candidate in ascending order");
+      current = a.candidate;
+      lines.emplace_back(a.points.begin(), a.points.end());
+      continue;
+    }
+    lines.back().insert(lines.back().end(), a.points.begin() + 1, a.points.end()); // the shared node once
+  }
+  writePolylinesObj(out, lines, "quadlayout separatrices: " + std::to_string(lines.size()) + " polylines");
+}
+
+namespace {
+
+void writePoint(std::ostream& out, const OpenMesh::Vec3d& p) {
+  out << '[';
+  for (int k = 0; k < 3; ++k) {
+    if (k) out << ", ";
+    writeNumber(out, p[k]);
+  }
+  out << ']';
+}
+
+template <class T> void writeList(std::ostream& out, const std::vector<T>& values) {
+  out << '[';
+  for (size_t i = 0; i < values.size(); ++i)
+    out << (i ? ", " : "") << int(values[i]);
+  out << ']';
+}
+
+const char* nodeKind(const LayoutNode& n) {
+  return n.irregular ? "irregular" : n.boundary ? "boundary" : "crossing";
+}
+
+} // namespace
+
+void writeLayoutJson(std::ostream& out, const LayoutCheck& layout) {
+  const int numArcs = int(layout.arcs.size()), numPatches = int(layout.patches.size());
+  QL_ASSERT(!layout.patchOfFace.empty() || numPatches == 0, "patch labels were not computed");
+  // The patch on each side of each arc, from the patches' traced sides (a patch lies left of a forward side).
+  std::vector<int> left(numArcs, -1), right(numArcs, -1), faces(numPatches, 0);
+  for (int c = 0; c < numPatches; ++c) {
+    const LayoutPatch& p = layout.patches[c];
+    for (size_t k = 0; k < p.arcs.size(); ++k)
+      (p.forward[k] ? left : right)[p.arcs[k]] = c;
+  }
+  for (int label : layout.patchOfFace)
+    if (label >= 0 && label < numPatches) ++faces[label];
+
+  out << "{\n  \"valid\": " << (layout.valid ? "true" : "false")
+      << ",\n  \"counts\": {\"nodes\": " << layout.nodes.size() << ", \"arcs\": " << numArcs
+      << ", \"patches\": " << numPatches << "},\n";
+  out << "  \"nodes\": [";
+  for (size_t i = 0; i < layout.nodes.size(); ++i) {
+    const LayoutNode& n = layout.nodes[i];
+    out << (i ? ",\n    " : "\n    ") << "{\"position\": ";
+    writePoint(out, n.position);
+    out << ", \"valence\": " << n.valence << ", \"kind\": \"" << nodeKind(n) << "\", \"vertex\": " << n.vertex << '}';
+  }
+  out << (layout.nodes.empty() ? "],\n" : "\n  ],\n") << "  \"arcs\": [";
+  for (int a = 0; a < numArcs; ++a) {
+    const LayoutArc& arc = layout.arcs[a];
+    QL_ASSERT(!arc.points.empty(), "arc geometry was not computed");
+    out << (a ? ",\n    " : "\n    ") << "{\"nodes\": [" << arc.node0 << ", " << arc.node1
+        << "], \"candidate\": " << arc.candidate << ", \"left\": " << left[a] << ", \"right\": " << right[a]
+        << ", \"points\": [";
+    for (size_t i = 0; i < arc.points.size(); ++i) {
+      if (i) out << ", ";
+      writePoint(out, arc.points[i]);
+    }
+    out << "]}";
+  }
+  out << (numArcs == 0 ? "],\n" : "\n  ],\n") << "  \"patches\": [";
+  for (int c = 0; c < numPatches; ++c) {
+    const LayoutPatch& p = layout.patches[c];
+    std::vector<int> across;
+    for (size_t k = 0; k < p.arcs.size(); ++k)
+      across.push_back(p.forward[k] ? right[p.arcs[k]] : left[p.arcs[k]]);
+    out << (c ? ",\n    " : "\n    ") << "{\"corners\": ";
+    writeList(out, p.nodes);
+    out << ", \"sides\": ";
+    writeList(out, p.arcs);
+    out << ", \"forward\": ";
+    writeList(out, p.forward);
+    out << ", \"neighbours\": ";
+    writeList(out, across);
+    out << ", \"faces\": " << faces[c] << '}';
+  }
+  out << (numPatches == 0 ? "]\n" : "\n  ]\n") << "}\n";
+}
+
+void writePolylinesObj(std::ostream& out, const std::vector<std::vector<OpenMesh::Vec3d>>& polylines,
+                       const std::string& comment) {
+  out << "# " << comment << '\n';
+  size_t next = 1;
+  for (const auto& line : polylines) {
+    for (const auto& p : line)
+      writeVertex(out, p);
+    out << 'l';
+    for (size_t i = 0; i < line.size(); ++i)
+      out << ' ' << (next + i);
+    out << '\n';
+    next += line.size();
+  }
+}
+
+} // namespace ql

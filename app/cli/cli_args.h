@@ -1,0 +1,44 @@
+// A small command-line option parser: `--name value` and `--flag`, with usage errors as UsageError.
+#pragma once
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "algo/pipeline/pipeline.h"
+
+namespace ql {
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct OptionSpec {
+  std::string name;  // without the leading "--"
+  bool takesValue;   // `--name VALUE` (true) or a flag (false)
+};
+
+struct ParsedArgs {
+  std::vector<std::string> positional;
+  std::map<std::string, std::string> values; // flags map to ""
+  bool has(const std::string& n) const { return values.count(n) != 0; }
+  std::string get(const std::string& n, const std::string& def = "") const {
+    auto it = values.find(n);
+    return it == values.end() ? def : it->second;
+  }
+};
+
+// Parses args against the specs; throws UsageError for an unknown option or a missing value.
+ParsedArgs parseArgs(const std::vector<std::string>& args, const std::vector<OptionSpec>& specs);
+
+// Parses an integer in [lo, hi]; throws UsageError naming the option.
+long long parseInteger(const std::string& option, const std::string& text, long long lo, long long hi);
+// Parses a non-negative decimal number of seconds; throws UsageError naming the option.
+double parseSeconds(const std::string& option, const std::string& text);
+// Parses "3,17,20" into ids; throws UsageError naming the option.
+std::vector<int> parseIdList(const std::string& option, const std::string& text);
+
+// The request of --alpha, --max-wid and --length (solve, table, render); throws InputError or UsageError.
+LayoutRequest parseLayoutRequest(const ParsedArgs& args);
+
+} // namespace ql

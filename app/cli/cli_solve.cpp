@@ -1,0 +1,194 @@
+// `quadlayout solve` and `quadlayout table`.
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "algo/core/error.h"
+#include "algo/mesh/default_mesh.h"
+#include "algo/mesh/mesh_io.h"
+#include "algo/output/json_writer.h"
+#include "algo/output/report.h"
+#include "algo/output/run_files.h"
+#include "algo/pipeline/pipeline.h"
+#include "app/cli/cli_args.h"
+#include "app/cli/cli_commands.h"
+
+namespace ql {
+
+namespace {
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+const std::vector<OptionSpec> kSolveOptions = {
+    {"alpha", true},      {"max-wid", true},   {"length", true},     {"out", true},        {"solver", true},
+    {"time-limit", true}, {"node-limit", true}, {"memory-limit", true}, {"ties", true},      {"force-in", true},
+    {"force-out", true},  {"plain-nogood", false}, {"no-timings", false}, {"stages-only", false}, {"help", false}};
+
+// Seconds a solve may take unless --time-limit says otherwise: then the incumbent and its gap are reported.
+constexpr double kDefaultTimeLimit = 60;
+
+// Everything `solve` and `table` share: the parsed options.
+struct SolveSettings {
+  LayoutRequest request;
+  SolverOptions solver;
+  std::string outDir;
+  bool timings = true;
+  bool stagesOnly = false;
+};
+
+SolveSettings readSettings(const ParsedArgs& a) {
+  SolveSettings s;
+  s.request = parseLayoutRequest(a);
+  if (a.has("solver")) {
+    std::string m = a.get("solver");
+    if (m == "bnb") s.solver.method = SolverMethod::BranchAndBound;
+    else if (m == "glpk-nogood") s.solver.method = SolverMethod::GlpkNoGood;
+    else throw UsageError("option --solver: '" + m + "' is not one of bnb, glpk-nogood");
+  }
+  s.solver.timeLimitSeconds = kDefaultTimeLimit;
+  if (a.has("time-limit")) {
+    s.solver.timeLimitSeconds = parseSeconds("time-limit", a.get("time-limit"));
+    if (s.solver.timeLimitSeconds == 0) s.solver.timeLimitSeconds = -1; // 0: no limit
+  }
+  if (a.has("node-limit"))
+    s.solver.nodeLimit = parseInteger("node-limit", a.get("node-limit"), 1, 4000000000000000000LL);
+  if (a.has("memory-limit")) {
+    s.solver.memoryLimitMB = parseInteger("memory-limit", a.get("memory-limit"), 0, int64_t(1) << 40);
+    if (s.solver.memoryLimitMB == 0) s.solver.memoryLimitMB = -1; // 0: no limit
+  }
+  if (a.has("ties")) s.solver.maxTies = int(parseInteger("ties", a.get("ties"), 1, 100000));
+  if (a.has("force-in")) s.solver.forceIn = parseIdList("force-in", a.get("force-in"));
+  if (a.has("force-out")) s.solver.forceOut = parseIdList("force-out", a.get("force-out"));
+  if (a.has("plain-nogood")) s.solver.useDefectCuts = false;
+  s.timings = !a.has("no-timings");
+  s.stagesOnly = a.has("stages-only");
+  s.outDir = a.get("out");
+  return s;
+}
+
+std::shared_ptr<const Mesh> loadMeshArgument(const std::string& arg) {
+  if (arg == "default") return std::make_shared<const Mesh>(defaultMesh());
+  return std::make_shared<const Mesh>(loadQuadMesh(arg));
+}
+
+void checkFixings(const LayoutPipeline& pl, const SolverOptions& o) {
+  const int n = int(pl.candidates().candidates.size());
+  for (int id : o.forceIn)
+    if (id >= n) throw InputError("--force-in: candidate " + std::to_string(id) + " does not exist (there are " +
+                                  std::to_string(n) + " candidates, ids 0.." + std::to_string(n - 1) + ")");
+  for (int id : o.forceOut)
+    if (id >= n) throw InputError("--force-out: candidate " + std::to_string(id) + " does not exist (there are " +
+                                  std::to_string(n) + " candidates, ids 0.." + std::to_string(n - 1) + ")");
+  for (int a : o.forceIn)
+    for (int b : o.forceOut)
+      if (a == b) throw InputError("candidate " + std::to_string(a) + " is both forced in and forced out");
+}
+
+} // namespace
+
+void printSolveHelp() {
+  std::printf(
+      "usage: quadlayout solve MESH [options]\n"
+      "Computes the optimal quad patch layout of MESH and prints one JSON report on stdout.\n"
+      "MESH: an OBJ, OFF, PLY or OM file of an all-quad mesh (closed, or open: its boundary is kept as layout\n"
+      "      arcs), or 'default'.\n"
+      "\n"
+      "  --alpha A          weight of L_wid in En = L_ext + alpha L_wid, A >= 1, up to 3 decimals (default 1)\n"
+      "  --max-wid W        sweep STAs up to L_wid = W (default unlimited)\n"
+      "  --length L         edges (L_ext, L_wid as edge counts, the paper; default) or geometric (measured on\n"
+      "                     the surface: the STA rectangle's mean side lengths, in mean edge lengths)\n"
+      "  --solver S         bnb (our branch-and-bound, default) or glpk-nogood (the paper's loop with GLPK)\n"
+      "  --plain-nogood     glpk-nogood: add only the paper's Eqn. 4 cuts, not the defect cuts\n"
+      "  --time-limit S     stop after S seconds and report the incumbent and the gap (default 60; 0: none)\n"
+      "  --node-limit N     stop after N branch-and-bound nodes / BIP solves (default none)\n"
+      "  --memory-limit MB  bnb: stop when the open nodes hold MB megabytes, counted by size, and report\n"
+      "                     the incumbent and the gap (default 4096; 0: none)\n"
+      "  --ties K           collect up to K equal-optimal layouts, the optimum included (default 16)\n"
+      "  --force-in I,J     candidate ids that must be in the layout (ids: see candidates.json)\n"
+      "  --force-out K,L    candidate ids that must not be in the layout\n"
+      "  --out DIR          also write report.json, candidates.json, initial_separatrices.obj,\n"
+      "                     base_complex.obj, patches.txt, separatrices.obj, layout.json, bip.lp and\n"
+      "                     tie_K/ into DIR\n"
+      "  --stages-only      stop after the stages (topology, initial separatrices, STAs): no solve\n"
+      "  --no-timings       write all timings as 0, so that reports are byte-identical between runs\n"
+      "                     (a solve stopped by --time-limit depends on the machine's speed; --node-limit does not)\n");
+}
+
+void printTableHelp() {
+  std::printf(
+      "usage: quadlayout table MESH... [--alpha A] [--length L] [--time-limit S (default 60, 0: none)]\n"
+      "                                [--solver S] [--max-wid W]\n"
+      "Solves each mesh and prints a Markdown table with the paper's Table 1 columns (model, N1, N2, M, T)\n"
+      "plus irregular vertices, ports, candidates, energy and whether the optimum was proven.\n"
+      "T is the time in seconds from the loaded mesh to the proven layout.\n");
+}
+
+int runSolve(const std::vector<std::string>& args) {
+  auto tStart = std::chrono::steady_clock::now();
+  ParsedArgs a = parseArgs(args, kSolveOptions);
+  if (a.positional.size() != 1) throw UsageError("solve takes exactly one MESH");
+  SolveSettings s = readSettings(a);
+  ReportInfo info;
+  info.file = a.positional[0];
+  info.withTimings = s.timings;
+  auto t0 = std::chrono::steady_clock::now();
+  auto mesh = loadMeshArgument(info.file);
+  info.loadMs = msSince(t0);
+  LayoutPipeline pl(mesh, s.request.candidates);
+  checkFixings(pl, s.solver);
+  if (pl.topology().irregularVertices.empty() || s.stagesOnly) {
+    if (pl.topology().irregularVertices.empty())
+      std::fprintf(stderr, "quadlayout: %s has no irregular vertex: nothing to lay out\n", info.file.c_str());
+    info.totalMs = msSince(tStart);
+    std::string report = buildReport(pl, nullptr, s.solver, info);
+    if (!s.outDir.empty()) writeRunFiles(s.outDir, pl, nullptr, s.solver, report);
+    std::fputs(report.c_str(), stdout);
+    return 0;
+  }
+  LayoutSolution sol = pl.solve(s.request.alphaMilli, s.solver);
+  if (sol.solver.status == SolverStatus::Infeasible) throw InputError(sol.solver.failure);
+  info.totalMs = msSince(tStart);
+  std::string report = buildReport(pl, &sol, s.solver, info);
+  if (!s.outDir.empty()) writeRunFiles(s.outDir, pl, &sol, s.solver, report);
+  std::fputs(report.c_str(), stdout);
+  return 0;
+}
+
+int runTable(const std::vector<std::string>& args) {
+  std::vector<OptionSpec> specs = {{"alpha", true},   {"time-limit", true}, {"solver", true},
+                                   {"max-wid", true}, {"length", true},     {"help", false}};
+  ParsedArgs a = parseArgs(args, specs);
+  if (a.positional.empty()) throw UsageError("table needs at least one MESH");
+  SolveSettings s = readSettings(a);
+  s.solver.maxTies = 1;
+  std::printf("| model | irregular | ports | candidates | N1 | N2 | M | T (s) | energy | optimal |\n");
+  std::printf("|:---|---:|---:|---:|---:|---:|---:|---:|---:|:---:|\n");
+  for (const std::string& file : a.positional) {
+    auto mesh = loadMeshArgument(file);
+    auto t0 = std::chrono::steady_clock::now();
+    LayoutPipeline pl(mesh, s.request.candidates);
+    std::string name = file;
+    size_t slash = name.find_last_of('/');
+    if (slash != std::string::npos) name = name.substr(slash + 1);
+    const QuadTopology& t = pl.topology();
+    if (t.irregularVertices.empty()) {
+      std::printf("| %s | 0 | 0 | 0 | %d | - | - | - | - | nothing to lay out |\n", name.c_str(),
+                  pl.initial().numPatches);
+      continue;
+    }
+    LayoutSolution sol = pl.solve(s.request.alphaMilli, s.solver);
+    double secs = msSince(t0) / 1000.0;
+    const LayoutCheck* best = sol.best();
+    std::printf("| %s | %d | %d | %d | %d | %d | %lld | %.2f | %s | %s |\n", name.c_str(),
+                int(t.irregularVertices.size()), int(t.ports.size()), int(pl.candidates().candidates.size()),
+                pl.initial().numPatches, best ? int(best->patches.size()) : 0, (long long)sol.solver.M, secs,
+                JsonWriter::milliText(sol.solver.energy).c_str(),
+                sol.solver.status == SolverStatus::Optimal ? "yes" : toString(sol.solver.status));
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+} // namespace ql
