@@ -225,7 +225,7 @@ std::vector<std::pair<int, int>> findOverlapPairs(const QuadTopology& topo, cons
     }
   }
   // Candidates sharing a piece form a group; two polylines that run together share the same group along many
-  // pieces, so groups are de-duplicated before their pairs are listed (penguin_catmullclark_L2: 210k pairs).
+  // pieces, so groups are de-duplicated before their pairs are listed.
   // Pieces are generated in candidate order, so bucketing them by edge or face keeps each bucket's candidates
   // ascending.
   Groups groups;

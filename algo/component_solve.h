@@ -2,9 +2,8 @@
 //
 // The components share no port and no cut (a candidate, a patch and the faces a cut names all lie in one component),
 // so the optimum of the whole mesh is the optimum of each component. Searching them together multiplies their
-// trees: two meshes proved in 874 and 4411 nodes need 71k nodes as one problem. Here each component is solved with
-// every other one held at a selection of its own (forced in; the oracle ignores their defects), and the results
-// are put together.
+// trees. Here each component is solved with every other one held at a selection of its own (forced in; the oracle
+// ignores their defects), and the results are put together.
 #pragma once
 #include <cstdint>
 #include <functional>

@@ -34,7 +34,7 @@ struct SpiralBlobOptions {
 // A genus-0 blob: a subdivided cube whose side belt (the 4n x n ring of quads around the z axis) is cut along its
 // middle vertex ring and glued back shifted by `twist` columns. Every vertex keeps its valence (eight valence-3
 // corners, the rest valence 4), but the vertical grid lines become helices, so the initial separatrices wind
-// around the blob many times and the base complex has far more patches than the cube's six (measured: with
+// around the blob many times and the base complex has far more patches than the cube's six (with
 // gcd(n, twist) = 1, N1 = 2 n (n + 2), e.g. 336 patches for the default n = 12). Positions: the cube
 // projected to the unit sphere, the upper part turned by the twist, relaxed on the sphere, then squashed in z.
 Mesh makeSpiralBlob(const SpiralBlobOptions& options = {});

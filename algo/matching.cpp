@@ -138,8 +138,7 @@ MatchingResult minWeightPerfectMatchingWithDuals(int numNodes, const std::vector
     for (size_t i = 0; i < unique.size(); ++i) gedges[i] = g.addEdge(nodes[lo[unique[i]]], nodes[hi[unique[i]]]);
     WeightMap w(g);
     for (size_t i = 0; i < unique.size(); ++i) w[gedges[i]] = -edges[unique[i]].weight;
-    // run() starts from a fractional matching (LEMON's jump start): 5.6 ms of CPU against 9 ms for the plain
-    // init() on 2000 nodes / 10000 edges, fresh or perturbed as in branch-and-bound nodes.
+    // run() starts from a fractional matching (LEMON's jump start), not from the plain init().
     using Algorithm = lemon::MaxWeightedPerfectMatching<Graph, WeightMap>;
     Algorithm mwpm(g, w);
     if (!mwpm.run()) return result;

@@ -196,8 +196,8 @@ WarmFractionalMatching::Outcome WarmFractionalMatching::solve(const std::vector<
   const int m = int(edges_.size());
   QL_ASSERT(int(usable.size()) == m, "warm matching: usable flags size");
   result = MatchingResult();
-  // Repairs: drop matched arcs that are no longer usable (or not tight: never after a solve of this graph); a left
-  // node with a usable arc below zero reduced cost lowers its potential to the least one and gives up its (now
+  // Repairs: drop matched arcs that `usable` rules out (or not tight: never after a solve of this graph); a left
+  // node with a usable arc below zero reduced cost lowers its potential to the least one and gives up its (then
   // loose) matched arc.
   for (int left = 0; left < n_; ++left) {
     if (matchLeft_[left] >= 0 && (!usable[matchLeft_[left]] || reduced(matchLeft_[left], left) != 0))

@@ -1,4 +1,4 @@
-// The binary integer program of ALGORITHM.md 7: our branch-and-bound and the paper's GLPK no-good loop.
+// The binary integer program of ALGORITHM.md 7: the branch-and-bound and the paper's GLPK no-good loop.
 // The solver knows nothing of geometry: a selection is checked by an oracle that returns cuts.
 #pragma once
 #include <atomic>

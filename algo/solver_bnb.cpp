@@ -564,8 +564,7 @@ void BranchAndBound::push(std::shared_ptr<Branching> b) {
 std::shared_ptr<Branching> BranchAndBound::branchOnBest(const Node& node,
                                                         const std::vector<const SelectionCut*>& cuts,
                                                         const std::vector<int>& poolIndex) {
-  // The fewest children (members not yet fixed), the first on ties. (Measured on fandisk_bommes_quad: preferring
-  // the cut whose least child bound is highest explores 50% more nodes.)
+  // The fewest children (members not yet fixed), the first on ties.
   size_t best = 0;
   int bestCost = 0;
   for (size_t i = 0; i < cuts.size(); ++i) {
@@ -613,8 +612,7 @@ bool BranchAndBound::settleFractional(Node& node) {
   if (!node.fractional) return true;
   // A pooled cut that the support violates is branched on as for a matching: every child excludes the fractional
   // optimum. Near the energy sought (within twice the mean gap between the integral and the fractional optimum
-  // seen so far), the integral bound is worth its cost: it may settle the node outright. (Measured: solving every
-  // popped fractional node integrally took 15-20% longer on spot_catmullclark_L2 and model6_quadwild.)
+  // seen so far), the integral bound is computed as well: it may settle the node outright.
   mark(node);
   const bool rejected = !violatedCuts(node).empty();
   unmark(node);
@@ -734,8 +732,8 @@ void BranchAndBound::improveIncumbent() {
   for (size_t k = sentCuts_; k < pool_.cuts().size(); ++k) fresh.push_back(pool_.cuts()[k]);
   sentCuts_ = pool_.cuts().size();
   // Neighbourhoods: their sub-solves' nodes up to improveEvery / 2 per slice (half as many as the tree's), and
-  // oracle calls up to kNeighbourhoodChecks plus those of the tree since the last slice (on large meshes one call
-  // costs as much as hundreds of nodes, and the tree mostly rejects its matchings by pooled cuts).
+  // oracle calls up to kNeighbourhoodChecks plus those of the tree since the last slice (an oracle call traces a
+  // whole arrangement, and the tree mostly rejects its matchings by pooled cuts).
   const int64_t budget = std::max<int64_t>(1, options_.improveEvery / 2);
   const int64_t checks = kNeighbourhoodChecks + (treeChecks_ - treeChecksAtSlice_);
   treeChecksAtSlice_ = treeChecks_;

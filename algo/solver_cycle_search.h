@@ -1,7 +1,7 @@
 // A primal heuristic for the branch-and-bound: improve a valid selection by exchanging alternating cycles.
 //
 // Two perfect matchings differ by alternating cycles, and on real meshes the optimum is often the base complex
-// with a few short cycles exchanged (bunny_qf_1k: one cycle of 4 candidates, 1942 -> 1736). The search lists
+// with a few short cycles exchanged. The search lists
 // every alternating cycle of the current selection with at most `maxOut` candidates leaving it whose exchange
 // lowers the energy, tries them dearest gain first (pooled cuts first, then the oracle) and takes the first one
 // that gives a quad layout; then lists again. Resumable in slices of oracle calls, deterministic.

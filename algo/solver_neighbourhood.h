@@ -17,8 +17,7 @@ namespace ql {
 namespace detail {
 
 struct NeighbourhoodOptions {
-  // Measured from the base complex alone, 10 s (bunny_qf_5k 6550 -> 5154, model6_quadwild 2700 -> 1180,
-  // spot_catmullclark_L2 1916 -> 1728): starting at 32 beats 8 or 16, and 100 nodes per neighbourhood beat 200.
+  // Defaults chosen on the real meshes (docs/benchmarks.md, "Measurements behind choices in the code").
   int firstSize = 32;       // ports around the seed in the first round (before the incumbent's partners)
   int maxSize = 64;         // the largest neighbourhood
   int64_t nodeLimit = 100;  // nodes of one neighbourhood's branch-and-bound

@@ -45,7 +45,7 @@ struct MatchingRelaxation::Impl {
   bool usable = true;                // big fits comfortably in int64 (else solve() falls back to rebuilding)
   Incidence incidence;               // node -> incident edge ids
   std::vector<int> stamp;            // scratch for blossom membership
-  WarmFractionalMatching warm;       // tried first: integral on most relaxations, and far cheaper than a rerun
+  WarmFractionalMatching warm;       // tried first; LEMON runs only when its optimum has an odd cycle
   std::vector<char> usableEdge;      // scratch: the edges the fixings leave usable
   Stats stats;
   // Kept states: a ring of snapshots, and the slot of each key.

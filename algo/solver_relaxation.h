@@ -21,9 +21,8 @@ MatchingResult minWeightPerfectMatchingWithDuals(int numNodes, const std::vector
 // branch-and-bound child from its parent's): a few augmenting paths instead of a solve from scratch. Only when the
 // fractional optimum has an odd cycle does LEMON solve the integral problem; its graph and algorithm are built
 // once and a fixing is applied as a weight (forced: a bonus, forbidden: a penalty, both larger than twice the
-// total weight, so that a matching honouring the fixings wins whenever one exists). Measured on bunny_qf_1k
-// (136 ports, 376 candidates, 10 s): 64% of the solves answered warm, 5 augmenting paths each; 62.7k -> 91k
-// branch-and-bound nodes in 10 s. Keeps a reference to `edges` (they must outlive it). Not thread-safe.
+// total weight, so that a matching honouring the fixings wins whenever one exists). Keeps a reference to `edges`
+// (they must outlive it). Not thread-safe.
 class MatchingRelaxation {
 public:
   MatchingRelaxation(int numNodes, const std::vector<MatchingEdge>& edges);
@@ -54,7 +53,7 @@ public:
     int64_t warm = 0, integral = 0;
     int64_t fractional = 0;    // AllowFractional solves answered by the fractional optimum
     int64_t augmentations = 0; // shortest augmenting paths of the warm matching
-    int64_t misses = 0;        // startFrom calls whose state was no longer kept
+    int64_t misses = 0;        // startFrom calls whose state had been dropped
   };
   Stats stats() const;
 

@@ -24,7 +24,7 @@ ViewerApp* appOf(GLFWwindow* w) {
   return static_cast<ViewerApp*>(glfwGetWindowUserPointer(w));
 }
 
-// Our callbacks only ask for redraws (and collect drops); ImGui, installed after them, chains to them.
+// The viewer's callbacks only ask for redraws (and collect drops); ImGui, installed after them, chains to them.
 void onCursor(GLFWwindow* w, double, double) {
   appOf(w)->requestRedraw();
 }
@@ -101,7 +101,7 @@ bool ViewerApp::createWindow(std::string* error) {
     return false;
   }
   // Window MSAA samples: QL_MSAA overrides the default (4 on a GPU; 0 on software rasterisers such as llvmpipe,
-  // where 4x MSAA costs more than the frame budget; lines and points are anti-aliased in their shaders anyway).
+  // which run MSAA on the CPU; lines and points are anti-aliased in their shaders anyway).
   const char* env = std::getenv("QL_MSAA");
   int samples = env ? std::clamp(std::atoi(env), 0, 16) : 4;
   auto open = [&](int msaa) {
@@ -149,7 +149,7 @@ bool ViewerApp::createWindow(std::string* error) {
   glfwGetWindowContentScale(window_, &sx, &sy);
   contentScale_ = std::max(1.0f, std::max(sx, sy));
   uiScale_ = settings_.uiScale > 0 ? settings_.uiScale : contentScale_;
-  // Install ours first: ImGui_ImplGlfw_InitForOpenGL(win, true) chains to them.
+  // The viewer's callbacks first: ImGui_ImplGlfw_InitForOpenGL(win, true) chains to them.
   glfwSetCursorPosCallback(window_, onCursor);
   glfwSetMouseButtonCallback(window_, onButton);
   glfwSetScrollCallback(window_, onScroll);

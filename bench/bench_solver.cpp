@@ -1,4 +1,4 @@
-// bench_solver: our branch-and-bound against the paper's GLPK no-good loop on the same meshes, in one run, plus
+// bench_solver: the branch-and-bound against the paper's GLPK no-good loop on the same meshes, in one run, plus
 // the whole pipeline after loading and a re-solve for a new alpha with the candidates reused.
 // Each solve has a time limit (environment QL_BENCH_TIME_LIMIT, seconds, default 60). Solves shorter than 200 ms
 // are repeated and averaged, for both solvers alike; "pipeline" is the first (cold) solve after the stages.

@@ -15,7 +15,7 @@ namespace {
 
 constexpr float kMaxPitch = 1.5533f; // 89 degrees
 
-// Rotation taking +y (our internal up) to the chosen up axis.
+// Rotation taking +y (the internal up) to the chosen up axis.
 glm::mat3 upBasis(int upAxis) {
   if (upAxis == 2) return glm::mat3(glm::vec3(0, 1, 0), glm::vec3(0, 0, 1), glm::vec3(1, 0, 0)); // y->z
   if (upAxis == 0) return glm::mat3(glm::vec3(0, 0, 1), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)); // y->x

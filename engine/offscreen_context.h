@@ -1,4 +1,4 @@
-// A headless OpenGL context behind one interface: OSMesa today, an EGL-surfaceless backend can join later.
+// A headless OpenGL context behind one interface: OSMesa; an EGL-surfaceless backend would fit the same one.
 // Rendering always goes into framebuffer objects (engine/framebuffer.h), never into the context's own buffer.
 #pragma once
 #include <memory>

@@ -74,7 +74,7 @@ public:
 private:
   const OsmesaLibrary* lib_;
   OSMesaContextHandle ctx_;
-  std::vector<unsigned char> buffer_; // the context's own 4x4 buffer, unused: we draw into FBOs
+  std::vector<unsigned char> buffer_; // the context's own 4x4 buffer, unused: drawing goes into FBOs
 };
 
 std::unique_ptr<OffscreenContext> createOsmesa(std::string* error) {

@@ -628,7 +628,7 @@ TEST(Arrangement, BadInputIsRejectedWithTheCandidateNamed) {
   EXPECT_THROW(checkLayout(box.mesh, box.topo, set, {5}), InputError);
   Candidate bad = set.candidates[0];
   bad.id = 1;
-  std::swap(bad.explicitPieces[0], bad.explicitPieces[1]); // pieces no longer joined
+  std::swap(bad.explicitPieces[0], bad.explicitPieces[1]); // pieces not joined
   set.candidates.push_back(bad);
   try {
     checkLayout(box.mesh, box.topo, set, {1});

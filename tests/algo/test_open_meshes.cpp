@@ -503,7 +503,7 @@ TEST(OpenMeshes, RealOpenMeshesAreSolvedAndExported) {
 namespace {} // namespace
 
 // Random planar open meshes with notches and holes (a fixed seed): every layout is valid and passes the checker,
-// ties are different selections, and GLPK's loop reaches our optimal energy.
+// ties are different selections, and GLPK's loop reaches the branch-and-bound's optimal energy.
 TEST(OpenMeshes, RandomPolyominoesAreLaidOutAlikeByBothSolvers) {
   std::mt19937 rng(20261213);
   int shapes = 0, compared = 0, withTies = 0;

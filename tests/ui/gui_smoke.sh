@@ -10,7 +10,7 @@ rm -f "$out/smoke.png" "$out/window.png"
 export XDG_CONFIG_HOME="$out/config" # never touch the user's settings
 # In sanitizer builds: libglvnd unloads the GL driver before LeakSanitizer runs, so the driver's own leaks show up
 # as "<unknown module>" and cannot be suppressed by name. Leak checking is therefore off for this one process
-# (memory errors are still caught); our code's leaks are checked by the render and ui tests. Harmless otherwise.
+# (memory errors are still caught); the project's leaks are checked by the render and ui tests. Harmless otherwise.
 export LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}detect_leaks=0"
 run_viewer() {
   timeout -k 10 180 "$bin" view default --smoke-test "$out/smoke.png" --capture-window "$out/window.png" --timeout 120
@@ -18,7 +18,7 @@ run_viewer() {
 
 status=0
 if command -v Xvfb >/dev/null 2>&1; then
-  # Our own Xvfb on a free display: -displayfd prints the display number it picked.
+  # A private Xvfb on a free display: -displayfd prints the display number it picked.
   fifo="$out/displayfd"
   rm -f "$fifo"
   Xvfb -displayfd 1 -screen 0 1280x800x24 -nolisten tcp >"$fifo" 2>"$out/xvfb.log" &
