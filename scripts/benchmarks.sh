@@ -113,7 +113,7 @@ part_solver() {
   echo
   echo "\`QL_BENCH_TIME_LIMIT=10 ./build/bench_solver --benchmark_filter='$filter'\`"
   echo
-  echo "| mesh | N2 | ours (ms) | GLPK no-good (ms) | GLPK / ours | solvers alone: GLPK / ours | same energy | pipeline (ms) | re-solve (ms) |"
+  echo "| mesh | N2 | bnb (ms) | GLPK no-good (ms) | GLPK / bnb | solvers alone: GLPK / bnb | same energy | pipeline (ms) | re-solve (ms) |"
   echo "|:---|---:|---:|---:|---:|---:|:---:|---:|---:|"
   QL_BENCH_TIME_LIMIT=10 "$build/bench_solver" --benchmark_filter="$filter" --benchmark_format=csv 2>/dev/null |
     csv_table solver
