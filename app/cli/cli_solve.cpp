@@ -99,7 +99,7 @@ void printSolveHelp() {
       "  --max-wid W        sweep STAs up to L_wid = W (default unlimited)\n"
       "  --length L         edges (L_ext, L_wid as edge counts, the paper; default) or geometric (measured on\n"
       "                     the surface: the STA rectangle's mean side lengths, in mean edge lengths)\n"
-      "  --solver S         bnb (our branch-and-bound, default) or glpk-nogood (the paper's loop with GLPK)\n"
+      "  --solver S         bnb (branch-and-bound with matching bounds, default) or glpk-nogood (the paper's loop with GLPK)\n"
       "  --plain-nogood     glpk-nogood: add only the paper's Eqn. 4 cuts, not the defect cuts\n"
       "  --time-limit S     stop after S seconds and report the incumbent and the gap (default 60; 0: none)\n"
       "  --node-limit N     stop after N branch-and-bound nodes / BIP solves (default none)\n"

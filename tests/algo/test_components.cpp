@@ -65,8 +65,8 @@ Mesh torus(int defectPairs) {
   return makeTorusWithDefects(o);
 }
 
-// Measured with this solver, not assumed: the torus of 2 defect pairs has 4 equal-optimal layouts, the blob below
-// 2; tori of 3 and 4 pairs take 144 and 396 nodes.
+// Small parts with several equal-optimal layouts each (the torus of 2 defect pairs and the blob below), so that the
+// union has many ties to compare.
 Mesh blob() {
   SpiralBlobOptions o;
   o.n = 4;
