@@ -8,6 +8,7 @@
 #include "algo/atomic_file.h"
 #include "algo/error.h"
 #include "algo/layout_export.h"
+#include "algo/motorcycle_export.h"
 #include "algo/report.h"
 
 namespace ql {
@@ -33,6 +34,22 @@ std::string initialSeparatricesObj(const LayoutPipeline& pl) {
   return toText([&](std::ostream& o) {
     writePolylinesObj(o, lines, "quadlayout initial separatrices: one l line per separatrix");
   });
+}
+
+// Writes every file of `files` (relative path -> content) under dir, each atomically.
+void writeFiles(const std::string& dir, const std::map<std::string, std::string>& files) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) throw InputError(dir + ": cannot create the output folder (" + ec.message() + ")");
+  for (const auto& kv : files) {
+    fs::path p = fs::path(dir) / kv.first;
+    if (p.has_parent_path()) {
+      fs::create_directories(p.parent_path(), ec);
+      if (ec) throw InputError(p.parent_path().string() + ": cannot create folder (" + ec.message() + ")");
+    }
+    writeFileAtomically(p.string(), kv.second);
+  }
 }
 
 } // namespace
@@ -66,18 +83,21 @@ void writeRunFiles(const std::string& dir, const LayoutPipeline& pl, const Layou
       files[d + "layout.json"] = toText([&](std::ostream& o) { writeLayoutJson(o, tie); });
     }
   }
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) throw InputError(dir + ": cannot create the output folder (" + ec.message() + ")");
-  for (const auto& kv : files) {
-    fs::path p = fs::path(dir) / kv.first;
-    if (p.has_parent_path()) {
-      fs::create_directories(p.parent_path(), ec);
-      if (ec) throw InputError(p.parent_path().string() + ": cannot create folder (" + ec.message() + ")");
-    }
-    writeFileAtomically(p.string(), kv.second);
-  }
+  writeFiles(dir, files);
+}
+
+void writeMotorcycleRunFiles(const std::string& dir, const LayoutPipeline& pl, const MotorcycleLayout& layout,
+                             const MotorcycleGraph& graph, const std::string& reportJson) {
+  std::map<std::string, std::string> files;
+  const Mesh& m = pl.mesh();
+  const QuadTopology& t = pl.topology();
+  files["report.json"] = reportJson;
+  files["initial_separatrices.obj"] = initialSeparatricesObj(pl);
+  files["base_complex.obj"] = toText([&](std::ostream& o) { writeMotorcycleBaseComplexObj(o, m, graph); });
+  files["patches.txt"] = toText([&](std::ostream& o) { writeMotorcyclePatchesTxt(o, layout); });
+  files["separatrices.obj"] = toText([&](std::ostream& o) { writeMotorcycleTrailsObj(o, m, t, layout); });
+  files["layout.json"] = toText([&](std::ostream& o) { writeMotorcycleLayoutJson(o, m, t, layout, graph); });
+  writeFiles(dir, files);
 }
 
 } // namespace ql

@@ -2,6 +2,7 @@
 #pragma once
 #include <string>
 
+#include "algo/motorcycle_export.h"
 #include "algo/pipeline.h"
 
 namespace ql {
@@ -11,5 +12,10 @@ namespace ql {
 // optimum). Everything is computed before the first file is written; each file is written atomically.
 void writeRunFiles(const std::string& dir, const LayoutPipeline& pipeline, const LayoutSolution* solution,
                    const SolverOptions& options, const std::string& reportJson);
+
+// The files of `solve --layout motorcycle --out DIR`: report.json (the given text), initial_separatrices.obj, and
+// the motorcycle T-layout's base_complex.obj, patches.txt, separatrices.obj (its trails) and layout.json.
+void writeMotorcycleRunFiles(const std::string& dir, const LayoutPipeline& pipeline, const MotorcycleLayout& layout,
+                             const MotorcycleGraph& graph, const std::string& reportJson);
 
 } // namespace ql

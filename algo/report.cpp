@@ -3,6 +3,8 @@
 #include <map>
 
 #include "algo/json_writer.h"
+#include "algo/layout_quality.h"
+#include "algo/motorcycle.h"
 
 namespace ql {
 
@@ -10,16 +12,20 @@ namespace {
 
 const char* sideName(StaSide s) { return s == StaSide::Left ? "left" : (s == StaSide::Right ? "right" : "none"); }
 
-} // namespace
+void writeShape(JsonWriter& w, const ShapeStats& s) {
+  w.beginObject("shape");
+  w.value("measured", s.measured);
+  w.value("unmeasured", s.unmeasured);
+  w.value("angle_deviation_mean", s.angleMean, 3);
+  w.value("angle_deviation_worst", s.angleWorst, 3);
+  w.value("side_ratio_mean", s.ratioMean, 3);
+  w.value("side_ratio_worst", s.ratioWorst, 3);
+  w.endObject();
+}
 
-std::string buildReport(const LayoutPipeline& pl, const LayoutSolution* sol, const SolverOptions& options,
-                        const ReportInfo& info) {
-  const QuadTopology& t = pl.topology();
-  auto ms = [&](double v) { return info.withTimings ? v : 0.0; };
-  JsonWriter w;
-  w.beginObject();
+void writeMesh(JsonWriter& w, const QuadTopology& t, const std::string& file) {
   w.beginObject("mesh");
-  w.value("file", info.file);
+  w.value("file", file);
   w.value("vertices", t.numVertices);
   w.value("edges", t.numEdges);
   w.value("faces", t.numFaces);
@@ -35,13 +41,26 @@ std::string buildReport(const LayoutPipeline& pl, const LayoutSolution* sol, con
   w.endObject();
   w.value("ports", int(t.ports.size()));
   w.endObject();
+}
 
-  const InitialLayout& in = pl.initial();
+void writeInitial(JsonWriter& w, const InitialLayout& in) {
   w.beginObject("initial");
   w.value("separatrices", int(in.separatrices.size()));
   w.value("patches", in.numPatches);
   w.value("energy", in.energy);
   w.endObject();
+}
+
+} // namespace
+
+std::string buildReport(const LayoutPipeline& pl, const LayoutSolution* sol, const SolverOptions& options,
+                        const ReportInfo& info) {
+  const QuadTopology& t = pl.topology();
+  auto ms = [&](double v) { return info.withTimings ? v : 0.0; };
+  JsonWriter w;
+  w.beginObject();
+  writeMesh(w, t, info.file);
+  writeInitial(w, pl.initial());
 
   const CandidateStats& cs = pl.candidates().stats;
   w.beginObject("candidates");
@@ -79,6 +98,9 @@ std::string buildReport(const LayoutPipeline& pl, const LayoutSolution* sol, con
     w.value("crossings", best ? best->numCrossings() : 0);
     w.milli("energy", r.energy);
     w.value("valid", best ? best->valid : false);
+    w.value("lower_bound", layoutLowerBound(t));
+    w.value("motorcycle_patches", traceMotorcycles(t).numPatches());
+    writeShape(w, best ? layoutShape(*best) : ShapeStats());
     w.endObject();
   } else if (t.irregularVertices.empty()) {
     w.value("status", "nothing to lay out: the mesh has no irregular vertex");
@@ -96,6 +118,42 @@ std::string buildReport(const LayoutPipeline& pl, const LayoutSolution* sol, con
     w.value("solve", ms(sol->solveMs), 3);
     w.value("validate", ms(sol->validateMs), 3);
   }
+  w.value("total", ms(info.totalMs), 3);
+  w.endObject();
+  w.endObject();
+  return w.str();
+}
+
+std::string buildMotorcycleReport(const LayoutPipeline& pl, const MotorcycleLayout& mc, const MotorcycleGraph& graph,
+                                  const ReportInfo& info, double motorcycleMs) {
+  const QuadTopology& t = pl.topology();
+  auto ms = [&](double v) { return info.withTimings ? v : 0.0; };
+  JsonWriter w;
+  w.beginObject();
+  writeMesh(w, t, info.file);
+  writeInitial(w, pl.initial());
+  int stops[5] = {0, 0, 0, 0, 0};
+  for (const MotorcycleTrail& tr : mc.trails) ++stops[int(tr.stop)];
+  w.beginObject("layout");
+  w.value("kind", "motorcycle");
+  w.value("patches", mc.numPatches());
+  w.value("quad_patches", mc.numQuadPatches());
+  w.value("trails", int(mc.trails.size()));
+  w.value("steps", mc.steps);
+  w.beginObject("stops");
+  for (int k = 0; k < 5; ++k) w.value(toString(MotorcycleStop(k)), stops[k]);
+  w.endObject();
+  w.value("nodes", int(graph.nodes.vertices.size()));
+  w.value("arcs", int(graph.arcs.size()));
+  w.value("t_junctions", graph.tJunctions);
+  w.value("lower_bound", layoutLowerBound(t));
+  writeShape(w, motorcycleShape(pl.mesh(), t, mc));
+  w.endObject();
+  w.beginObject("timings_ms");
+  w.value("load", ms(info.loadMs), 3);
+  w.value("topology", ms(pl.timings().topology), 3);
+  w.value("initial", ms(pl.timings().initial), 3);
+  w.value("motorcycle", ms(motorcycleMs), 3);
   w.value("total", ms(info.totalMs), 3);
   w.endObject();
   w.endObject();

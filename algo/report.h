@@ -2,6 +2,7 @@
 #pragma once
 #include <string>
 
+#include "algo/motorcycle_export.h"
 #include "algo/pipeline.h"
 
 namespace ql {
@@ -16,6 +17,11 @@ struct ReportInfo {
 // Builds the report; `solution` may be null (nothing solved: no irregular vertex, or --stages-only).
 std::string buildReport(const LayoutPipeline& pipeline, const LayoutSolution* solution, const SolverOptions& options,
                         const ReportInfo& info);
+
+// The report of `solve --layout motorcycle`: mesh and initial as in buildReport, then the motorcycle T-layout
+// (patches, trails and how they stopped, nodes, T-junctions, the lower bound, the shape) and its timings.
+std::string buildMotorcycleReport(const LayoutPipeline& pipeline, const MotorcycleLayout& layout,
+                                  const MotorcycleGraph& graph, const ReportInfo& info, double motorcycleMs);
 
 // Writes the candidate list (id, ports, side, X, Y, energy) as JSON, for --force-in/--force-out.
 std::string buildCandidatesJson(const LayoutPipeline& pipeline, int64_t alphaMilli);

@@ -7,6 +7,9 @@
 #include "algo/error.h"
 #include "algo/export_files.h"
 #include "algo/json_writer.h"
+#include "algo/layout_quality.h"
+#include "algo/motorcycle.h"
+#include "algo/motorcycle_export.h"
 #include "algo/mesh_io.h"
 #include "algo/pipeline.h"
 #include "algo/report.h"
@@ -24,7 +27,7 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 const std::vector<OptionSpec> kSolveOptions = {
     {"alpha", true},      {"max-wid", true},   {"length", true},     {"out", true},        {"solver", true},
     {"time-limit", true}, {"node-limit", true}, {"memory-limit", true}, {"ties", true},      {"force-in", true},
-    {"force-out", true},  {"plain-nogood", false}, {"no-timings", false}, {"stages-only", false}, {"help", false}};
+    {"force-out", true},  {"layout", true},      {"plain-nogood", false}, {"no-timings", false}, {"stages-only", false}, {"help", false}};
 
 // Seconds a solve may take unless --time-limit says otherwise: then the incumbent and its gap are reported.
 constexpr double kDefaultTimeLimit = 60;
@@ -37,6 +40,7 @@ struct SolveSettings {
   std::string outDir;
   bool timings = true;
   bool stagesOnly = false;
+  bool motorcycle = false; // --layout motorcycle: the motorcycle T-layout instead of the optimal layout
 };
 
 SolveSettings readSettings(const ParsedArgs& a) {
@@ -68,6 +72,11 @@ SolveSettings readSettings(const ParsedArgs& a) {
   if (a.has("plain-nogood")) s.solver.useDefectCuts = false;
   s.timings = !a.has("no-timings");
   s.stagesOnly = a.has("stages-only");
+  if (a.has("layout")) {
+    const std::string l = a.get("layout");
+    if (l == "motorcycle") s.motorcycle = true;
+    else if (l != "optimal") throw UsageError("option --layout: '" + l + "' is not one of optimal, motorcycle");
+  }
   s.outDir = a.get("out");
   return s;
 }
@@ -112,6 +121,9 @@ void printSolveHelp() {
       "  --ties K           collect up to K equal-optimal layouts, the optimum included (default 16)\n"
       "  --force-in I,J     candidate ids that must be in the layout (ids: see candidates.json)\n"
       "  --force-out K,L    candidate ids that must not be in the layout\n"
+      "  --layout L         optimal (the certified quad layout, default) or motorcycle (the motorcycle-graph\n"
+      "                     T-layout: no solve; with --out its report.json, initial_separatrices.obj,\n"
+      "                     base_complex.obj, patches.txt, separatrices.obj and layout.json)\n"
       "  --out DIR          also write report.json, candidates.json, initial_separatrices.obj,\n"
       "                     base_complex.obj, patches.txt, separatrices.obj, layout.json, bip.lp and\n"
       "                     tie_K/ into DIR\n"
@@ -125,7 +137,10 @@ void printTableHelp() {
       "usage: quadlayout table MESH... [--alpha A] [--length L] [--time-limit S (default 60, 0: none)]\n"
       "                                [--solver S] [--max-wid W]\n"
       "Solves each mesh and prints a Markdown table with the paper's Table 1 columns (model, N1, N2, M, T)\n"
-      "plus irregular vertices, ports, candidates, energy and whether the optimum was proven.\n"
+      "plus irregular vertices, ports, candidates, energy, whether the optimum was proven, and the quality\n"
+      "columns: LB (the least patch count of any quad layout), MC (patches of the motorcycle T-layout), N2 / LB,\n"
+      "and the shape of N2's patches: corner angles' mean and worst deviation from 90 degrees, mean and worst\n"
+      "ratio of opposite side lengths (docs/quality.md).\n"
       "T is the time in seconds from the loaded mesh to the proven layout.\n");
 }
 
@@ -142,6 +157,17 @@ int runSolve(const std::vector<std::string>& args) {
   info.loadMs = msSince(t0);
   LayoutPipeline pl(mesh, s.candidates);
   checkFixings(pl, s.solver);
+  if (s.motorcycle) {
+    auto tm = std::chrono::steady_clock::now();
+    const MotorcycleLayout mc = traceMotorcycles(pl.topology());
+    const MotorcycleGraph graph = buildMotorcycleGraph(pl.topology(), mc);
+    const double mcMs = msSince(tm);
+    info.totalMs = msSince(tStart);
+    std::string report = buildMotorcycleReport(pl, mc, graph, info, mcMs);
+    if (!s.outDir.empty()) writeMotorcycleRunFiles(s.outDir, pl, mc, graph, report);
+    std::fputs(report.c_str(), stdout);
+    return 0;
+  }
   if (pl.topology().irregularVertices.empty() || s.stagesOnly) {
     if (pl.topology().irregularVertices.empty())
       std::fprintf(stderr, "quadlayout: %s has no irregular vertex: nothing to lay out\n", info.file.c_str());
@@ -167,8 +193,9 @@ int runTable(const std::vector<std::string>& args) {
   if (a.positional.empty()) throw UsageError("table needs at least one MESH");
   SolveSettings s = readSettings(a);
   s.solver.maxTies = 1;
-  std::printf("| model | irregular | ports | candidates | N1 | N2 | M | T (s) | energy | optimal |\n");
-  std::printf("|:---|---:|---:|---:|---:|---:|---:|---:|---:|:---:|\n");
+  std::printf("| model | irregular | ports | candidates | N1 | N2 | M | T (s) | energy | optimal | LB | MC | N2 / LB "
+              "| angle mean | angle worst | ratio mean | ratio worst |\n");
+  std::printf("|:---|---:|---:|---:|---:|---:|---:|---:|---:|:---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const std::string& file : a.positional) {
     auto mesh = loadMeshArgument(file);
     auto t0 = std::chrono::steady_clock::now();
@@ -178,18 +205,22 @@ int runTable(const std::vector<std::string>& args) {
     if (slash != std::string::npos) name = name.substr(slash + 1);
     const QuadTopology& t = pl.topology();
     if (t.irregularVertices.empty()) {
-      std::printf("| %s | 0 | 0 | 0 | %d | - | - | - | - | nothing to lay out |\n", name.c_str(),
-                  pl.initial().numPatches);
+      std::printf("| %s | 0 | 0 | 0 | %d | - | - | - | - | nothing to lay out | %d | %d | - | - | - | - | - |\n",
+                  name.c_str(), pl.initial().numPatches, layoutLowerBound(t), traceMotorcycles(t).numPatches());
       continue;
     }
     LayoutSolution sol = pl.solve(s.alphaMilli, s.solver);
     double secs = msSince(t0) / 1000.0;
     const LayoutCheck* best = sol.best();
-    std::printf("| %s | %d | %d | %d | %d | %d | %lld | %.2f | %s | %s |\n", name.c_str(),
-                int(t.irregularVertices.size()), int(t.ports.size()), int(pl.candidates().candidates.size()),
-                pl.initial().numPatches, best ? int(best->patches.size()) : 0, (long long)sol.solver.M, secs,
+    const int n2 = best ? int(best->patches.size()) : 0, lb = layoutLowerBound(t);
+    const ShapeStats shape = best ? layoutShape(*best) : ShapeStats();
+    std::printf("| %s | %d | %d | %d | %d | %d | %lld | %.2f | %s | %s | %d | %d | %.2f | %.1f | %.1f | %.2f | %.2f |\n",
+                name.c_str(), int(t.irregularVertices.size()), int(t.ports.size()),
+                int(pl.candidates().candidates.size()), pl.initial().numPatches, n2, (long long)sol.solver.M, secs,
                 JsonWriter::milliText(sol.solver.energy).c_str(),
-                sol.solver.status == SolverStatus::Optimal ? "yes" : toString(sol.solver.status));
+                sol.solver.status == SolverStatus::Optimal ? "yes" : toString(sol.solver.status), lb,
+                traceMotorcycles(t).numPatches(), double(n2) / lb, shape.angleMean, shape.angleWorst,
+                shape.ratioMean, shape.ratioWorst);
     std::fflush(stdout);
   }
   return 0;
