@@ -27,7 +27,8 @@ void printRenderHelp() {
               "Renders one stage of MESH to a PNG without a display (offscreen OpenGL through OSMesa).\n"
               "MESH: an OBJ, OFF, PLY or OM file of an all-quad mesh, 'default' for the built-in mesh, or a\n"
               "      procedural one: gen:cube:N, gen:large:QUADS, gen:torus, gen:blob:N.\n"
-              "STAGE: mesh, ports, initial, sta, candidates, steps, layout, ties.\n"
+              "STAGE: mesh, ports, initial, sta, candidates, steps, layout, ties, motorcycle\n"
+              "       (motorcycle: the motorcycle-graph T-layout, no solve).\n"
               "\n"
               "  --width W --height H  image size in pixels, 1..8192 (default 1600 x 1200)\n"
               "  --supersample S       render S x S samples per pixel and filter down, 1..4 (default 2)\n"
@@ -89,10 +90,10 @@ int runRender(const std::vector<std::string>& args) {
     if (a.positional.size() != 1) throw UsageError("render takes exactly one MESH");
     meshArg = a.positional[0];
     if (!a.has("stage"))
-      throw UsageError("missing --stage (mesh, ports, initial, sta, candidates, steps, layout, ties)");
+      throw UsageError("missing --stage (mesh, ports, initial, sta, candidates, steps, layout, ties, motorcycle)");
     if (!parseStage(a.get("stage"), &stage))
       throw UsageError("--stage: '" + a.get("stage") +
-                       "' is not one of mesh, ports, initial, sta, candidates, steps, layout, ties");
+                       "' is not one of mesh, ports, initial, sta, candidates, steps, layout, ties, motorcycle");
     view.stage = stage;
     if (!a.has("out")) throw UsageError("missing --out FILE.png");
     out = a.get("out");

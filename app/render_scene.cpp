@@ -6,6 +6,9 @@
 #include <cstring>
 
 #include "algo/error.h"
+#include "algo/layout_quality.h"
+#include "algo/motorcycle.h"
+#include "algo/motorcycle_export.h"
 #include "app/render_palette.h"
 #include "engine/renderer.h"
 
@@ -191,7 +194,7 @@ void requireSolution(const LayoutSolution* s, Stage stage) {
 } // namespace
 
 const char* stageName(Stage s) {
-  static const char* names[] = {"mesh", "ports", "initial", "sta", "candidates", "steps", "layout", "ties"};
+  static const char* names[] = {"mesh", "ports", "initial", "sta", "candidates", "steps", "layout", "ties", "motorcycle"};
   int i = int(s);
   return i >= 0 && i < kStageCount ? names[i] : "?";
 }
@@ -204,7 +207,8 @@ const char* stageTitle(Stage s) {
                                  "All candidates",
                                  "Branch-and-bound steps",
                                  "Final layout (N2)",
-                                 "Ties"};
+                                 "Ties",
+                                 "Motorcycle T-layout"};
   int i = int(s);
   return i >= 0 && i < kStageCount ? titles[i] : "?";
 }
@@ -475,8 +479,35 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
     b.addArrangement(solution->ties[size_t(k)], false);
     break;
   }
+  case Stage::Motorcycle: {
+    const MotorcycleLayout mc = traceMotorcycles(topo);
+    const MotorcycleGraph graph = buildMotorcycleGraph(topo, mc);
+    b.colorPatches(mc.patchOfFace, mc.numPatches());
+    LineLayer& l = b.lines(style.separatrixWidth);
+    for (const MotorcycleTrail& tr : mc.trails) {
+      std::vector<glm::vec3> pts{vertexPosition(pipe.mesh(), topo.from(tr.halfedges.front()))};
+      for (int h : tr.halfedges)
+        pts.push_back(vertexPosition(pipe.mesh(), topo.to[size_t(h)]));
+      l.addPolyline(pts, packColor(style.separatrixColor));
+    }
+    b.scene.overlay.points.emplace_back();
+    PointLayer& nodes = b.scene.overlay.points.back();
+    nodes.radiusPx = style.crossingRadius;
+    nodes.outlinePx = 1.0f;
+    nodes.depthBias = b.pointBias();
+    for (int v : graph.nodes.vertices)
+      if (!topo.irregular(v)) {
+        nodes.positions.push_back(vertexPosition(pipe.mesh(), v));
+        nodes.colors.push_back(packColor(glm::vec4(0.97f, 0.97f, 0.95f, 1)));
+      }
+    std::snprintf(buf, sizeof buf, "%d patches (%d quads), %d trails, %d T-junctions, lower bound %d",
+                  mc.numPatches(), mc.numQuadPatches(), int(mc.trails.size()), graph.tJunctions,
+                  layoutLowerBound(topo));
+    b.scene.caption = buf;
+    break;
   }
-  if (view.stage >= Stage::Candidates) b.addFixings(view);
+  }
+  if (view.stage >= Stage::Candidates && view.stage != Stage::Motorcycle) b.addFixings(view);
   b.addIrregular();
   return b.finish();
 }

@@ -9,11 +9,12 @@
 
 namespace ql {
 
-// The stages of ALGORITHM.md 8, in navigator order.
-enum class Stage : int { Mesh = 0, Ports, Initial, Sta, Candidates, Steps, Layout, Ties };
-constexpr int kStageCount = 8;
+// The stages of ALGORITHM.md 8, in navigator order, then the motorcycle T-layout (docs/motorcycle.md), a reference
+// that needs no solve.
+enum class Stage : int { Mesh = 0, Ports, Initial, Sta, Candidates, Steps, Layout, Ties, Motorcycle };
+constexpr int kStageCount = 9;
 
-// "mesh", "ports", "initial", "sta", "candidates", "steps", "layout", "ties".
+// "mesh", "ports", "initial", "sta", "candidates", "steps", "layout", "ties", "motorcycle".
 const char* stageName(Stage s);
 // A longer title for the navigator ("Initial separatrices (N1)").
 const char* stageTitle(Stage s);

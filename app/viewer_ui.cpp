@@ -100,6 +100,8 @@ void ViewerApp::drawLeftPanel() {
     info.counts[3] = buf;
     std::snprintf(buf, sizeof buf, "%d", int(pl.candidates().candidates.size()));
     info.counts[4] = buf;
+    std::snprintf(buf, sizeof buf, "%d", mesh_->motorcyclePatches);
+    info.counts[8] = buf;
     if (solution_) {
       std::snprintf(buf, sizeof buf, "%d, %.0f ms", int(solution_->solver.steps.size()), solution_->solveMs);
       info.counts[5] = buf;
@@ -366,7 +368,7 @@ void ViewerApp::drawHelp() {
                                     {"click a layout separatrix", "forbid it / release"},
                                     {"left / right, page up / down", "previous / next stage"},
                                     {"up / down", "port, step or tie within the stage"},
-                                    {"1 .. 8", "jump to a stage"},
+                                    {"1 .. 9", "jump to a stage"},
                                     {"R, F", "reset view, fit"},
                                     {"W, S, O", "wireframe, flat/smooth, orthographic"},
                                     {"P", "screenshot"},

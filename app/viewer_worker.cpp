@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "algo/error.h"
+#include "algo/motorcycle.h"
 
 namespace ql {
 namespace {
@@ -148,6 +149,7 @@ int ViewerWorker::requestLoad(const std::string& source, std::function<Mesh()> m
       loaded->name = slash == std::string::npos ? source : source.substr(slash + 1);
       loaded->pipeline = pipeline;
       loaded->display = display;
+      loaded->motorcyclePatches = traceMotorcycles(pipeline->topology()).numPatches();
       loaded->loadMs = loadMs;
       loaded->pipelineMs = msSince(t0);
       out.mesh = loaded;

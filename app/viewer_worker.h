@@ -58,6 +58,7 @@ struct LoadedMesh {
   std::shared_ptr<const LayoutPipeline> pipeline;
   std::shared_ptr<const MeshDisplay> display;
   double loadMs = 0, pipelineMs = 0;
+  int motorcyclePatches = 0; // patches of the motorcycle T-layout (navigator count)
 };
 
 struct LoadOutcome {

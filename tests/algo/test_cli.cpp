@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 
 #include "algo/generators.h"
+#include "polyominoes.h"
 #include "test_helpers.h"
 
 namespace fs = std::filesystem;
@@ -134,7 +135,8 @@ TEST(Cli, UsageErrorsExitTwoWithOneLine) {
                        "solve default --time-limit -3", "solve a b",              "frobnicate",
                        "solve default --force-in 1,x", "solve default --force-in 999999",
                        "solve default --memory-limit -1", "solve default --memory-limit lots",
-                       "solve default --length metres", "table default --length"};
+                       "solve default --length metres", "table default --length",
+                       "solve default --layout tjunctions", "solve default --layout"};
   for (const char* args : bad) {
     RunResult r = run(args, tmp);
     EXPECT_EQ(r.exitCode, 2) << args;
@@ -176,7 +178,9 @@ TEST(Cli, SolveReportHasTheDocumentedFields) {
                           "\"sta\"", "\"total\"", "\"solver\"", "\"method\"", "\"alpha\"", "\"relaxations\"",
                           "\"nodes\"", "\"validity_checks\"", "\"M\"", "\"incumbent_improvements\"",
                           "\"optimal\"", "\"gap\"", "\"ties\"",
-                          "\"status\"", "\"layout\"", "\"crossings\"", "\"valid\"", "\"solve\"", "\"validate\""})
+                          "\"status\"", "\"layout\"", "\"crossings\"", "\"valid\"", "\"solve\"", "\"validate\"",
+                          "\"lower_bound\"", "\"motorcycle_patches\"", "\"shape\"", "\"angle_deviation_mean\"",
+                          "\"angle_deviation_worst\"", "\"side_ratio_mean\"", "\"side_ratio_worst\""})
     EXPECT_NE(r.out.find(key), std::string::npos) << key;
   EXPECT_EQ(r.out.front(), '{');
   EXPECT_EQ(r.out.substr(r.out.size() - 2), "}\n");
@@ -333,7 +337,8 @@ TEST(Cli, TableHasThePaperColumnsAndOneRowPerMesh) {
   RunResult r = run("table default default --time-limit 20", tmp);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("| model |"), std::string::npos);
-  for (const char* col : {"N1", "N2", "M", "T (s)", "irregular", "ports", "candidates", "energy", "optimal"})
+  for (const char* col : {"N1", "N2", "M", "T (s)", "irregular", "ports", "candidates", "energy", "optimal", "| LB |",
+                          "| MC |", "N2 / LB", "angle mean", "angle worst", "ratio mean", "ratio worst"})
     EXPECT_NE(r.out.find(col), std::string::npos) << col;
   int rows = 0;
   std::istringstream in(r.out);
@@ -377,4 +382,46 @@ TEST(Cli, SeveralComponentsAreLaidOutOrNamedWhenTheyCannotBe) {
   EXPECT_EQ(countLines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("component 2 of 2 (face 54) has no irregular vertex"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(tmp.path / "bare")) << "no output folder when there is no layout";
+}
+
+// The motorcycle T-layout of a 7 x 6 rectangle with two notches (reflex corners at (2,4) and (5,2)): by the rules
+// five rectangular patches and two T-junctions, (5,4) and (2,2) (test_motorcycle.cpp derives the trails).
+TEST(Cli, MotorcycleLayoutWritesItsFiles) {
+  TempDir tmp;
+  std::set<qltest::Cell> cells;
+  for (int i = 0; i < 7; ++i)
+    for (int j = 0; j < 6; ++j)
+      if (!(i < 2 && j >= 4) && !(i >= 5 && j < 2)) cells.insert({i, j});
+  const fs::path mesh = tmp.path / "notched.obj";
+  writeSideBySide(mesh, {qltest::gridMesh(cells)});
+  const fs::path out1 = tmp.path / "a", out2 = tmp.path / "b";
+  RunResult r = run("solve " + mesh.string() + " --layout motorcycle --no-timings --out " + out1.string(), tmp);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  for (const char* key : {"\"kind\": \"motorcycle\"", "\"patches\": 5", "\"quad_patches\": 5", "\"t_junctions\": 2",
+                          "\"trails\": 4", "\"lower_bound\": 3", "\"reached\": 2", "\"boundary\": 2"})
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
+  for (const char* f : {"report.json", "layout.json", "patches.txt", "base_complex.obj", "separatrices.obj",
+                        "initial_separatrices.obj"})
+    EXPECT_TRUE(fs::exists(out1 / f)) << f;
+  EXPECT_FALSE(fs::exists(out1 / "bip.lp"));
+  EXPECT_EQ(countLines(readFile(out1 / "patches.txt")), int(cells.size()));
+  const std::string json = readFile(out1 / "layout.json");
+  size_t tj = 0;
+  for (size_t p = json.find("t_junction"); p != std::string::npos; p = json.find("t_junction", p + 1)) ++tj;
+  EXPECT_EQ(tj, 3u); // the count in "counts" and the two nodes
+  // base_complex.obj: one face per patch.
+  const std::string obj = readFile(out1 / "base_complex.obj");
+  int faces = 0;
+  std::istringstream objLines(obj);
+  for (std::string line; std::getline(objLines, line);) faces += line.rfind("f ", 0) == 0 ? 1 : 0;
+  EXPECT_EQ(faces, 5);
+  r = run("solve " + mesh.string() + " --layout motorcycle --no-timings --out " + out2.string(), tmp);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  for (const char* f : {"report.json", "layout.json", "patches.txt", "base_complex.obj", "separatrices.obj"})
+    EXPECT_EQ(readFile(out1 / f), readFile(out2 / f)) << f;
+  // The ordinary report of the same mesh counts the same motorcycle patches.
+  r = run("solve " + mesh.string() + " --no-timings", tmp);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("\"motorcycle_patches\": 5"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"lower_bound\": 3"), std::string::npos) << r.out;
 }
