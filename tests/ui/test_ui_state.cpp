@@ -17,13 +17,13 @@ TEST(StageNavigator, WalksTheStagesInOrderAndStopsAtTheEnds) {
   nav.previousStage();
   EXPECT_EQ(nav.stage(), Stage::Mesh);
   const Stage order[] = {Stage::Ports, Stage::Initial, Stage::Sta, Stage::Candidates,
-                         Stage::Steps, Stage::Layout,  Stage::Ties};
+                         Stage::Steps, Stage::Layout,  Stage::Ties,  Stage::Motorcycle};
   for (Stage s : order) {
     nav.nextStage();
     EXPECT_EQ(nav.stage(), s);
   }
   nav.nextStage();
-  EXPECT_EQ(nav.stage(), Stage::Ties);
+  EXPECT_EQ(nav.stage(), Stage::Motorcycle);
 }
 
 TEST(StageNavigator, SolutionStagesWaitForTheSolution) {

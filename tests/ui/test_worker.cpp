@@ -211,7 +211,7 @@ TEST(ViewerWorker, ScenesForEveryStageAndNewestWins) {
   auto scene = w.takeScene();
   ASSERT_TRUE(scene.has_value());
   EXPECT_EQ(scene->sceneId, last);
-  EXPECT_EQ(scene->view.stage, ql::Stage::Ties);
+  EXPECT_EQ(scene->view.stage, ql::Stage::Motorcycle);
   ASSERT_TRUE(scene->scene) << scene->error;
   EXPECT_EQ(scene->scene->vertexColors.size(), mesh->display->geometry.positions.size());
   // A bad selection comes back as an error, not an exception in the worker.
