@@ -20,9 +20,11 @@ int layoutLowerBound(const QuadTopology& t) {
     const int f = t.face[2 * e] >= 0 ? t.face[2 * e] : t.face[2 * e + 1];
     --chi[t.faceComponent[f]];
   }
-  for (int f = 0; f < t.numFaces; ++f) ++chi[t.faceComponent[f]];
+  for (int f = 0; f < t.numFaces; ++f)
+    ++chi[t.faceComponent[f]];
   long long sum = 0;
-  for (int c = 0; c < C; ++c) sum += std::max(1LL, interior[c] + (boundary[c] + 1) / 2 - chi[c]);
+  for (int c = 0; c < C; ++c)
+    sum += std::max(1LL, interior[c] + (boundary[c] + 1) / 2 - chi[c]);
   return int(sum);
 }
 
@@ -41,11 +43,14 @@ OpenMesh::Vec3d leaving(const std::vector<OpenMesh::Vec3d>& line, bool fromEnd) 
 
 double polylineLength(const std::vector<OpenMesh::Vec3d>& line) {
   double s = 0;
-  for (size_t i = 1; i < line.size(); ++i) s += (line[i] - line[i - 1]).norm();
+  for (size_t i = 1; i < line.size(); ++i)
+    s += (line[i] - line[i - 1]).norm();
   return s;
 }
 
-double ratio(double a, double b) { return std::max(a, b) / std::min(a, b); }
+double ratio(double a, double b) {
+  return std::max(a, b) / std::min(a, b);
+}
 
 } // namespace
 
@@ -113,7 +118,8 @@ std::vector<int> motorcycleSideVertices(const QuadTopology& t, const MotorcycleP
   const int n = int(loop.size());
   const int begin = p.cornerAt[k], end = p.cornerAt[(k + 1) % 4];
   std::vector<int> out;
-  for (int i = begin; i != end; i = (i + 1) % n) out.push_back(t.from(loop[i]));
+  for (int i = begin; i != end; i = (i + 1) % n)
+    out.push_back(t.from(loop[i]));
   out.push_back(t.from(loop[end]));
   return out;
 }
@@ -127,7 +133,8 @@ ShapeStats motorcycleShape(const Mesh& mesh, const QuadTopology& t, const Motorc
     }
     std::array<std::vector<OpenMesh::Vec3d>, 4> sides;
     for (int k = 0; k < 4; ++k)
-      for (int v : motorcycleSideVertices(t, p, k)) sides[k].push_back(mesh.point(Mesh::VertexHandle(v)));
+      for (int v : motorcycleSideVertices(t, p, k))
+        sides[k].push_back(mesh.point(Mesh::VertexHandle(v)));
     s.add(measureQuad(sides));
   }
   s.finish();

@@ -18,20 +18,20 @@ int layoutLowerBound(const QuadTopology& topo);
 
 // One quad patch: sides[k] is the polyline from corner k to corner k + 1 (k = 0..3, counter-clockwise).
 struct QuadShape {
-  bool measured = false;           // false when a side has zero length or a corner has no direction
+  bool measured = false;                  // false when a side has zero length or a corner has no direction
   std::array<double, 4> angleDeviation{}; // degrees: |angle at corner k - 90|
-  double sideRatio = 1;            // max over the two pairs of opposite sides of longer / shorter
+  double sideRatio = 1;                   // max over the two pairs of opposite sides of longer / shorter
 };
 QuadShape measureQuad(const std::array<std::vector<OpenMesh::Vec3d>, 4>& sides);
 
 // Over the measured quad patches of one layout.
 struct ShapeStats {
-  int measured = 0;       // quad patches measured
-  int unmeasured = 0;     // patches that are no quad (or have a degenerate side)
-  double angleMean = 0;   // mean of angleDeviation over the corners of the measured patches
-  double angleWorst = 0;  // its maximum
-  double ratioMean = 0;   // mean of sideRatio over the measured patches
-  double ratioWorst = 1;  // its maximum
+  int measured = 0;      // quad patches measured
+  int unmeasured = 0;    // patches that are no quad (or have a degenerate side)
+  double angleMean = 0;  // mean of angleDeviation over the corners of the measured patches
+  double angleWorst = 0; // its maximum
+  double ratioMean = 0;  // mean of sideRatio over the measured patches
+  double ratioWorst = 1; // its maximum
   void add(const QuadShape& q);
   void finish(); // turns the sums into means
 private:

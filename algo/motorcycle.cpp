@@ -8,11 +8,16 @@ namespace ql {
 
 const char* toString(MotorcycleStop s) {
   switch (s) {
-  case MotorcycleStop::Irregular: return "irregular";
-  case MotorcycleStop::Boundary: return "boundary";
-  case MotorcycleStop::Reached: return "reached";
-  case MotorcycleStop::SameStep: return "same_step";
-  case MotorcycleStop::HeadOn: return "head_on";
+  case MotorcycleStop::Irregular:
+    return "irregular";
+  case MotorcycleStop::Boundary:
+    return "boundary";
+  case MotorcycleStop::Reached:
+    return "reached";
+  case MotorcycleStop::SameStep:
+    return "same_step";
+  case MotorcycleStop::HeadOn:
+    return "head_on";
   }
   return "?";
 }
@@ -23,7 +28,8 @@ int MotorcycleTrail::endVertex(const QuadTopology& topo) const {
 
 int MotorcycleLayout::numQuadPatches() const {
   int n = 0;
-  for (const MotorcyclePatch& p : patches) n += p.quad ? 1 : 0;
+  for (const MotorcyclePatch& p : patches)
+    n += p.quad ? 1 : 0;
   return n;
 }
 
@@ -40,7 +46,8 @@ void runMotorcycles(const QuadTopology& t, MotorcycleLayout& out) {
     reachedStep[t.from(t.ports[p])] = 0;
   }
   std::vector<int> active(P), move(P, -1);
-  for (int p = 0; p < P; ++p) active[p] = p;
+  for (int p = 0; p < P; ++p)
+    active[p] = p;
   std::vector<int> edgeMover(t.numEdges, -1), arrivals(t.numVertices, 0);
   for (int step = 1; !active.empty(); ++step) {
     QL_ASSERT(step <= t.numVertices + 1, "motorcycles do not stop");
@@ -78,11 +85,16 @@ void runMotorcycles(const QuadTopology& t, MotorcycleLayout& out) {
         continue;
       }
       const int v = t.to[move[m]];
-      if (t.irregular(v)) tr.stop = MotorcycleStop::Irregular;
-      else if (t.boundaryVertex[v]) tr.stop = MotorcycleStop::Boundary;
-      else if (reachedStep[v] >= 0 && reachedStep[v] < step) tr.stop = MotorcycleStop::Reached;
-      else if (arrivals[v] > 1) tr.stop = MotorcycleStop::SameStep;
-      else still.push_back(m);
+      if (t.irregular(v))
+        tr.stop = MotorcycleStop::Irregular;
+      else if (t.boundaryVertex[v])
+        tr.stop = MotorcycleStop::Boundary;
+      else if (reachedStep[v] >= 0 && reachedStep[v] < step)
+        tr.stop = MotorcycleStop::Reached;
+      else if (arrivals[v] > 1)
+        tr.stop = MotorcycleStop::SameStep;
+      else
+        still.push_back(m);
     }
     for (int m : active) {
       if (headOn[m]) continue;
@@ -123,9 +135,11 @@ void labelPatches(const QuadTopology& t, MotorcycleLayout& out) {
   // Euler number of each closed region: distinct vertices and edges of its faces.
   std::vector<int> vertexStamp(t.numVertices, -1), edgeStamp(t.numEdges, -1);
   std::vector<int> vCount(numPatches, 0), eCount(numPatches, 0);
-  for (int f = 0; f < t.numFaces; ++f) ++out.patches[out.patchOfFace[f]].faces;
+  for (int f = 0; f < t.numFaces; ++f)
+    ++out.patches[out.patchOfFace[f]].faces;
   std::vector<std::vector<int>> facesOf(numPatches);
-  for (int f = 0; f < t.numFaces; ++f) facesOf[out.patchOfFace[f]].push_back(f);
+  for (int f = 0; f < t.numFaces; ++f)
+    facesOf[out.patchOfFace[f]].push_back(f);
   for (int p = 0; p < numPatches; ++p) {
     for (int f : facesOf[p]) {
       const int h0 = t.faceHalfedge[f];
@@ -158,8 +172,8 @@ void labelPatches(const QuadTopology& t, MotorcycleLayout& out) {
       while (!out.separating(t, g)) {
         g = t.next[g ^ 1];
         ++count;
-        QL_ASSERT(count <= t.numHalfedges, "patch boundary around vertex " + std::to_string(t.to[h]) +
-                                               " does not close");
+        QL_ASSERT(count <= t.numHalfedges,
+                  "patch boundary around vertex " + std::to_string(t.to[h]) + " does not close");
       }
       wedge.push_back(count); // the wedge at from(g)
       h = g;
@@ -175,8 +189,10 @@ void labelPatches(const QuadTopology& t, MotorcycleLayout& out) {
     bool ok = true;
     for (size_t k = 0; k < p.wedges[0].size(); ++k) {
       const int w = p.wedges[0][k];
-      if (w == 1) corners.push_back(int(k));
-      else if (w != 2) ok = false;
+      if (w == 1)
+        corners.push_back(int(k));
+      else if (w != 2)
+        ok = false;
     }
     if (ok && corners.size() == 4) {
       p.quad = true;
@@ -211,13 +227,16 @@ MotorcycleNodes motorcycleNodes(const QuadTopology& t, const MotorcycleLayout& l
     }
     // A regular interior vertex: a node unless its trail edges are none or one straight pair.
     int count = 0;
-    for (int h : out) count += layout.trailsOnEdge[h / 2] > 0 ? 1 : 0;
-    const bool straightPair = count == 2 && ((layout.trailsOnEdge[out[0] / 2] > 0) == (layout.trailsOnEdge[out[2] / 2] > 0));
+    for (int h : out)
+      count += layout.trailsOnEdge[h / 2] > 0 ? 1 : 0;
+    const bool straightPair =
+        count == 2 && ((layout.trailsOnEdge[out[0] / 2] > 0) == (layout.trailsOnEdge[out[2] / 2] > 0));
     if (count > 0 && !straightPair) isNode[v] = 1;
   }
   for (int k = 0; k < t.boundaryLoops; ++k) {
     bool any = false;
-    for (int i = t.boundaryLoopStart[k]; i < t.boundaryLoopStart[k + 1]; ++i) any |= isNode[t.to[t.boundaryHalfedges[i]]] != 0;
+    for (int i = t.boundaryLoopStart[k]; i < t.boundaryLoopStart[k + 1]; ++i)
+      any |= isNode[t.to[t.boundaryHalfedges[i]]] != 0;
     if (!any) isNode[t.from(t.boundaryHalfedges[t.boundaryLoopStart[k]])] = 1;
   }
   for (int v = 0; v < t.numVertices; ++v)

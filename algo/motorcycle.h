@@ -22,21 +22,21 @@ enum class MotorcycleStop {
 const char* toString(MotorcycleStop s);
 
 struct MotorcycleTrail {
-  int port = -1;               // the port it started from
-  std::vector<int> halfedges;  // halfedges[0] is the port's halfedge; halfedges[k] is taken at step k + 1
+  int port = -1;              // the port it started from
+  std::vector<int> halfedges; // halfedges[0] is the port's halfedge; halfedges[k] is taken at step k + 1
   MotorcycleStop stop = MotorcycleStop::Irregular;
   int endVertex(const QuadTopology& topo) const; // to(last halfedge), -1 when empty
 };
 
 // One face region of the T-layout.
 struct MotorcyclePatch {
-  std::vector<std::vector<int>> loops; // boundary loops: halfedges with the patch on their left, in next order
-                                       // (loop 0 holds the patch's smallest boundary halfedge)
+  std::vector<std::vector<int>> loops;  // boundary loops: halfedges with the patch on their left, in next order
+                                        // (loop 0 holds the patch's smallest boundary halfedge)
   std::vector<std::vector<int>> wedges; // per loop, per halfedge: the patch's faces at from(halfedge) between the
                                         // previous boundary halfedge and this one (1: corner, 2: straight)
   int faces = 0;
-  int euler = 0;       // V - E + F of the closed region (1 for a disk)
-  bool quad = false;   // a disk with one loop, every wedge 1 or 2, exactly four wedges 1
+  int euler = 0;     // V - E + F of the closed region (1 for a disk)
+  bool quad = false; // a disk with one loop, every wedge 1 or 2, exactly four wedges 1
   // Quad patches only: the loop index (into loops[0]) of the halfedge that leaves corner k, k = 0..3, starting at
   // the first corner of loop 0.
   std::vector<int> cornerAt;
@@ -47,7 +47,7 @@ struct MotorcycleLayout {
   std::vector<int> trailsOnEdge;       // per mesh edge: how many trails run through it (0, 1, or 2 on a head-on edge)
   std::vector<int> patchOfFace;        // per face: patch id, numbered by lowest face
   std::vector<MotorcyclePatch> patches;
-  int steps = 0;                       // the step at which the last motorcycle stopped
+  int steps = 0; // the step at which the last motorcycle stopped
   int numPatches() const { return int(patches.size()); }
   int numQuadPatches() const;
   // A halfedge that separates patches: on a trail or on the mesh boundary.

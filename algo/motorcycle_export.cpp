@@ -17,13 +17,15 @@ bool separatingEdge(const QuadTopology& t, const MotorcycleLayout& l, int e) {
 
 int trailEdgesAt(const QuadTopology& t, const MotorcycleLayout& l, int v) {
   int n = 0;
-  for (int h : t.outgoing(v)) n += l.trailsOnEdge[h / 2] > 0 ? 1 : 0;
+  for (int h : t.outgoing(v))
+    n += l.trailsOnEdge[h / 2] > 0 ? 1 : 0;
   return n;
 }
 
 int separatingEdgesAt(const QuadTopology& t, const MotorcycleLayout& l, int v) {
   int n = 0;
-  for (int h : t.outgoing(v)) n += separatingEdge(t, l, h / 2) ? 1 : 0;
+  for (int h : t.outgoing(v))
+    n += separatingEdge(t, l, h / 2) ? 1 : 0;
   return n;
 }
 
@@ -52,11 +54,14 @@ void writePoint(std::ostream& out, const OpenMesh::Vec3d& p) {
 
 template <class T> void writeList(std::ostream& out, const std::vector<T>& values) {
   out << '[';
-  for (size_t i = 0; i < values.size(); ++i) out << (i ? ", " : "") << int(values[i]);
+  for (size_t i = 0; i < values.size(); ++i)
+    out << (i ? ", " : "") << int(values[i]);
   out << ']';
 }
 
-OpenMesh::Vec3d point(const Mesh& mesh, int v) { return mesh.point(Mesh::VertexHandle(v)); }
+OpenMesh::Vec3d point(const Mesh& mesh, int v) {
+  return mesh.point(Mesh::VertexHandle(v));
+}
 
 } // namespace
 
@@ -84,8 +89,8 @@ MotorcycleGraph buildMotorcycleGraph(const QuadTopology& t, const MotorcycleLayo
         int next = -1;
         for (int o : t.outgoing(w))
           if (o / 2 != h / 2 && separatingEdge(t, l, o / 2)) next = o;
-        QL_ASSERT(next >= 0 && edgeArc[next / 2] < 0, "arc of the motorcycle layout breaks at vertex " +
-                                                          std::to_string(w));
+        QL_ASSERT(next >= 0 && edgeArc[next / 2] < 0,
+                  "arc of the motorcycle layout breaks at vertex " + std::to_string(w));
         h = next;
       }
       const int f0 = t.face[h0], f1 = t.face[h0 ^ 1];
@@ -95,7 +100,8 @@ MotorcycleGraph buildMotorcycleGraph(const QuadTopology& t, const MotorcycleLayo
     }
   }
   for (const MotorcycleTrail& tr : l.trails)
-    for (int h : tr.halfedges) g.arcs[edgeArc[h / 2]].trails.push_back(tr.port);
+    for (int h : tr.halfedges)
+      g.arcs[edgeArc[h / 2]].trails.push_back(tr.port);
   for (MotorcycleArc& a : g.arcs) {
     std::sort(a.trails.begin(), a.trails.end());
     a.trails.erase(std::unique(a.trails.begin(), a.trails.end()), a.trails.end());
@@ -187,13 +193,15 @@ void writeMotorcycleBaseComplexObj(std::ostream& out, const Mesh& mesh, const Mo
   }
   for (const MotorcyclePatchSides& s : g.patches) {
     out << 'f';
-    for (int v : s.nodes) out << ' ' << (v + 1);
+    for (int v : s.nodes)
+      out << ' ' << (v + 1);
     out << '\n';
   }
 }
 
 void writeMotorcyclePatchesTxt(std::ostream& out, const MotorcycleLayout& layout) {
-  for (int p : layout.patchOfFace) out << p << '\n';
+  for (int p : layout.patchOfFace)
+    out << p << '\n';
 }
 
 void writeMotorcycleTrailsObj(std::ostream& out, const Mesh& mesh, const QuadTopology& t,
@@ -201,7 +209,8 @@ void writeMotorcycleTrailsObj(std::ostream& out, const Mesh& mesh, const QuadTop
   std::vector<std::vector<OpenMesh::Vec3d>> lines;
   for (const MotorcycleTrail& tr : layout.trails) {
     std::vector<OpenMesh::Vec3d> line{point(mesh, t.from(tr.halfedges.front()))};
-    for (int h : tr.halfedges) line.push_back(point(mesh, t.to[h]));
+    for (int h : tr.halfedges)
+      line.push_back(point(mesh, t.to[h]));
     lines.push_back(std::move(line));
   }
   writePolylinesObj(out, lines, "quadlayout motorcycle trails: one l line per port");

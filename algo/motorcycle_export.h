@@ -11,18 +11,18 @@
 namespace ql {
 
 struct MotorcycleArc {
-  int node0 = -1, node1 = -1;  // end nodes (equal for a closed loop through one node)
-  std::vector<int> halfedges;  // the mesh halfedges from node0 to node1
-  std::vector<int> trails;     // ports whose trails it runs along (ascending; empty: a piece of the mesh boundary)
-  int left = -1, right = -1;   // the patch left and right of it, seen from outside (-1: outside the mesh)
+  int node0 = -1, node1 = -1; // end nodes (equal for a closed loop through one node)
+  std::vector<int> halfedges; // the mesh halfedges from node0 to node1
+  std::vector<int> trails;    // ports whose trails it runs along (ascending; empty: a piece of the mesh boundary)
+  int left = -1, right = -1;  // the patch left and right of it, seen from outside (-1: outside the mesh)
 };
 
 // A patch's first boundary loop (the only one of a disk) as arcs, starting at corner 0 for a quad patch.
 struct MotorcyclePatchSides {
-  std::vector<int> nodes;      // the nodes along the loop (corners and T-junctions), counter-clockwise
-  std::vector<int> arcs;       // arcs[k] joins nodes[k] and nodes[k + 1]
-  std::vector<char> forward;   // 1 when the loop runs along arcs[k] from node0 to node1
-  std::vector<int> corners;    // quad patches: the positions in `nodes` of corners 0..3
+  std::vector<int> nodes;    // the nodes along the loop (corners and T-junctions), counter-clockwise
+  std::vector<int> arcs;     // arcs[k] joins nodes[k] and nodes[k + 1]
+  std::vector<char> forward; // 1 when the loop runs along arcs[k] from node0 to node1
+  std::vector<int> corners;  // quad patches: the positions in `nodes` of corners 0..3
 };
 
 struct MotorcycleGraph {

@@ -19,7 +19,8 @@ namespace {
 std::set<Cell> rectangle(int w, int h) {
   std::set<Cell> cells;
   for (int i = 0; i < w; ++i)
-    for (int j = 0; j < h; ++j) cells.insert({i, j});
+    for (int j = 0; j < h; ++j)
+      cells.insert({i, j});
   return cells;
 }
 
@@ -27,10 +28,12 @@ std::set<Cell> rectangle(int w, int h) {
 Mesh joined(const Mesh& a, const Mesh& b) {
   Mesh out = a;
   std::vector<Mesh::VertexHandle> map;
-  for (auto v : b.vertices()) map.push_back(out.add_vertex(b.point(v) + Mesh::Point(10, 0, 0)));
+  for (auto v : b.vertices())
+    map.push_back(out.add_vertex(b.point(v) + Mesh::Point(10, 0, 0)));
   for (auto f : b.faces()) {
     std::vector<Mesh::VertexHandle> vs;
-    for (auto v : b.fv_range(f)) vs.push_back(map[v.idx()]);
+    for (auto v : b.fv_range(f))
+      vs.push_back(map[v.idx()]);
     out.add_face(vs);
   }
   return out;
@@ -39,7 +42,8 @@ Mesh joined(const Mesh& a, const Mesh& b) {
 // The single patch of a grid without ports (a rectangle of w x h cells), after moving its points.
 ShapeStats gridShape(int w, int h, const std::function<Mesh::Point(const Mesh::Point&)>& move) {
   Mesh mesh = gridMesh(rectangle(w, h));
-  for (auto v : mesh.vertices()) mesh.set_point(v, move(mesh.point(v)));
+  for (auto v : mesh.vertices())
+    mesh.set_point(v, move(mesh.point(v)));
   const QuadTopology t = buildQuadTopology(mesh);
   const MotorcycleLayout l = traceMotorcycles(t);
   EXPECT_EQ(l.numPatches(), 1);
@@ -66,7 +70,8 @@ TEST(LayoutQuality, LowerBoundOnGeneratedMeshes) {
   EXPECT_EQ(layoutLowerBound(buildQuadTopology(gridMesh(plus))), 5);
   std::set<Cell> ell = rectangle(4, 4);
   for (int i = 2; i < 4; ++i)
-    for (int j = 2; j < 4; ++j) ell.erase({i, j});
+    for (int j = 2; j < 4; ++j)
+      ell.erase({i, j});
   EXPECT_EQ(layoutLowerBound(buildQuadTopology(gridMesh(ell))), 2);
   // Components add up: cube (6) + plus (5).
   EXPECT_EQ(layoutLowerBound(buildQuadTopology(joined(makeSubdividedCube(2), gridMesh(plus)))), 11);
@@ -98,7 +103,8 @@ TEST(LayoutQuality, ShearedGridShowsItsAngle) {
   // x *= 1 + t y on a 4 x 4 grid: the top side is 1 + 4t times the bottom (t = 1/8: 1.5); the right side has
   // length sqrt(16 t^2 + 1) times the left, less than 1.5.
   const double t = 0.125;
-  const ShapeStats z = gridShape(4, 4, [&](const Mesh::Point& p) { return Mesh::Point(p[0] * (1 + t * p[1]), p[1], 0); });
+  const ShapeStats z =
+      gridShape(4, 4, [&](const Mesh::Point& p) { return Mesh::Point(p[0] * (1 + t * p[1]), p[1], 0); });
   EXPECT_NEAR(z.ratioWorst, 1.5, 1e-12);
   EXPECT_NEAR(z.ratioMean, 1.5, 1e-12);
   // corners (0,0) and (0,4) stay right angles; the two on the right are off by atan(4 t) = atan(1/2)

@@ -8,9 +8,9 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
-#include <random>
 #include <map>
 #include <numeric>
+#include <random>
 #include <set>
 #include <sstream>
 
@@ -35,7 +35,8 @@ std::set<Cell> notched(int w, int h, const std::vector<std::array<int, 4>>& notc
   for (int i = 0; i < w; ++i)
     for (int j = 0; j < h; ++j) {
       bool cut = false;
-      for (const auto& n : notches) cut |= i >= n[0] && i < n[1] && j >= n[2] && j < n[3];
+      for (const auto& n : notches)
+        cut |= i >= n[0] && i < n[1] && j >= n[2] && j < n[3];
       if (!cut) cells.insert({i, j});
     }
   return cells;
@@ -52,7 +53,8 @@ std::map<std::vector<Point2>, MotorcycleStop> trailsByPoints(const Mesh& mesh, c
   std::map<std::vector<Point2>, MotorcycleStop> out;
   for (const MotorcycleTrail& tr : l.trails) {
     std::vector<Point2> pts{gridPoint(mesh, t.from(tr.halfedges.front()))};
-    for (int h : tr.halfedges) pts.push_back(gridPoint(mesh, t.to[h]));
+    for (int h : tr.halfedges)
+      pts.push_back(gridPoint(mesh, t.to[h]));
     out[pts] = tr.stop;
   }
   return out;
@@ -61,13 +63,15 @@ std::map<std::vector<Point2>, MotorcycleStop> trailsByPoints(const Mesh& mesh, c
 std::vector<Point2> line(Point2 a, Point2 b) {
   std::vector<Point2> out{a};
   const int dx = (b.first > a.first) - (b.first < a.first), dy = (b.second > a.second) - (b.second < a.second);
-  while (out.back() != b) out.push_back({out.back().first + dx, out.back().second + dy});
+  while (out.back() != b)
+    out.push_back({out.back().first + dx, out.back().second + dy});
   return out;
 }
 
 std::multiset<int> patchSizes(const MotorcycleLayout& l) {
   std::multiset<int> s;
-  for (const MotorcyclePatch& p : l.patches) s.insert(p.faces);
+  for (const MotorcyclePatch& p : l.patches)
+    s.insert(p.faces);
   return s;
 }
 
@@ -90,12 +94,14 @@ void checkRules(const QuadTopology& t, const MotorcycleLayout& l, const std::str
   }
   auto firstStep = [&](int v) {
     int s = 1 << 30;
-    for (auto& r : reach[v]) s = std::min(s, r.first);
+    for (auto& r : reach[v])
+      s = std::min(s, r.first);
     return s;
   };
   auto arrivalsAt = [&](int v, int step) {
     int n = 0;
-    for (auto& r : reach[v]) n += r.first == step ? 1 : 0;
+    for (auto& r : reach[v])
+      n += r.first == step ? 1 : 0;
     return n;
   };
   for (size_t m = 0; m < l.trails.size(); ++m) {
@@ -117,8 +123,10 @@ void checkRules(const QuadTopology& t, const MotorcycleLayout& l, const std::str
       const MotorcycleTrail& other = l.trails[o];
       for (int k = 0; k < int(other.halfedges.size()) && k < n; ++k)
         if (other.halfedges[k] == (tr.halfedges[k] ^ 1)) {
-          if (k == n - 1) partner = int(o);
-          else otherWayEarly = true;
+          if (k == n - 1)
+            partner = int(o);
+          else
+            otherWayEarly = true;
         }
     }
     switch (tr.stop) {
@@ -128,8 +136,12 @@ void checkRules(const QuadTopology& t, const MotorcycleLayout& l, const std::str
       EXPECT_EQ(int(l.trails[partner].halfedges.size()), n) << what;
       EXPECT_EQ(l.trailsOnEdge[h / 2], 2) << what;
       break;
-    case MotorcycleStop::Irregular: EXPECT_TRUE(t.irregular(v)) << what; break;
-    case MotorcycleStop::Boundary: EXPECT_TRUE(t.boundaryVertex[v] && !t.irregular(v)) << what; break;
+    case MotorcycleStop::Irregular:
+      EXPECT_TRUE(t.irregular(v)) << what;
+      break;
+    case MotorcycleStop::Boundary:
+      EXPECT_TRUE(t.boundaryVertex[v] && !t.irregular(v)) << what;
+      break;
     case MotorcycleStop::Reached:
       EXPECT_TRUE(!t.irregular(v) && !t.boundaryVertex[v]) << what;
       EXPECT_LT(firstStep(v), n) << what << ": trail " << m << " stops at a vertex not reached earlier";
@@ -146,7 +158,8 @@ void checkRules(const QuadTopology& t, const MotorcycleLayout& l, const std::str
   // Patches: components of faces across edges that no trail's halfedge list holds (union-find).
   std::vector<char> onTrail(t.numEdges, 0);
   for (const MotorcycleTrail& tr : l.trails)
-    for (int h : tr.halfedges) onTrail[h / 2] = 1;
+    for (int h : tr.halfedges)
+      onTrail[h / 2] = 1;
   std::vector<int> parent(t.numFaces);
   std::iota(parent.begin(), parent.end(), 0);
   std::function<int(int)> find = [&](int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); };
@@ -171,11 +184,10 @@ TEST(Motorcycle, SameStepArrivalsAllStop) {
   const Mesh mesh = gridMesh(notched(6, 6, {{0, 2, 4, 6}, {4, 6, 0, 2}}));
   const QuadTopology t = buildQuadTopology(mesh);
   const MotorcycleLayout l = traceMotorcycles(t);
-  const std::map<std::vector<Point2>, MotorcycleStop> expected = {
-      {line({2, 4}, {4, 4}), MotorcycleStop::SameStep},
-      {line({4, 2}, {4, 4}), MotorcycleStop::SameStep},
-      {line({2, 4}, {2, 2}), MotorcycleStop::SameStep},
-      {line({4, 2}, {2, 2}), MotorcycleStop::SameStep}};
+  const std::map<std::vector<Point2>, MotorcycleStop> expected = {{line({2, 4}, {4, 4}), MotorcycleStop::SameStep},
+                                                                  {line({4, 2}, {4, 4}), MotorcycleStop::SameStep},
+                                                                  {line({2, 4}, {2, 2}), MotorcycleStop::SameStep},
+                                                                  {line({4, 2}, {2, 2}), MotorcycleStop::SameStep}};
   EXPECT_EQ(trailsByPoints(mesh, t, l), expected);
   // The square of trails touches the boundary at both reflex corners: inside it 4 faces, outside two L-shaped
   // regions of 12 faces (each with a reflex corner at (2,2) or (4,4): no quads).
@@ -190,11 +202,10 @@ TEST(Motorcycle, VertexReachedEarlierStops) {
   const Mesh mesh = gridMesh(notched(7, 6, {{0, 2, 4, 6}, {5, 7, 0, 2}}));
   const QuadTopology t = buildQuadTopology(mesh);
   const MotorcycleLayout l = traceMotorcycles(t);
-  const std::map<std::vector<Point2>, MotorcycleStop> expected = {
-      {line({2, 4}, {5, 4}), MotorcycleStop::Reached},
-      {line({2, 4}, {2, 0}), MotorcycleStop::Boundary},
-      {line({5, 2}, {5, 6}), MotorcycleStop::Boundary},
-      {line({5, 2}, {2, 2}), MotorcycleStop::Reached}};
+  const std::map<std::vector<Point2>, MotorcycleStop> expected = {{line({2, 4}, {5, 4}), MotorcycleStop::Reached},
+                                                                  {line({2, 4}, {2, 0}), MotorcycleStop::Boundary},
+                                                                  {line({5, 2}, {5, 6}), MotorcycleStop::Boundary},
+                                                                  {line({5, 2}, {2, 2}), MotorcycleStop::Reached}};
   EXPECT_EQ(trailsByPoints(mesh, t, l), expected);
   EXPECT_EQ(patchSizes(l), (std::multiset<int>{6, 6, 6, 8, 8}));
   EXPECT_EQ(l.numQuadPatches(), 5);
@@ -210,14 +221,14 @@ TEST(Motorcycle, HeadOnSharesTheEdge) {
   const Mesh mesh = gridMesh(notched(7, 6, {{0, 2, 4, 6}, {5, 7, 4, 6}}));
   const QuadTopology t = buildQuadTopology(mesh);
   const MotorcycleLayout l = traceMotorcycles(t);
-  const std::map<std::vector<Point2>, MotorcycleStop> expected = {
-      {line({2, 4}, {4, 4}), MotorcycleStop::HeadOn},
-      {line({5, 4}, {3, 4}), MotorcycleStop::HeadOn},
-      {line({2, 4}, {2, 0}), MotorcycleStop::Boundary},
-      {line({5, 4}, {5, 0}), MotorcycleStop::Boundary}};
+  const std::map<std::vector<Point2>, MotorcycleStop> expected = {{line({2, 4}, {4, 4}), MotorcycleStop::HeadOn},
+                                                                  {line({5, 4}, {3, 4}), MotorcycleStop::HeadOn},
+                                                                  {line({2, 4}, {2, 0}), MotorcycleStop::Boundary},
+                                                                  {line({5, 4}, {5, 0}), MotorcycleStop::Boundary}};
   EXPECT_EQ(trailsByPoints(mesh, t, l), expected);
   int shared = 0;
-  for (int n : l.trailsOnEdge) shared += n == 2 ? 1 : 0;
+  for (int n : l.trailsOnEdge)
+    shared += n == 2 ? 1 : 0;
   EXPECT_EQ(shared, 1);
   EXPECT_EQ(patchSizes(l), (std::multiset<int>{6, 8, 8, 12}));
   EXPECT_EQ(l.numQuadPatches(), 4);
@@ -226,16 +237,16 @@ TEST(Motorcycle, HeadOnSharesTheEdge) {
   const Mesh even = gridMesh(notched(8, 6, {{0, 2, 4, 6}, {6, 8, 4, 6}}));
   const QuadTopology te = buildQuadTopology(even);
   const MotorcycleLayout le = traceMotorcycles(te);
-  const std::map<std::vector<Point2>, MotorcycleStop> expectedEven = {
-      {line({2, 4}, {4, 4}), MotorcycleStop::SameStep},
-      {line({6, 4}, {4, 4}), MotorcycleStop::SameStep},
-      {line({2, 4}, {2, 0}), MotorcycleStop::Boundary},
-      {line({6, 4}, {6, 0}), MotorcycleStop::Boundary}};
+  const std::map<std::vector<Point2>, MotorcycleStop> expectedEven = {{line({2, 4}, {4, 4}), MotorcycleStop::SameStep},
+                                                                      {line({6, 4}, {4, 4}), MotorcycleStop::SameStep},
+                                                                      {line({2, 4}, {2, 0}), MotorcycleStop::Boundary},
+                                                                      {line({6, 4}, {6, 0}), MotorcycleStop::Boundary}};
   EXPECT_EQ(trailsByPoints(even, te, le), expectedEven);
   EXPECT_EQ(patchSizes(le), (std::multiset<int>{8, 8, 8, 16}));
   EXPECT_EQ(le.numQuadPatches(), 4);
   const MotorcycleGraph g = buildMotorcycleGraph(te, le);
-  for (int v : g.nodes.vertices) EXPECT_NE(gridPoint(even, v), Point2(4, 4));
+  for (int v : g.nodes.vertices)
+    EXPECT_NE(gridPoint(even, v), Point2(4, 4));
   checkRules(te, le, "same step, opposite");
 }
 
@@ -257,14 +268,17 @@ TEST(Motorcycle, CubeTrailsAreTheCubeEdges) {
         for (int v : {t.from(h), t.to[h]}) {
           const auto p = mesh.point(Mesh::VertexHandle(v));
           int onFace = 0;
-          for (int k = 0; k < 3; ++k) onFace += std::fabs(std::fabs(p[k]) - 1.0) < 1e-12 ? 1 : 0;
+          for (int k = 0; k < 3; ++k)
+            onFace += std::fabs(std::fabs(p[k]) - 1.0) < 1e-12 ? 1 : 0;
           EXPECT_GE(onFace, 2) << what << ": vertex " << v;
         }
       }
     }
-    for (int c : l.trailsOnEdge) shared += c == 2 ? 1 : 0;
+    for (int c : l.trailsOnEdge)
+      shared += c == 2 ? 1 : 0;
     EXPECT_EQ(shared, n % 2 ? 12 : 0) << what;
-    for (const MotorcyclePatch& p : l.patches) EXPECT_EQ(p.faces, n * n) << what;
+    for (const MotorcyclePatch& p : l.patches)
+      EXPECT_EQ(p.faces, n * n) << what;
     checkRules(t, l, what);
   }
 }
