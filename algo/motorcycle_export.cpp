@@ -191,7 +191,12 @@ void writeMotorcycleBaseComplexObj(std::ostream& out, const Mesh& mesh, const Mo
     }
     out << '\n';
   }
-  for (const MotorcyclePatchSides& s : g.patches) {
+  for (size_t p = 0; p < g.patches.size(); ++p) {
+    const MotorcyclePatchSides& s = g.patches[p];
+    if (s.nodes.empty()) {
+      out << "# patch " << p << " has no nodes (a closed component without irregular vertex)\n";
+      continue;
+    }
     out << 'f';
     for (int v : s.nodes)
       out << ' ' << (v + 1);

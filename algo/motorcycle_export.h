@@ -39,7 +39,8 @@ MotorcycleGraph buildMotorcycleGraph(const QuadTopology& topo, const MotorcycleL
 // neighbours, number of boundary loops, faces), one element per line.
 void writeMotorcycleLayoutJson(std::ostream& out, const Mesh& mesh, const QuadTopology& topo,
                                const MotorcycleLayout& layout, const MotorcycleGraph& graph);
-// Nodes as `v` lines, each patch as one `f` line of the nodes along its first loop (T-junctions included).
+// Nodes as `v` lines, each patch as one `f` line of the nodes along its first loop (T-junctions included); a patch
+// without nodes (a closed component without irregular vertex) gets a comment line instead.
 void writeMotorcycleBaseComplexObj(std::ostream& out, const Mesh& mesh, const MotorcycleGraph& graph);
 // One patch id per input face.
 void writeMotorcyclePatchesTxt(std::ostream& out, const MotorcycleLayout& layout);

@@ -158,6 +158,8 @@ int runSolve(const std::vector<std::string>& args) {
   LayoutPipeline pl(mesh, s.candidates);
   checkFixings(pl, s.solver);
   if (s.motorcycle) {
+    if (pl.topology().irregularVertices.empty())
+      std::fprintf(stderr, "quadlayout: %s has no irregular vertex: no motorcycle starts\n", info.file.c_str());
     auto tm = std::chrono::steady_clock::now();
     const MotorcycleLayout mc = traceMotorcycles(pl.topology());
     const MotorcycleGraph graph = buildMotorcycleGraph(pl.topology(), mc);

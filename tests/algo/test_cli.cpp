@@ -123,7 +123,7 @@ TEST(Cli, HelpListsEveryCommandAndOption) {
   r = run("solve --help", tmp);
   EXPECT_EQ(r.exitCode, 0);
   for (const char* opt : {"--alpha", "--max-wid", "--length", "--out", "--solver", "--time-limit", "--node-limit",
-                          "--memory-limit", "--ties", "--force-in", "--force-out"})
+                          "--memory-limit", "--ties", "--force-in", "--force-out", "--layout"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
 }
 

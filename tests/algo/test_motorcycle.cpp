@@ -177,6 +177,44 @@ void checkRules(const QuadTopology& t, const MotorcycleLayout& l, const std::str
   EXPECT_EQ(int(labels.size()), l.numPatches()) << what;
 }
 
+// The graph written to layout.json against the layout: every arc is a chain of separating edges between its nodes,
+// each patch's sides run around it from node to node with the patch on the side the flags say, and the patches'
+// faces add up to the mesh.
+void checkGraph(const QuadTopology& t, const MotorcycleLayout& l, const MotorcycleGraph& g, const std::string& what) {
+  std::vector<int> edgeUse(t.numEdges, 0);
+  for (const MotorcycleArc& a : g.arcs) {
+    ASSERT_FALSE(a.halfedges.empty()) << what;
+    EXPECT_EQ(g.nodes.vertices[a.node0], t.from(a.halfedges.front())) << what;
+    EXPECT_EQ(g.nodes.vertices[a.node1], t.to[a.halfedges.back()]) << what;
+    for (size_t k = 0; k < a.halfedges.size(); ++k) {
+      const int h = a.halfedges[k];
+      EXPECT_TRUE(l.separating(t, h)) << what;
+      ++edgeUse[h / 2];
+      if (k > 0) EXPECT_EQ(t.from(h), t.to[a.halfedges[k - 1]]) << what;
+      if (k + 1 < a.halfedges.size()) EXPECT_LT(g.nodes.nodeOfVertex[t.to[h]], 0) << what << ": node inside an arc";
+      EXPECT_EQ(a.left, t.face[h] >= 0 ? l.patchOfFace[t.face[h]] : -1) << what;
+      EXPECT_EQ(a.right, t.face[h ^ 1] >= 0 ? l.patchOfFace[t.face[h ^ 1]] : -1) << what;
+    }
+  }
+  for (int e = 0; e < t.numEdges; ++e)
+    EXPECT_EQ(edgeUse[e], l.separating(t, 2 * e) ? 1 : 0) << what << ": edge " << e;
+  int faces = 0;
+  for (size_t p = 0; p < l.patches.size(); ++p) {
+    faces += l.patches[p].faces;
+    const MotorcyclePatchSides& s = g.patches[p];
+    const int n = int(s.arcs.size());
+    for (int k = 0; k < n; ++k) {
+      const MotorcycleArc& a = g.arcs[s.arcs[k]];
+      const int from = s.forward[k] ? a.node0 : a.node1, to = s.forward[k] ? a.node1 : a.node0;
+      EXPECT_EQ(from, s.nodes[k]) << what << ": patch " << p;
+      EXPECT_EQ(to, s.nodes[(k + 1) % n]) << what << ": patch " << p;
+      EXPECT_EQ(s.forward[k] ? a.left : a.right, int(p)) << what << ": patch " << p;
+    }
+    EXPECT_EQ(s.corners.size(), l.patches[p].quad ? 4u : 0u) << what;
+  }
+  EXPECT_EQ(faces, t.numFaces) << what;
+}
+
 } // namespace
 
 TEST(Motorcycle, SameStepArrivalsAllStop) {
@@ -213,6 +251,7 @@ TEST(Motorcycle, VertexReachedEarlierStops) {
   // Two T-junctions, (5,4) and (2,2); the patch in the middle has them as corners.
   const MotorcycleGraph g = buildMotorcycleGraph(t, l);
   EXPECT_EQ(g.tJunctions, 2);
+  checkGraph(t, l, g, "reached earlier");
 }
 
 TEST(Motorcycle, HeadOnSharesTheEdge) {
@@ -296,7 +335,8 @@ TEST(Motorcycle, RulesHoldOnGeneratedAndRandomMeshes) {
     const QuadTopology t = buildQuadTopology(mesh);
     const MotorcycleLayout l = traceMotorcycles(t);
     checkRules(t, l, name);
-    const MotorcycleGraph g = buildMotorcycleGraph(t, l); // every arc closes at nodes (asserted inside)
+    const MotorcycleGraph g = buildMotorcycleGraph(t, l);
+    checkGraph(t, l, g, name);
     std::ostringstream json;
     writeMotorcycleLayoutJson(json, mesh, t, l, g);
     EXPECT_NE(json.str().find("\"kind\": \"motorcycle\""), std::string::npos);
@@ -312,7 +352,7 @@ TEST(Motorcycle, RulesHoldOnRealMeshes) {
     const QuadTopology t = buildQuadTopology(mesh);
     const MotorcycleLayout l = traceMotorcycles(t);
     checkRules(t, l, name);
-    const MotorcycleGraph g = buildMotorcycleGraph(t, l);
+    checkGraph(t, l, buildMotorcycleGraph(t, l), name);
     EXPECT_GT(l.numPatches(), 1) << name;
   }
 }
