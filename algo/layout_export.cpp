@@ -1,7 +1,9 @@
 #include "algo/layout_export.h"
 
+#include <algorithm>
 #include <charconv>
 #include <ostream>
+#include <set>
 
 #include "algo/error.h"
 
@@ -26,17 +28,67 @@ void writeVertex(std::ostream& out, const OpenMesh::Vec3d& p) {
   out << '\n';
 }
 
+// How many vertices base_complex.obj adds on the arc: two for a loop, one for an arc whose two end nodes an earlier
+// arc already joins, none otherwise. `joined` holds the node pairs of the arcs seen so far.
+int extraVertexCount(const LayoutArc& a, std::set<std::pair<int, int>>& joined) {
+  if (a.node0 == a.node1) return 2;
+  return joined.insert(std::minmax(a.node0, a.node1)).second ? 0 : 1;
+}
+
+// k points of the polyline spaced evenly by point index, from node0 towards node1: point i (1..k) at index
+// i (n - 1) / (k + 1) of the n points, rounded down when the polyline has at least k inner points, otherwise at that
+// fraction of the segment it falls in.
+std::vector<OpenMesh::Vec3d> splitPoints(const std::vector<OpenMesh::Vec3d>& points, int k) {
+  QL_ASSERT(points.size() >= 2, "arc geometry was not computed");
+  const int n = int(points.size());
+  std::vector<OpenMesh::Vec3d> out;
+  for (int i = 1; i <= k; ++i) {
+    const int q = i * (n - 1) / (k + 1), r = i * (n - 1) % (k + 1);
+    if (n - 2 >= k || r == 0)
+      out.push_back(points[q]);
+    else
+      out.push_back(points[q] + (points[q + 1] - points[q]) * (double(r) / double(k + 1)));
+  }
+  return out;
+}
+
 } // namespace
 
 void writeBaseComplexObj(std::ostream& out, const LayoutCheck& layout) {
-  out << "# quadlayout base complex: " << layout.nodes.size() << " nodes, " << layout.patches.size() << " patches"
-      << (layout.valid ? "" : " (not a valid quad layout)") << '\n';
+  // The vertices that split arcs, so that every arc is an edge path of its own: numbered after the nodes, by arc.
+  std::set<std::pair<int, int>> joined;
+  std::vector<int> firstExtra(layout.arcs.size() + 1, 0);
+  std::vector<std::vector<OpenMesh::Vec3d>> extra(layout.arcs.size());
+  int numSplit = 0;
+  for (size_t a = 0; a < layout.arcs.size(); ++a) {
+    const int k = extraVertexCount(layout.arcs[a], joined);
+    if (k > 0) extra[a] = splitPoints(layout.arcs[a].points, k);
+    numSplit += k > 0;
+    firstExtra[a + 1] = firstExtra[a] + k;
+  }
+  const int numNodes = int(layout.nodes.size()), numExtra = firstExtra.back();
+  out << "# quadlayout base complex: " << numNodes << " nodes, " << layout.patches.size() << " patches";
+  if (numExtra > 0) out << ", " << numExtra << " extra vertices on " << numSplit << " arcs";
+  out << (layout.valid ? "" : " (not a valid quad layout)") << '\n';
   for (const LayoutNode& n : layout.nodes)
     writeVertex(out, n.position);
+  if (numExtra > 0)
+    out << "# vertices " << numNodes + 1 << " to " << numNodes + numExtra
+        << ": points of arcs that repeat an earlier arc's end nodes (one each) or are loops (two each)\n";
+  for (size_t a = 0; a < layout.arcs.size(); ++a) {
+    if (extra[a].empty()) continue;
+    out << "# arc " << a << '\n';
+    for (const OpenMesh::Vec3d& p : extra[a])
+      writeVertex(out, p);
+  }
   for (const LayoutPatch& p : layout.patches) {
     out << 'f';
-    for (int v : p.nodes)
-      out << ' ' << (v + 1);
+    for (size_t k = 0; k < p.nodes.size(); ++k) {
+      out << ' ' << (p.nodes[k] + 1);
+      const int a = p.arcs[k], first = numNodes + firstExtra[a] + 1, count = firstExtra[a + 1] - firstExtra[a];
+      for (int i = 0; i < count; ++i)
+        out << ' ' << (p.forward[k] ? first + i : first + count - 1 - i);
+    }
     out << '\n';
   }
 }

@@ -10,8 +10,11 @@
 
 namespace ql {
 
-// The base complex: nodes as `v` lines (an irregular node exactly at its input vertex), patches as `f` lines
-// (1-based node indices, counter-clockwise seen from outside). Needs a layout built with computeGeometry.
+// The base complex as a manifold polygon mesh: nodes as the first `v` lines (an irregular node exactly at its input
+// vertex), patches as `f` lines (patch k is face k + 1, counter-clockwise seen from outside, its corners in order).
+// An arc whose end nodes an earlier arc (lower id) already joins gets one more vertex and a loop two, points of its
+// polyline written after the nodes by arc; a face lists them between the corners of that side, so every arc is an
+// edge path of its own and a reader merges no arcs. Needs a layout built with computeGeometry.
 void writeBaseComplexObj(std::ostream& out, const LayoutCheck& layout);
 
 // One patch id per input face, in input order, one per line. Needs a layout built with computeLabels.

@@ -11,6 +11,7 @@
 #include "algo/layout_components.h"
 #include "algo/mesh_io.h"
 #include "algo/pipeline.h"
+#include "mesh_union.h"
 #include "polyominoes.h"
 #include "test_helpers.h"
 
@@ -18,23 +19,7 @@ using namespace ql;
 
 namespace {
 
-// The meshes side by side as one mesh (part k moved by 4k along x); faces and vertices keep their order.
-Mesh disjointUnion(const std::vector<Mesh>& parts) {
-  Mesh out;
-  for (size_t k = 0; k < parts.size(); ++k) {
-    const Mesh& m = parts[k];
-    std::vector<Mesh::VertexHandle> map;
-    for (auto vh : m.vertices())
-      map.push_back(out.add_vertex(m.point(vh) + Mesh::Point(4.0 * double(k), 0, 0)));
-    for (auto fh : m.faces()) {
-      std::vector<Mesh::VertexHandle> f;
-      for (auto vh : m.fv_range(fh))
-        f.push_back(map[size_t(vh.idx())]);
-      out.add_face(f);
-    }
-  }
-  return out;
-}
+using qltest::disjointUnion;
 
 // One search over the whole mesh, as the pipeline runs it on a single component: the reference.
 SolverResult jointSolve(const LayoutPipeline& pl, SolverOptions o) {

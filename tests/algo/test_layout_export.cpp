@@ -2,6 +2,7 @@
 // describes without the arrangement code), patches.txt and separatrices.obj; determinism.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <sstream>
@@ -23,6 +24,7 @@ struct ObjData {
   std::vector<std::array<double, 3>> v;
   std::vector<std::vector<int>> f; // 0-based
   std::vector<std::vector<int>> l; // 0-based
+  int nodes = -1;                  // base complex: the node count its first line states (vertices 0 .. nodes - 1)
   std::string error;
 };
 
@@ -33,6 +35,8 @@ ObjData parseObj(const std::string& text) {
   int lineNo = 0;
   while (std::getline(in, line)) {
     ++lineNo;
+    const std::string header = "# quadlayout base complex: ";
+    if (lineNo == 1 && line.rfind(header, 0) == 0) d.nodes = std::stoi(line.substr(header.size()));
     if (line.empty() || line[0] == '#') continue;
     std::istringstream ls(line);
     std::string tag;
@@ -60,22 +64,26 @@ ObjData parseObj(const std::string& text) {
   return d;
 }
 
-// Checks the base complex text as a quad mesh, against the input mesh; returns "" when everything holds.
+// Checks the base complex text as a quad mesh, against the input mesh; returns "" when everything holds. Vertices
+// past the nodes split arcs: each face has four node corners, and every edge is used once in each direction.
 std::string checkBaseComplexText(const std::string& text, const Mesh& mesh) {
   ObjData d = parseObj(text);
   if (!d.error.empty()) return d.error;
   const int V = int(d.v.size());
-  // Two nodes may be joined by several arcs (e.g. around different handles), which the OBJ cannot tell apart: edges
-  // are counted with multiplicity. Closed and consistently oriented: a->b as often as b->a.
+  if (d.nodes < 0 || d.nodes > V) return "the first line does not give the node count";
+  // Closed, manifold along edges and consistently oriented: a->b once and b->a once.
   std::map<std::pair<int, int>, int> directed; // directed edge -> times used
   for (size_t fi = 0; fi < d.f.size(); ++fi) {
     const auto& f = d.f[fi];
-    if (f.size() != 4) return "face " + std::to_string(fi) + " is not a quad";
-    if (std::set<int>(f.begin(), f.end()).size() != 4) return "face " + std::to_string(fi) + " repeats a corner";
-    for (int k = 0; k < 4; ++k) {
-      int a = f[k], b = f[(k + 1) % 4];
+    const size_t n = f.size();
+    if (std::count_if(f.begin(), f.end(), [&](int v) { return v < d.nodes; }) != 4)
+      return "face " + std::to_string(fi) + " has no four node corners";
+    if (std::set<int>(f.begin(), f.end()).size() != n) return "face " + std::to_string(fi) + " repeats a corner";
+    for (size_t k = 0; k < n; ++k) {
+      int a = f[k], b = f[(k + 1) % n];
       if (a < 0 || a >= V || b < 0 || b >= V) return "face " + std::to_string(fi) + " has a bad index";
-      ++directed[{a, b}];
+      if (++directed[{a, b}] > 1)
+        return "edge " + std::to_string(a) + "-" + std::to_string(b) + " is used twice in one direction";
     }
   }
   int directedCount = 0;
@@ -90,8 +98,8 @@ std::string checkBaseComplexText(const std::string& text, const Mesh& mesh) {
   // form one fan iff the link graph is one closed walk (balanced and connected).
   std::vector<std::vector<std::pair<int, int>>> link(V);
   for (const auto& f : d.f)
-    for (int k = 0; k < 4; ++k)
-      link[f[k]].emplace_back(f[(k + 1) % 4], f[(k + 3) % 4]);
+    for (size_t k = 0, n = f.size(); k < n; ++k)
+      link[f[k]].emplace_back(f[(k + 1) % n], f[(k + n - 1) % n]);
   std::vector<int> valence(V, 0);
   for (int v = 0; v < V; ++v) {
     if (link[v].empty()) return "node " + std::to_string(v) + " is in no face";
@@ -121,7 +129,7 @@ std::string checkBaseComplexText(const std::string& text, const Mesh& mesh) {
   if (V - E + F != chi) return "Euler characteristic " + std::to_string(V - E + F) + " != " + std::to_string(chi);
   // Irregular vertices are nodes at their exact positions with their valence; every other node has valence 4.
   std::map<std::array<double, 3>, int> nodeAt;
-  for (int v = 0; v < V; ++v)
+  for (int v = 0; v < d.nodes; ++v)
     nodeAt[d.v[v]] = v;
   std::set<int> irregularNodes;
   for (auto vh : mesh.vertices()) {
@@ -133,9 +141,12 @@ std::string checkBaseComplexText(const std::string& text, const Mesh& mesh) {
       return "irregular vertex " + std::to_string(vh.idx()) + " has valence " + std::to_string(valence[it->second]);
     irregularNodes.insert(it->second);
   }
-  for (int v = 0; v < V; ++v)
-    if (!irregularNodes.count(v) && valence[v] != 4)
+  for (int v = 0; v < V; ++v) {
+    if (v >= d.nodes && valence[v] != 2)
+      return "vertex " + std::to_string(v) + " on an arc has valence " + std::to_string(valence[v]);
+    if (v < d.nodes && !irregularNodes.count(v) && valence[v] != 4)
       return "crossing node " + std::to_string(v) + " has valence " + std::to_string(valence[v]);
+  }
   return "";
 }
 
@@ -360,7 +371,10 @@ std::string checkLayoutJson(const std::string& json, const std::string& baseComp
     const std::string at = "patch " + std::to_string(c) + ": ";
     const size_t n = corners[c].size();
     if (sides[c].size() != n || forward[c].size() != n || across[c].size() != n) return at + "lists differ in size";
-    if (corners[c] != obj.f[c]) return at + "corners differ from base_complex.obj";
+    std::vector<int> objCorners; // face c + 1 without the vertices that split its sides
+    for (int v : obj.f[c])
+      if (v < obj.nodes) objCorners.push_back(v);
+    if (corners[c] != objCorners) return at + "corners differ from base_complex.obj";
     for (size_t k = 0; k < n; ++k) {
       const int a = sides[c][k];
       if (a < 0 || a >= int(arcs.size())) return at + "bad arc";
