@@ -4,7 +4,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+// OpenMesh's reader fills properties with default-constructed vectors, which GCC 12 reports as maybe uninitialized.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <OpenMesh/Core/IO/MeshIO.hh>
+#pragma GCC diagnostic pop
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -257,9 +261,9 @@ TEST(BaseComplexReadBack, ThreeArcsBetweenTwoNodes) {
   }
   for (int a = 0; a < 3; ++a) {
     LayoutPatch p;
-    p.nodes = {0, 1};
-    p.arcs = {a, (a + 1) % 3};
-    p.forward = {1, 0};
+    p.nodes = std::vector<int>{0, 1};
+    p.arcs = std::vector<int>{a, (a + 1) % 3};
+    p.forward = std::vector<char>{1, 0};
     lc.patches.push_back(p);
   }
   EXPECT_EQ(writeAndCheck(lc, 2), "");
@@ -281,9 +285,9 @@ TEST(BaseComplexReadBack, LoopGetsTwoVertices) {
   lc.arcs.push_back(loop);
   for (char forward : {1, 0}) {
     LayoutPatch p;
-    p.nodes = {0};
-    p.arcs = {0};
-    p.forward = {forward};
+    p.nodes.push_back(0);
+    p.arcs.push_back(0);
+    p.forward.push_back(forward);
     lc.patches.push_back(p);
   }
   EXPECT_EQ(writeAndCheck(lc, 2), "");

@@ -263,6 +263,38 @@ TEST(LayoutExport, CheckerRejectsBrokenBaseComplexes) {
   EXPECT_NE(checkBaseComplexText(baseComplexText(moved), cube), "");
 }
 
+// A torus of 16 irregular vertices laid out in 16 patches, where several arcs join the same two nodes: the split
+// sides make it a manifold quad mesh, and without the vertices that split them it is none.
+TEST(LayoutExport, ArcsBetweenTheSameNodesAreEdgesOfTheirOwn) {
+  TorusOptions o;
+  o.ringSegments = 16;
+  o.tubeSegments = 20;
+  const Mesh mesh = makeTorusWithDefects(o);
+  LayoutPipeline pl(std::make_shared<Mesh>(mesh));
+  SolverOptions so;
+  so.nodeLimit = 20000;
+  LayoutSolution sol = pl.solve(1000, so);
+  ASSERT_NE(sol.best(), nullptr);
+  ASSERT_EQ(sol.best()->patches.size(), 16u);
+  const std::string text = baseComplexText(*sol.best());
+  EXPECT_EQ(checkBaseComplexText(text, mesh), "");
+  const ObjData d = parseObj(text);
+  ASSERT_GT(d.v.size(), size_t(d.nodes)) << "the layout should have arcs between the same two nodes";
+  std::ostringstream merged; // the nodes and their faces' corners only
+  merged.precision(17);
+  merged << text.substr(0, text.find('\n') + 1);
+  for (int v = 0; v < d.nodes; ++v)
+    merged << "v " << d.v[v][0] << ' ' << d.v[v][1] << ' ' << d.v[v][2] << '\n';
+  for (const auto& f : d.f) {
+    merged << 'f';
+    for (int v : f)
+      if (v < d.nodes) merged << ' ' << v + 1;
+    merged << '\n';
+  }
+  const std::string error = checkBaseComplexText(merged.str(), mesh);
+  EXPECT_NE(error.find("is used twice in one direction"), std::string::npos) << error;
+}
+
 TEST(LayoutExport, PatchesTxtHasOneLabelPerFaceInOrder) {
   Mesh mesh = makeSpiralBlob();
   Layout L = baseComplex(mesh);

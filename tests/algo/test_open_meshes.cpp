@@ -3,6 +3,7 @@
 // checker of its own (it parses the OBJ text and does not use the arrangement code).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 #include <iterator>
 #include <map>
@@ -67,6 +68,7 @@ Mesh withoutFace(const Mesh& in, int drop) {
 struct ObjMesh {
   std::vector<std::array<double, 3>> v;
   std::vector<std::vector<int>> f;
+  int nodes = -1; // the node count of the first line (vertices 0 .. nodes - 1; the others split arcs)
 };
 
 ObjMesh parseObjText(const std::string& text) {
@@ -74,6 +76,8 @@ ObjMesh parseObjText(const std::string& text) {
   std::istringstream in(text);
   std::string line;
   while (std::getline(in, line)) {
+    const std::string header = "# quadlayout base complex: ";
+    if (d.nodes < 0 && line.rfind(header, 0) == 0) d.nodes = std::stoi(line.substr(header.size()));
     std::istringstream ls(line);
     std::string tag;
     ls >> tag;
@@ -96,43 +100,42 @@ int valenceOf(const Mesh& m, Mesh::VertexHandle vh) {
   return int(m.valence(vh));
 }
 
-// Checks an exported base complex of an open mesh: quads with four distinct corners, every edge in one or two
-// faces (two: used once each way), each node one fan, the input's Euler characteristic and number of boundary
-// loops, every irregular vertex a node of its own valence at its own position (boundary corners and boundary
-// vertices of valence >= 4 included), every other boundary node of valence 3 (a separatrix ends there) and every
-// other inner node of valence 4. Two nodes may be joined by several arcs, which the OBJ cannot tell apart: the arcs
-// between two nodes are counted as the larger of the two directed counts, the excess ones are on the boundary.
+// Checks an exported base complex of an open mesh: faces of four node corners and no repeated vertex, every edge in
+// one or two faces (two: used once each way), each vertex one fan, the input's Euler characteristic and number of
+// boundary loops, every irregular vertex a node of its own valence at its own position (boundary corners and
+// boundary vertices of valence >= 4 included), every other boundary node of valence 3 (a separatrix ends there),
+// every other inner node of valence 4, and every vertex past the nodes (one that splits an arc) of valence 2.
 // Returns "" when everything holds.
 std::string checkOpenBaseComplex(const std::string& text, const Mesh& mesh) {
   const ObjMesh d = parseObjText(text);
   const int V = int(d.v.size());
-  std::map<std::pair<int, int>, int> directed;
+  if (d.nodes < 0 || d.nodes > V) return "the first line does not give the node count";
+  std::set<std::pair<int, int>> directed;
   for (size_t fi = 0; fi < d.f.size(); ++fi) {
     const auto& f = d.f[fi];
-    if (f.size() != 4 || std::set<int>(f.begin(), f.end()).size() != 4)
-      return "face " + std::to_string(fi) + " is not a quad with four corners";
-    for (int k = 0; k < 4; ++k) {
+    const size_t n = f.size();
+    if (std::count_if(f.begin(), f.end(), [&](int x) { return x < d.nodes; }) != 4 ||
+        std::set<int>(f.begin(), f.end()).size() != n)
+      return "face " + std::to_string(fi) + " does not have four node corners and no repeated vertex";
+    for (size_t k = 0; k < n; ++k) {
       if (f[k] < 0 || f[k] >= V) return "face " + std::to_string(fi) + " has a bad index";
-      ++directed[{f[k], f[(k + 1) % 4]}];
+      if (!directed.insert({f[k], f[(k + 1) % n]}).second)
+        return "edge " + std::to_string(f[k]) + "-" + std::to_string(f[(k + 1) % n]) + " is used twice one way";
     }
   }
   int numEdges = 0;
   std::vector<int> degree(V, 0), faces(V, 0);
   std::map<int, int> nextOnBoundary; // boundary arc b -> a where a face holds a -> b and no face b -> a
-  for (const auto& kv : directed) {
-    const int a = kv.first.first, b = kv.first.second;
-    const auto back = directed.find({b, a});
-    const int there = kv.second, again = back == directed.end() ? 0 : back->second;
-    if (a < b || again == 0) {
-      const int arcs = std::max(there, again);
-      numEdges += arcs;
-      degree[a] += arcs;
-      degree[b] += arcs;
+  for (const auto& [a, b] : directed) {
+    const bool back = directed.count({b, a}) > 0;
+    if (a < b || !back) {
+      ++numEdges;
+      ++degree[a];
+      ++degree[b];
     }
-    for (int k = 0; k < there - again; ++k) {
-      if (nextOnBoundary.count(b)) return "node " + std::to_string(b) + " is pinched";
-      nextOnBoundary[b] = a;
-    }
+    if (back) continue;
+    if (nextOnBoundary.count(b)) return "node " + std::to_string(b) + " is pinched";
+    nextOnBoundary[b] = a;
   }
   int loops = 0;
   std::set<int> seen;
@@ -167,7 +170,7 @@ std::string checkOpenBaseComplex(const std::string& text, const Mesh& mesh) {
   }
   if (loops != meshLoops) return std::to_string(loops) + " boundary loops, the mesh has " + std::to_string(meshLoops);
   std::map<std::array<double, 3>, int> nodeAt;
-  for (int v = 0; v < V; ++v)
+  for (int v = 0; v < d.nodes; ++v)
     nodeAt[d.v[v]] = v;
   std::set<int> special;
   for (auto vh : mesh.vertices()) {
@@ -185,7 +188,7 @@ std::string checkOpenBaseComplex(const std::string& text, const Mesh& mesh) {
   }
   for (int v = 0; v < V; ++v) {
     if (special.count(v)) continue;
-    const int want = nextOnBoundary.count(v) ? 3 : 4;
+    const int want = v >= d.nodes ? 2 : nextOnBoundary.count(v) ? 3 : 4;
     if (degree[v] != want)
       return "node " + std::to_string(v) + " has valence " + std::to_string(degree[v]) + ", not " +
              std::to_string(want);
