@@ -6,27 +6,11 @@
 #include <set>
 
 #include "algo/core/error.h"
+#include "algo/output/number_text.h"
 
 namespace ql {
 
 namespace {
-
-// x with 17 significant digits (round-trips every double), locale independent.
-void writeNumber(std::ostream& out, double x) {
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, 17);
-  QL_ASSERT(r.ec == std::errc(), "number formatting failed");
-  out.write(buf, r.ptr - buf);
-}
-
-void writeVertex(std::ostream& out, const OpenMesh::Vec3d& p) {
-  out << 'v';
-  for (int k = 0; k < 3; ++k) {
-    out << ' ';
-    writeNumber(out, p[k]);
-  }
-  out << '\n';
-}
 
 // How many vertices base_complex.obj adds on the arc: two for a loop, one for an arc whose two end nodes an earlier
 // arc already joins, none otherwise. `joined` holds the node pairs of the arcs seen so far.
@@ -71,7 +55,7 @@ void writeBaseComplexObj(std::ostream& out, const LayoutCheck& layout) {
   if (numExtra > 0) out << ", " << numExtra << " extra vertices on " << numSplit << " arcs";
   out << (layout.valid ? "" : " (not a valid quad layout)") << '\n';
   for (const LayoutNode& n : layout.nodes)
-    writeVertex(out, n.position);
+    writeObjVertex(out, n.position);
   if (numExtra > 0)
     out << "# vertices " << numNodes + 1 << " to " << numNodes + numExtra
         << ": points of arcs that repeat an earlier arc's end nodes (one each) or are loops (two each)\n";
@@ -79,7 +63,7 @@ void writeBaseComplexObj(std::ostream& out, const LayoutCheck& layout) {
     if (extra[a].empty()) continue;
     out << "# arc " << a << '\n';
     for (const OpenMesh::Vec3d& p : extra[a])
-      writeVertex(out, p);
+      writeObjVertex(out, p);
   }
   for (const LayoutPatch& p : layout.patches) {
     out << 'f';
@@ -118,22 +102,6 @@ void writeSeparatricesObj(std::ostream& out, const LayoutCheck& layout) {
 
 namespace {
 
-void writePoint(std::ostream& out, const OpenMesh::Vec3d& p) {
-  out << '[';
-  for (int k = 0; k < 3; ++k) {
-    if (k) out << ", ";
-    writeNumber(out, p[k]);
-  }
-  out << ']';
-}
-
-template <class T> void writeList(std::ostream& out, const std::vector<T>& values) {
-  out << '[';
-  for (size_t i = 0; i < values.size(); ++i)
-    out << (i ? ", " : "") << int(values[i]);
-  out << ']';
-}
-
 const char* nodeKind(const LayoutNode& n) {
   return n.irregular ? "irregular" : n.boundary ? "boundary" : "crossing";
 }
@@ -160,7 +128,7 @@ void writeLayoutJson(std::ostream& out, const LayoutCheck& layout) {
   for (size_t i = 0; i < layout.nodes.size(); ++i) {
     const LayoutNode& n = layout.nodes[i];
     out << (i ? ",\n    " : "\n    ") << "{\"position\": ";
-    writePoint(out, n.position);
+    writeJsonPoint(out, n.position);
     out << ", \"valence\": " << n.valence << ", \"kind\": \"" << nodeKind(n) << "\", \"vertex\": " << n.vertex << '}';
   }
   out << (layout.nodes.empty() ? "],\n" : "\n  ],\n") << "  \"arcs\": [";
@@ -172,7 +140,7 @@ void writeLayoutJson(std::ostream& out, const LayoutCheck& layout) {
         << ", \"points\": [";
     for (size_t i = 0; i < arc.points.size(); ++i) {
       if (i) out << ", ";
-      writePoint(out, arc.points[i]);
+      writeJsonPoint(out, arc.points[i]);
     }
     out << "]}";
   }
@@ -183,13 +151,13 @@ void writeLayoutJson(std::ostream& out, const LayoutCheck& layout) {
     for (size_t k = 0; k < p.arcs.size(); ++k)
       across.push_back(p.forward[k] ? right[p.arcs[k]] : left[p.arcs[k]]);
     out << (c ? ",\n    " : "\n    ") << "{\"corners\": ";
-    writeList(out, p.nodes);
+    writeJsonIntList(out, p.nodes);
     out << ", \"sides\": ";
-    writeList(out, p.arcs);
+    writeJsonIntList(out, p.arcs);
     out << ", \"forward\": ";
-    writeList(out, p.forward);
+    writeJsonIntList(out, p.forward);
     out << ", \"neighbours\": ";
-    writeList(out, across);
+    writeJsonIntList(out, across);
     out << ", \"faces\": " << faces[c] << '}';
   }
   out << (numPatches == 0 ? "]\n" : "\n  ]\n") << "}\n";
@@ -201,7 +169,7 @@ void writePolylinesObj(std::ostream& out, const std::vector<std::vector<OpenMesh
   size_t next = 1;
   for (const auto& line : polylines) {
     for (const auto& p : line)
-      writeVertex(out, p);
+      writeObjVertex(out, p);
     out << 'l';
     for (size_t i = 0; i < line.size(); ++i)
       out << ' ' << (next + i);

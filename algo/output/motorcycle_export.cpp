@@ -6,6 +6,7 @@
 
 #include "algo/core/error.h"
 #include "algo/output/layout_writers.h"
+#include "algo/output/number_text.h"
 
 namespace ql {
 
@@ -34,29 +35,6 @@ const char* nodeKind(const QuadTopology& t, const MotorcycleLayout& l, int v) {
   if (t.boundaryVertex[v]) return "boundary";
   const int n = trailEdgesAt(t, l, v);
   return n == 4 ? "crossing" : n == 3 ? "t_junction" : "corner";
-}
-
-void writeNumber(std::ostream& out, double x) {
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, 17);
-  QL_ASSERT(r.ec == std::errc(), "number formatting failed");
-  out.write(buf, r.ptr - buf);
-}
-
-void writePoint(std::ostream& out, const OpenMesh::Vec3d& p) {
-  out << '[';
-  for (int k = 0; k < 3; ++k) {
-    if (k) out << ", ";
-    writeNumber(out, p[k]);
-  }
-  out << ']';
-}
-
-template <class T> void writeList(std::ostream& out, const std::vector<T>& values) {
-  out << '[';
-  for (size_t i = 0; i < values.size(); ++i)
-    out << (i ? ", " : "") << int(values[i]);
-  out << ']';
 }
 
 OpenMesh::Vec3d point(const Mesh& mesh, int v) {
@@ -139,7 +117,7 @@ void writeMotorcycleLayoutJson(std::ostream& out, const Mesh& mesh, const QuadTo
   for (size_t i = 0; i < g.nodes.vertices.size(); ++i) {
     const int v = g.nodes.vertices[i];
     out << (i ? ",\n    " : "\n    ") << "{\"position\": ";
-    writePoint(out, point(mesh, v));
+    writeJsonPoint(out, point(mesh, v));
     out << ", \"valence\": " << separatingEdgesAt(t, l, v) << ", \"kind\": \"" << nodeKind(t, l, v)
         << "\", \"vertex\": " << v << '}';
   }
@@ -147,12 +125,12 @@ void writeMotorcycleLayoutJson(std::ostream& out, const Mesh& mesh, const QuadTo
   for (size_t a = 0; a < g.arcs.size(); ++a) {
     const MotorcycleArc& arc = g.arcs[a];
     out << (a ? ",\n    " : "\n    ") << "{\"nodes\": [" << arc.node0 << ", " << arc.node1 << "], \"trails\": ";
-    writeList(out, arc.trails);
+    writeJsonIntList(out, arc.trails);
     out << ", \"left\": " << arc.left << ", \"right\": " << arc.right << ", \"points\": [";
-    writePoint(out, point(mesh, t.from(arc.halfedges[0])));
+    writeJsonPoint(out, point(mesh, t.from(arc.halfedges[0])));
     for (int h : arc.halfedges) {
       out << ", ";
-      writePoint(out, point(mesh, t.to[h]));
+      writeJsonPoint(out, point(mesh, t.to[h]));
     }
     out << "]}";
   }
@@ -165,15 +143,15 @@ void writeMotorcycleLayoutJson(std::ostream& out, const Mesh& mesh, const QuadTo
       across.push_back(s.forward[k] ? arc.right : arc.left);
     }
     out << (p ? ",\n    " : "\n    ") << "{\"quad\": " << (l.patches[p].quad ? "true" : "false") << ", \"corners\": ";
-    writeList(out, s.corners);
+    writeJsonIntList(out, s.corners);
     out << ", \"nodes\": ";
-    writeList(out, s.nodes);
+    writeJsonIntList(out, s.nodes);
     out << ", \"sides\": ";
-    writeList(out, s.arcs);
+    writeJsonIntList(out, s.arcs);
     out << ", \"forward\": ";
-    writeList(out, s.forward);
+    writeJsonIntList(out, s.forward);
     out << ", \"neighbours\": ";
-    writeList(out, across);
+    writeJsonIntList(out, across);
     out << ", \"loops\": " << l.patches[p].loops.size() << ", \"faces\": " << l.patches[p].faces << '}';
   }
   out << (l.patches.empty() ? "]\n" : "\n  ]\n") << "}\n";
@@ -184,12 +162,7 @@ void writeMotorcycleBaseComplexObj(std::ostream& out, const Mesh& mesh, const Mo
       << " patches, " << g.tJunctions << " T-junctions\n";
   for (int v : g.nodes.vertices) {
     const OpenMesh::Vec3d p = point(mesh, v);
-    out << 'v';
-    for (int k = 0; k < 3; ++k) {
-      out << ' ';
-      writeNumber(out, p[k]);
-    }
-    out << '\n';
+    writeObjVertex(out, p);
   }
   for (size_t p = 0; p < g.patches.size(); ++p) {
     const MotorcyclePatchSides& s = g.patches[p];

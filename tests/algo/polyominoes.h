@@ -14,6 +14,15 @@ namespace qltest {
 
 using Cell = std::pair<int, int>;
 
+// The cells of a w x h rectangle.
+inline std::set<Cell> rectangle(int w, int h) {
+  std::set<Cell> cells;
+  for (int i = 0; i < w; ++i)
+    for (int j = 0; j < h; ++j)
+      cells.insert({i, j});
+  return cells;
+}
+
 // A planar quad mesh of the unit cells (i, j), faces counter-clockwise seen from +z.
 inline ql::Mesh gridMesh(const std::set<Cell>& cells) {
   std::map<Cell, ql::Mesh::VertexHandle> vertex;

@@ -13,16 +13,9 @@
 using namespace ql;
 using qltest::Cell;
 using qltest::gridMesh;
+using qltest::rectangle;
 
 namespace {
-
-std::set<Cell> rectangle(int w, int h) {
-  std::set<Cell> cells;
-  for (int i = 0; i < w; ++i)
-    for (int j = 0; j < h; ++j)
-      cells.insert({i, j});
-  return cells;
-}
 
 // Two meshes side by side in one (two components).
 Mesh joined(const Mesh& a, const Mesh& b) {

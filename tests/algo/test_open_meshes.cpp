@@ -22,17 +22,10 @@
 using namespace ql;
 using qltest::Cell;
 using qltest::gridMesh;
+using qltest::rectangle;
 using qltest::randomPolyomino;
 
 namespace {
-
-std::set<Cell> rectangle(int w, int h) {
-  std::set<Cell> cells;
-  for (int i = 0; i < w; ++i)
-    for (int j = 0; j < h; ++j)
-      cells.insert({i, j});
-  return cells;
-}
 
 // A tube of n x m cells round the z axis: two boundary loops, no corner.
 Mesh tubeMesh(int n, int m) {
