@@ -786,7 +786,7 @@ LayoutCheck checkLayout(const Mesh& mesh, const QuadTopology& topo, const Candid
 
   // Regions: needed for labels, and for the cuts of bad faces that are not (known) simple disks.
   const bool needRegions =
-      options.computeLabels || (options.collectDefects && !out.valid && b.numArcs() > 0 &&
+      options.computeLabels || options.computePieces || (options.collectDefects && !out.valid && b.numArcs() > 0 &&
                                 (!out.allDisks || std::find(repeated.begin(), repeated.end(), 1) != repeated.end()));
   if (!needRegions) {
     if (options.collectDefects && !out.valid)
@@ -808,6 +808,7 @@ LayoutCheck checkLayout(const Mesh& mesh, const QuadTopology& topo, const Candid
       out.patchOfFace[f] = r.cycles.empty() ? -1 : r.cycles.front();
     }
   }
+  if (options.computePieces) out.pieces = regions.facePieces();
   if (!options.collectDefects || out.valid) return out;
   std::unique_ptr<FaceCandidates> index;
   std::vector<char> regionDone;

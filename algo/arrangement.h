@@ -48,6 +48,17 @@ struct LayoutDefect {
   SelectionCut cut;           // the cut of ALGORITHM.md 7.1 that this defect gives
 };
 
+// One piece of a mesh face cut by the selected polylines: a convex cell of the face's chords (ALGORITHM.md 6),
+// exactly, in the face's frame (corner k of the face at (0,0), (1,0), (1,1), (0,1) for k = 0..3).
+struct FacePiece {
+  int face = -1;
+  int patch = -1;                 // the patch (traced face) the piece lies in, -1 when it is in none
+  std::vector<FacePoint> corners; // counter-clockwise
+  std::vector<int> sideDart;      // per side corners[k] -> corners[k + 1]: the dart (2 * arc, or 2 * arc + 1 for the
+                                  // arc run from node1 to node0) along that side with the piece on its left, or -1
+                                  // when the side lies on the face's boundary
+};
+
 struct LayoutCheck {
   bool valid = false;         // a quad layout
   bool allDisks = false;      // V - E + F == chi
@@ -58,6 +69,8 @@ struct LayoutCheck {
   std::vector<LayoutPatch> patches; // N2 = patches.size() when valid
   std::vector<int> patchOfFace;     // per mesh face: the patch holding its centroid (when computed); a centroid on a
                                     // polyline goes to the side of (1/2 + eps, 1/2 + eps^2) in the face's frame
+  std::vector<FacePiece> pieces;    // per face crossed by a selected polyline, its pieces (when computed; faces in
+                                    // ascending order); every other face lies in one patch, patchOfFace's
   std::vector<LayoutDefect> defects;
   int numCrossings() const;
 };
@@ -66,6 +79,7 @@ struct ArrangementOptions {
   bool computeGeometry = true; // node positions and arc polylines
   bool computeLabels = true;   // patchOfFace
   bool collectDefects = true;  // defects with their cuts
+  bool computePieces = false;  // pieces (needs no overlap; computed with the labels' regions)
 };
 
 // Builds the arrangement of `selection` (candidate ids) and tests it. With an overlap the selection is invalid and

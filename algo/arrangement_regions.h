@@ -37,6 +37,8 @@ public:
   // The region holding face f's centroid (1/2, 1/2); a centroid on a polyline goes to the cell holding
   // (1/2 + eps, 1/2 + eps^2) for an infinitesimal eps > 0. Floods that region when needed.
   int regionOfFaceCentroid(int f);
+  // The pieces of every face that a chord crosses, each with the patch of its region (floods where needed).
+  std::vector<FacePiece> facePieces();
   const RegionInfo& region(int r) const { return regions_[r]; }
   int numRegions() const { return int(regions_.size()); }
 

@@ -223,8 +223,9 @@ LayoutSolution LayoutPipeline::solve(int64_t alphaMilli, const SolverOptions& op
   return sol;
 }
 
-LayoutCheck LayoutPipeline::arrangement(const std::vector<int>& selection, bool withLabels) const {
+LayoutCheck LayoutPipeline::arrangement(const std::vector<int>& selection, bool withLabels, bool withPieces) const {
   ArrangementOptions o;
+  o.computePieces = withPieces;
   o.computeGeometry = true;
   o.computeLabels = withLabels;
   o.collectDefects = true;

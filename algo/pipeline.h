@@ -57,8 +57,9 @@ public:
   // several components is solved one component at a time (component_solve.h).
   // Const and thread-compatible: several solves may run on one pipeline from different threads.
   LayoutSolution solve(int64_t alphaMilli, const SolverOptions& options) const;
-  // Full arrangement (geometry and labels) of any selection, e.g. a solver step for display.
-  LayoutCheck arrangement(const std::vector<int>& selection, bool withLabels = true) const;
+  // Full arrangement (geometry and labels) of any selection, e.g. a solver step for display; with `withPieces` also
+  // the pieces of the cut faces (LayoutCheck::pieces).
+  LayoutCheck arrangement(const std::vector<int>& selection, bool withLabels = true, bool withPieces = false) const;
 
 private:
   // One solve of the whole mesh; the result names candidates only (the gadget's edges dropped). With component >= 0

@@ -67,6 +67,7 @@ Image HeadlessRenderer::render(const MeshDisplay& display, const StageScene& sce
     uploadedVertices_ = display.geometry.positions.size();
   }
   renderer_->setSurfaceColors(scene.vertexColors);
+  renderer_->setSurfacePieces(scene.pieces, scene.pieceColors);
   renderer_->setOverlay(scene.overlay);
   return renderScreenshot(*renderer_, camera, style, options);
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 
 #include "algo/error.h"
 #include "app/render_palette.h"
@@ -30,12 +31,20 @@ struct SceneBuilder {
   const MeshDisplay& display;
   const FigureStyle& style;
   std::vector<glm::vec4> faceColor;
+  const std::vector<FacePiece>* pieces = nullptr; // cut faces drawn as their pieces (colours in pieceColor)
+  std::vector<glm::vec4> pieceColor;
   StageScene scene;
 
   SceneBuilder(const LayoutPipeline& p, const MeshDisplay& d, const FigureStyle& s)
       : pipe(p), display(d), style(s), faceColor(size_t(p.topology().numFaces), s.surfaceColor) {}
 
   const QuadTopology& topo() const { return pipe.topology(); }
+  // Holds an arrangement for the lifetime of the builder (its pieces are read in finish()).
+  const LayoutCheck& keep(LayoutCheck check) {
+    kept = std::make_unique<LayoutCheck>(std::move(check));
+    return *kept;
+  }
+  std::unique_ptr<LayoutCheck> kept;
   float lineBias() const { return 0.12f * display.meanEdgeLength; }
   float pointBias() const { return 0.25f * display.meanEdgeLength; }
 
@@ -55,13 +64,42 @@ struct SceneBuilder {
     return out;
   }
 
-  void colorPatches(const std::vector<int>& patchOfFace, int numPatches) {
+  // Patch colours per face (and per piece of `check`'s cut faces), so that patches that share an arc or a face
+  // get different colours.
+  void colorPatches(const std::vector<int>& patchOfFace, int numPatches, const LayoutCheck* check = nullptr) {
     auto adj = patchAdjacency(patchOfFace, numPatches, display.faceNeighbors);
+    auto link = [&](int a, int b) {
+      if (a < 0 || b < 0 || a == b || a >= numPatches || b >= numPatches) return;
+      adj[size_t(a)].push_back(b);
+      adj[size_t(b)].push_back(a);
+    };
+    if (check) {
+      std::vector<int> sideOf(check->arcs.size() * 2, -1); // per dart: the patch on its left
+      for (size_t p = 0; p < check->patches.size(); ++p)
+        for (size_t k = 0; k < check->patches[p].arcs.size(); ++k)
+          sideOf[size_t(check->patches[p].arcs[k]) * 2 + (check->patches[p].forward[k] ? 0 : 1)] = int(p);
+      for (size_t a = 0; a < check->arcs.size(); ++a)
+        link(sideOf[2 * a], sideOf[2 * a + 1]);
+      for (size_t i = 0; i < check->pieces.size(); ++i)
+        for (size_t j = i + 1; j < check->pieces.size() && check->pieces[j].face == check->pieces[i].face; ++j)
+          link(check->pieces[i].patch, check->pieces[j].patch);
+      for (auto& list : adj) {
+        std::sort(list.begin(), list.end());
+        list.erase(std::unique(list.begin(), list.end()), list.end());
+      }
+    }
     const auto& palette = patchPalette();
     std::vector<int> color = greedyColoring(adj, int(palette.size()));
     for (size_t f = 0; f < faceColor.size() && f < patchOfFace.size(); ++f) {
       int p = patchOfFace[f];
       if (p >= 0 && p < numPatches) faceColor[f] = palette[size_t(color[size_t(p)])];
+    }
+    if (!check) return;
+    pieces = &check->pieces;
+    pieceColor.assign(check->pieces.size(), style.surfaceColor);
+    for (size_t i = 0; i < check->pieces.size(); ++i) {
+      int p = check->pieces[i].patch;
+      if (p >= 0 && p < numPatches) pieceColor[i] = palette[size_t(color[size_t(p)])];
     }
   }
 
@@ -100,7 +138,7 @@ struct SceneBuilder {
   // Layout arcs, crossing nodes, and patch colours (bad patches of `check` in red when `markDefects`).
   void addArrangement(const LayoutCheck& check, bool markDefects) {
     int numPatches = int(check.patches.size());
-    colorPatches(check.patchOfFace, numPatches);
+    colorPatches(check.patchOfFace, numPatches, &check);
     int overlaps = 0, bad = 0;
     if (markDefects) {
       std::vector<char> badPatch(static_cast<size_t>(numPatches), 0);
@@ -118,6 +156,10 @@ struct SceneBuilder {
       for (size_t f = 0; f < faceColor.size() && f < check.patchOfFace.size(); ++f) {
         int p = check.patchOfFace[f];
         if (p >= 0 && p < numPatches && badPatch[size_t(p)]) faceColor[f] = glm::vec4(0.93f, 0.33f, 0.31f, 1);
+      }
+      for (size_t i = 0; i < check.pieces.size(); ++i) {
+        int p = check.pieces[i].patch;
+        if (p >= 0 && p < numPatches && badPatch[size_t(p)]) pieceColor[i] = glm::vec4(0.93f, 0.33f, 0.31f, 1);
       }
     }
     LineLayer& arcs = lines(style.separatrixWidth);
@@ -173,7 +215,40 @@ struct SceneBuilder {
     }
   }
 
+  // The pieces as surface triangles (a fan per convex piece), placed bilinearly in their face, with the face's
+  // frame coordinates for the wireframe; their faces get alpha 0 in vertexColors (not drawn).
+  void addPieces() {
+    if (!pieces || pieces->empty()) return;
+    const SurfaceGeometry& g = display.geometry;
+    SurfaceGeometry& out = scene.pieces;
+    out.boundsMin = g.boundsMin, out.boundsMax = g.boundsMax;
+    for (size_t i = 0; i < pieces->size(); ++i) {
+      const FacePiece& pc = (*pieces)[i];
+      const size_t f4 = size_t(pc.face) * 4;
+      if (f4 + 3 >= g.positions.size()) continue;
+      faceColor[size_t(pc.face)].a = 0;
+      const uint32_t base = uint32_t(out.positions.size()), color = packColor(pieceColor[i]);
+      for (const FacePoint& q : pc.corners) {
+        const float u = float(q.u.toDouble()), v = float(q.v.toDouble());
+        const float w[4] = {(1 - u) * (1 - v), u * (1 - v), u * v, (1 - u) * v};
+        glm::vec3 p(0), n(0);
+        for (size_t k = 0; k < 4; ++k) {
+          p += w[k] * g.positions[f4 + k];
+          n += w[k] * g.normals[f4 + k];
+        }
+        const float len = glm::length(n);
+        out.positions.push_back(p);
+        out.normals.push_back(len > 0 ? n / len : g.normals[f4]);
+        out.corners.emplace_back(u, v);
+        scene.pieceColors.push_back(color);
+      }
+      for (uint32_t k = 1; k + 1 < uint32_t(pc.corners.size()); ++k)
+        out.triangles.insert(out.triangles.end(), {base, base + k, base + k + 1});
+    }
+  }
+
   StageScene finish() {
+    addPieces();
     scene.vertexColors.resize(faceColor.size() * 4);
     for (size_t f = 0; f < faceColor.size(); ++f) {
       uint32_t c = packColor(faceColor[f]);
@@ -458,7 +533,7 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
     if (s.fractional)
       b.addSupport(s);
     else
-      b.addArrangement(pipe.arrangement(s.selection, true), true);
+      b.addArrangement(b.keep(pipe.arrangement(s.selection, true, true)), true);
     break;
   }
   case Stage::Layout:
@@ -472,7 +547,9 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
     std::snprintf(buf, sizeof buf, "%s%d of %d, energy %.3f, ", view.stage == Stage::Ties ? "solution " : "layout ",
                   k + 1, int(solution->ties.size()), double(solution->solver.energy) / 1000.0);
     b.scene.caption = buf;
-    b.addArrangement(solution->ties[size_t(k)], false);
+    const std::vector<int>& sel =
+        k < int(solution->solver.ties.size()) ? solution->solver.ties[size_t(k)] : solution->solver.best;
+    b.addArrangement(b.keep(pipe.arrangement(sel, true, true)), false);
     break;
   }
   }

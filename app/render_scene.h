@@ -65,7 +65,9 @@ std::vector<int> staRectangleFaces(const QuadTopology& topo, const Candidate& c)
 
 // One stage, ready to upload.
 struct StageScene {
-  std::vector<uint32_t> vertexColors; // per surface vertex
+  std::vector<uint32_t> vertexColors; // per surface vertex; alpha 0 on the faces that `pieces` replaces
+  SurfaceGeometry pieces;             // the cut faces of a layout, split exactly along its arcs (may be empty)
+  std::vector<uint32_t> pieceColors;  // per vertex of `pieces`
   Overlay overlay;
   std::string caption; // one line: what is shown, with counts
 };

@@ -405,6 +405,7 @@ void ViewerApp::drainWorker() {
         shownSolveId_ = scene->solveId;
         sceneError_.clear();
         renderer_->setSurfaceColors(scene_->vertexColors);
+        renderer_->setSurfacePieces(scene_->pieces, scene_->pieceColors);
         renderer_->setOverlay(scene_->overlay);
       } else {
         sceneError_ = scene->error;

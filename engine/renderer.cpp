@@ -25,6 +25,10 @@ Renderer::Renderer(const GlFunctions& gl) : gl_(gl) {
   gl.GenBuffers(1, &surfaceVbo_);
   gl.GenBuffers(1, &surfaceColorVbo_);
   gl.GenBuffers(1, &surfaceEbo_);
+  gl.GenVertexArrays(1, &piecesVao_);
+  gl.GenBuffers(1, &piecesVbo_);
+  gl.GenBuffers(1, &piecesColorVbo_);
+  gl.GenBuffers(1, &piecesEbo_);
 }
 
 Renderer::~Renderer() {
@@ -33,6 +37,10 @@ Renderer::~Renderer() {
   gl_.DeleteBuffers(1, &surfaceColorVbo_);
   gl_.DeleteBuffers(1, &surfaceEbo_);
   gl_.DeleteVertexArrays(1, &surfaceVao_);
+  gl_.DeleteBuffers(1, &piecesVbo_);
+  gl_.DeleteBuffers(1, &piecesColorVbo_);
+  gl_.DeleteBuffers(1, &piecesEbo_);
+  gl_.DeleteVertexArrays(1, &piecesVao_);
 }
 
 std::vector<float> packSurfaceVertices(const SurfaceGeometry& g) {
@@ -52,10 +60,10 @@ void Renderer::setSurface(const SurfaceGeometry& g) {
   setSurface(g, packSurfaceVertices(g));
 }
 
-void Renderer::setSurface(const SurfaceGeometry& g, const std::vector<float>& data) {
-  const size_t n = data.size() / 8;
-  gl_.BindVertexArray(surfaceVao_);
-  gl_.BindBuffer(GL_ARRAY_BUFFER, surfaceVbo_);
+void Renderer::uploadSurfaceBuffers(GLuint vao, GLuint vbo, GLuint ebo, const std::vector<float>& data,
+                                    const std::vector<uint32_t>& triangles) {
+  gl_.BindVertexArray(vao);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, vbo);
   gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
   const GLsizei stride = 8 * sizeof(float);
   gl_.EnableVertexAttribArray(0);
@@ -64,25 +72,43 @@ void Renderer::setSurface(const SurfaceGeometry& g, const std::vector<float>& da
   gl_.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(3 * sizeof(float)));
   gl_.EnableVertexAttribArray(2);
   gl_.VertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(6 * sizeof(float)));
-  gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, surfaceEbo_);
-  gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(g.triangles.size() * sizeof(uint32_t)), g.triangles.data(),
+  gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo);
+  gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(triangles.size() * sizeof(uint32_t)), triangles.data(),
                  GL_STATIC_DRAW);
   gl_.BindVertexArray(0);
+}
+
+void Renderer::uploadSurfaceColors(GLuint vao, GLuint vbo, const std::vector<uint32_t>& colors) {
+  gl_.BindVertexArray(vao);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, vbo);
+  gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(colors.size() * sizeof(uint32_t)), colors.data(), GL_DYNAMIC_DRAW);
+  gl_.EnableVertexAttribArray(3);
+  gl_.VertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(uint32_t), reinterpret_cast<void*>(0));
+  gl_.BindVertexArray(0);
+}
+
+void Renderer::setSurface(const SurfaceGeometry& g, const std::vector<float>& data) {
+  const size_t n = data.size() / 8;
+  uploadSurfaceBuffers(surfaceVao_, surfaceVbo_, surfaceEbo_, data, g.triangles);
   surfaceIndices_ = GLsizei(g.triangles.size());
   if (n != surfaceVertices_) {
     surfaceVertices_ = n;
     setSurfaceColors(std::vector<uint32_t>(n, packColor(glm::vec4(0.8f, 0.8f, 0.8f, 1))));
   }
+  pieceIndices_ = 0;
 }
 
 void Renderer::setSurfaceColors(const std::vector<uint32_t>& colors) {
   if (colors.size() != surfaceVertices_) return;
-  gl_.BindVertexArray(surfaceVao_);
-  gl_.BindBuffer(GL_ARRAY_BUFFER, surfaceColorVbo_);
-  gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(colors.size() * sizeof(uint32_t)), colors.data(), GL_DYNAMIC_DRAW);
-  gl_.EnableVertexAttribArray(3);
-  gl_.VertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(uint32_t), reinterpret_cast<void*>(0));
-  gl_.BindVertexArray(0);
+  uploadSurfaceColors(surfaceVao_, surfaceColorVbo_, colors);
+}
+
+void Renderer::setSurfacePieces(const SurfaceGeometry& pieces, const std::vector<uint32_t>& colors) {
+  pieceIndices_ = 0;
+  if (pieces.triangles.empty() || colors.size() != pieces.positions.size()) return;
+  uploadSurfaceBuffers(piecesVao_, piecesVbo_, piecesEbo_, packSurfaceVertices(pieces), pieces.triangles);
+  uploadSurfaceColors(piecesVao_, piecesColorVbo_, colors);
+  pieceIndices_ = GLsizei(pieces.triangles.size());
 }
 
 void Renderer::uploadLayer(LayerDraw& d, const std::vector<glm::vec3>& pos, const std::vector<uint32_t>& colors,
@@ -202,6 +228,10 @@ void Renderer::drawScene(const FrameSetup& frame, const DrawStyle& style) {
     surfaceProgram_->set("uWireColor", style.wireColor);
     gl_.BindVertexArray(surfaceVao_);
     gl_.DrawElements(GL_TRIANGLES, surfaceIndices_, GL_UNSIGNED_INT, nullptr);
+    if (pieceIndices_ > 0) {
+      gl_.BindVertexArray(piecesVao_);
+      gl_.DrawElements(GL_TRIANGLES, pieceIndices_, GL_UNSIGNED_INT, nullptr);
+    }
   }
   // Overlays test against the surface but do not write depth, so their soft edges never hide one another.
   gl_.DepthMask(GL_FALSE);

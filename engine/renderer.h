@@ -37,6 +37,10 @@ public:
   void setSurface(const SurfaceGeometry& geometry, const std::vector<float>& packed);
   // Uploads one colour per surface vertex (packColor); ignored when the count does not match.
   void setSurfaceColors(const std::vector<uint32_t>& colors);
+  // Uploads surface pieces drawn with the surface (e.g. the cut faces of a layout split along its arcs), one colour
+  // per vertex; empty geometry (or a colour count that does not match) removes them. Surface vertices with alpha 0
+  // are not drawn, so pieces can replace the faces they cover.
+  void setSurfacePieces(const SurfaceGeometry& pieces, const std::vector<uint32_t>& colors);
   // Uploads the overlay layers.
   void setOverlay(const Overlay& overlay);
   // Clears and draws the scene into the bound framebuffer (viewport 0, 0, width, height).
@@ -62,12 +66,18 @@ private:
   void freeLayer(LayerDraw& d);
   void freeOverlay();
   void setCommon(ShaderProgram& p, const FrameSetup& frame, float depthBias);
+  // Uploads interleaved surface vertices (packSurfaceVertices) and triangles into `vao`.
+  void uploadSurfaceBuffers(GLuint vao, GLuint vbo, GLuint ebo, const std::vector<float>& data,
+                            const std::vector<uint32_t>& triangles);
+  void uploadSurfaceColors(GLuint vao, GLuint vbo, const std::vector<uint32_t>& colors);
 
   const GlFunctions& gl_;
   std::unique_ptr<ShaderProgram> surfaceProgram_, lineProgram_, arrowProgram_, pointProgram_;
   GLuint surfaceVao_ = 0, surfaceVbo_ = 0, surfaceColorVbo_ = 0, surfaceEbo_ = 0;
   size_t surfaceVertices_ = 0;
   GLsizei surfaceIndices_ = 0;
+  GLuint piecesVao_ = 0, piecesVbo_ = 0, piecesColorVbo_ = 0, piecesEbo_ = 0;
+  GLsizei pieceIndices_ = 0;
   std::vector<LayerDraw> lines_, arrows_, points_;
 };
 

@@ -25,6 +25,7 @@ vec3 lighting(vec3 base, vec3 n, vec3 v) {
 }
 
 void main() {
+  if (vColor.a == 0.0) discard; // a face replaced by surface pieces
   vec3 n = uFlat == 1 ? normalize(cross(dFdx(vViewPos), dFdy(vViewPos))) : normalize(vViewNormal);
   vec3 v = uOrtho == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-vViewPos);
   if (dot(n, v) < 0.0) n = -n; // two-sided
