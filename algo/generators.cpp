@@ -5,6 +5,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <map>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -234,6 +236,36 @@ Mesh makeSpiralBlob(const SpiralBlobOptions& options) {
   for (OpenMesh::Vec3d& p : points)
     p[2] *= options.squash;
   return meshOfQuads(points, cube.quads);
+}
+
+Mesh makeZigzag(const ZigzagOptions& options) {
+  const int m = options.steps, k = options.width;
+  if (m < 2 || m > 8) throw InputError("makeZigzag: steps = " + std::to_string(m) + " must be in 2..8");
+  if (k < 1 || k > 40) throw InputError("makeZigzag: width = " + std::to_string(k) + " must be in 1..40");
+  std::set<std::pair<int, int>> cells;
+  auto rect = [&](int x0, int y0, int x1, int y1) {
+    for (int i = x0; i < x1; ++i)
+      for (int j = y0; j < y1; ++j)
+        cells.insert({i, j});
+  };
+  for (int s = 0; s < m; ++s) {
+    rect(s * k, 2 * s * k, s * k + 2 * k, 2 * s * k + k);
+    if (s + 1 < m) rect(s * k + k, 2 * s * k + k, s * k + 2 * k, 2 * s * k + 2 * k);
+  }
+  std::map<std::pair<int, int>, int> index;
+  std::vector<OpenMesh::Vec3d> points;
+  const double sizeX = (m + 1) * k, sizeY = (2 * m - 1) * k, scale = 2.0 / std::max(sizeX, sizeY);
+  auto at = [&](int x, int y) {
+    auto it = index.find({x, y});
+    if (it != index.end()) return it->second;
+    points.emplace_back((x - 0.5 * sizeX) * scale, (y - 0.5 * sizeY) * scale, 0.0);
+    return index[{x, y}] = int(points.size()) - 1;
+  };
+  std::vector<Quad> quads;
+  for (const auto& c : cells)
+    quads.push_back({at(c.first, c.second), at(c.first + 1, c.second), at(c.first + 1, c.second + 1),
+                     at(c.first, c.second + 1)});
+  return meshOfQuads(points, quads);
 }
 
 } // namespace ql

@@ -1,4 +1,5 @@
-// Procedural closed quad meshes (all quads, oriented outward, one component) for tests, benchmarks and demos.
+// Procedural quad meshes (all quads, oriented outward, one component; all closed but the zigzag) for tests,
+// benchmarks and demos.
 #pragma once
 #include "algo/mesh.h"
 
@@ -38,5 +39,16 @@ struct SpiralBlobOptions {
 // gcd(n, twist) = 1, N1 = 2 n (n + 2), e.g. 336 patches for the default n = 12). Positions: the cube
 // projected to the unit sphere, the upper part turned by the twist, relaxed on the sphere, then squashed in z.
 Mesh makeSpiralBlob(const SpiralBlobOptions& options = {});
+
+struct ZigzagOptions {
+  int steps = 3; // horizontal bars (2..8)
+  int width = 3; // quads across a bar (1..40)
+};
+
+// A flat open staircase of `steps` horizontal bars, each 2 width x width quads, bar s + 1 resting on the right half
+// of bar s through a width x width connector (z = 0, centred at the origin, about 2 units across). Each connector
+// can be cut off its lower or its upper bar at the same energy, so the optimum has 2^(steps - 1) equal-energy
+// layouts (measured for steps 2..4): a mesh to browse ties on.
+Mesh makeZigzag(const ZigzagOptions& options = {});
 
 } // namespace ql

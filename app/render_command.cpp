@@ -26,7 +26,7 @@ void printRenderHelp() {
   std::printf("usage: quadlayout render MESH --stage STAGE --out FILE.png [options]\n"
               "Renders one stage of MESH to a PNG without a display (offscreen OpenGL through OSMesa).\n"
               "MESH: an OBJ, OFF, PLY or OM file of an all-quad mesh, 'default' for the built-in mesh, or a\n"
-              "      procedural one: gen:cube:N, gen:large:QUADS, gen:torus, gen:blob:N.\n"
+              "      procedural one: gen:cube:N, gen:large:QUADS, gen:torus, gen:blob:N, gen:zigzag:N.\n"
               "STAGE: mesh, ports, initial, sta, candidates, steps, layout, ties.\n"
               "\n"
               "  --width W --height H  image size in pixels, 1..8192 (default 1600 x 1200)\n"

@@ -30,12 +30,18 @@ Mesh loadMeshSource(const std::string& source) {
   if (kind == "cube") return makeSubdividedCube(arg.empty() ? 8 : parseCount(source, arg, 1, 2000));
   if (kind == "large") return makeLargeCube(arg.empty() ? 1000000 : parseCount(source, arg, 6, 20000000));
   if (kind == "torus") return makeTorusWithDefects(TorusOptions());
+  if (kind == "zigzag") {
+    ZigzagOptions o;
+    if (!arg.empty()) o.steps = parseCount(source, arg, 2, 8);
+    return makeZigzag(o);
+  }
   if (kind == "blob") {
     SpiralBlobOptions o;
     if (!arg.empty()) o.n = parseCount(source, arg, 3, 400);
     return makeSpiralBlob(o);
   }
-  throw InputError("mesh '" + source + "': unknown generator (gen:cube:N, gen:large:QUADS, gen:torus, gen:blob:N)");
+  throw InputError("mesh '" + source +
+                   "': unknown generator (gen:cube:N, gen:large:QUADS, gen:torus, gen:blob:N, gen:zigzag:N)");
 }
 
 std::string meshSourceName(const std::string& source) {

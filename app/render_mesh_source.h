@@ -1,5 +1,5 @@
 // Mesh sources accepted by `render` and `view`: a file, "default", or a procedural mesh by name
-// ("gen:cube:N", "gen:large:QUADS", "gen:torus", "gen:blob:N") for demos, tests and timing.
+// ("gen:cube:N", "gen:large:QUADS", "gen:torus", "gen:blob:N", "gen:zigzag:N") for demos, tests and timing.
 #pragma once
 #include <string>
 

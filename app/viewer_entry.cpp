@@ -20,7 +20,7 @@ void printViewHelp() {
               "  --timeout S          smoke test: give up after S seconds (default 120)\n"
               "  --hidden             do not show the window (with --smoke-test)\n"
               "  --quit-after S       close the window after S seconds; --frame-stats prints the UI frame times\n"
-              "MESH may also be a procedural mesh: gen:cube:N, gen:large:QUADS, gen:torus, gen:blob:N.\n"
+              "MESH may also be a procedural mesh: gen:cube:N, gen:large:QUADS, gen:torus, gen:blob:N, gen:zigzag:N.\n"
               "Keys: press H in the window.\n");
 }
 

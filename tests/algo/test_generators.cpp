@@ -9,6 +9,7 @@
 #include "algo/error.h"
 #include "algo/generators.h"
 #include "algo/mesh_io.h"
+#include "algo/pipeline.h"
 
 namespace {
 
@@ -220,6 +221,39 @@ TEST(Generators, SpiralBlobRejectsBadOptions) {
   options.twist = 1;
   options.n = 2;
   EXPECT_THROW(ql::makeSpiralBlob(options), ql::InputError);
+}
+
+// The zigzag is there to browse ties: each of its steps - 1 connectors goes with its lower or its upper bar at the
+// same energy, so the optimum has 2^(steps - 1) layouts, all different, all of one energy.
+TEST(Generators, ZigzagHasTwoToTheConnectorsEqualEnergyLayouts) {
+  for (int steps : {2, 3, 4}) {
+    ql::ZigzagOptions o;
+    o.steps = steps;
+    const Mesh mesh = ql::makeZigzag(o);
+    EXPECT_NO_THROW(ql::validateQuadMesh(mesh, "zigzag"));
+    EXPECT_EQ(euler(mesh), 1);
+    EXPECT_EQ(static_cast<int>(mesh.n_faces()), (3 * steps - 1) * o.width * o.width);
+    ql::LayoutPipeline pl(std::make_shared<Mesh>(mesh));
+    ql::SolverOptions so;
+    so.maxTies = 16;
+    const ql::LayoutSolution sol = pl.solve(1000, so);
+    ASSERT_EQ(sol.solver.status, ql::SolverStatus::Optimal) << steps;
+    ASSERT_EQ(sol.solver.ties.size(), size_t(1) << (steps - 1)) << steps;
+    for (size_t k = 0; k < sol.ties.size(); ++k) {
+      EXPECT_TRUE(sol.ties[k].valid) << steps << " tie " << k;
+      for (size_t j = 0; j < k; ++j)
+        EXPECT_NE(sol.solver.ties[j], sol.solver.ties[k]) << steps;
+    }
+  }
+}
+
+TEST(Generators, ZigzagRejectsBadOptions) {
+  ql::ZigzagOptions o;
+  o.steps = 1;
+  EXPECT_THROW(ql::makeZigzag(o), ql::InputError);
+  o.steps = 3;
+  o.width = 0;
+  EXPECT_THROW(ql::makeZigzag(o), ql::InputError);
 }
 
 } // namespace

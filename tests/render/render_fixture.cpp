@@ -19,6 +19,7 @@ std::shared_ptr<const ql::Mesh> makeMesh(const std::string& name) {
     o.defectPairs = 2;
     return std::make_shared<const ql::Mesh>(ql::makeTorusWithDefects(o));
   }
+  if (name == "zigzag") return std::make_shared<const ql::Mesh>(ql::makeZigzag());
   throw std::runtime_error("unknown test mesh " + name);
 }
 

@@ -21,7 +21,8 @@ struct TestMesh {
   std::unique_ptr<ql::LayoutSolution> solution;
 };
 
-// "cube3": makeSubdividedCube(3); "torus": a small torus with two defect pairs. Built once.
+// "cube3": makeSubdividedCube(3); "torus": a small torus with two defect pairs; "zigzag": makeZigzag() (four equal-
+// energy layouts). Built once.
 TestMesh& testMesh(const std::string& name);
 
 // The shared headless renderer, or nullptr when no offscreen context can be created (tests then skip).

@@ -1,4 +1,4 @@
-// Every stage of two procedural meshes rendered headlessly at 160 x 120 and compared with golden PNGs
+// Every stage of three procedural meshes rendered headlessly at 160 x 120 and compared with golden PNGs
 // (per-channel tolerance plus a cap on the fraction of differing pixels), and comparisons that must fail.
 #include <gtest/gtest.h>
 
@@ -29,6 +29,7 @@ TEST_P(StageGolden, MatchesGoldenImage) {
   view.stage = c.stage;
   view.port = 0;
   view.step = 0; // the root relaxation: the last step depends on the search order, the first much less
+  view.tie = c.mesh == "zigzag" ? 1 : 0; // the zigzag's second layout (it has four)
   ql::Image img = qlrender::renderStage(qlrender::testMesh(c.mesh), view);
   ASSERT_EQ(img.width, 160);
   ASSERT_EQ(img.height, 120);
@@ -39,7 +40,7 @@ TEST_P(StageGolden, MatchesGoldenImage) {
 
 std::vector<GoldenCase> allCases() {
   std::vector<GoldenCase> cases;
-  for (const char* mesh : {"cube3", "torus"})
+  for (const char* mesh : {"cube3", "torus", "zigzag"})
     for (int s = 0; s < ql::kStageCount; ++s)
       cases.push_back({mesh, ql::Stage(s)});
   return cases;
