@@ -44,6 +44,51 @@ Camera portCamera(const LayoutPipeline& pipeline, const MeshDisplay& display, in
   return c;
 }
 
+Camera lookAtPortCamera(const LayoutPipeline& pipeline, const MeshDisplay& display, int port, int upAxis, float aspect,
+                        bool orthographic, int rings) {
+  Camera c = defaultCamera(display, upAxis, aspect, orthographic);
+  const QuadTopology& topo = pipeline.topology();
+  if (port < 0 || port >= int(topo.ports.size())) return c;
+  const auto& pos = display.geometry.positions;
+  const int v = topo.from(topo.ports[size_t(port)]);
+  // The faces within `rings` steps of the vertex (across edges), their normals and corners.
+  std::vector<int> faces, next;
+  std::vector<char> seen(size_t(topo.numFaces), 0);
+  for (int h : topo.outgoing(v))
+    if (topo.face[size_t(h)] >= 0 && !seen[size_t(topo.face[size_t(h)])]) {
+      seen[size_t(topo.face[size_t(h)])] = 1;
+      faces.push_back(topo.face[size_t(h)]);
+    }
+  glm::vec3 normal(0);
+  for (int f : faces) {
+    const glm::vec3* q = &pos[size_t(f) * 4];
+    normal += glm::cross(q[2] - q[0], q[3] - q[1]);
+  }
+  std::vector<int> frontier = faces;
+  for (int r = 1; r < rings; ++r) {
+    next.clear();
+    for (int f : frontier)
+      for (int g : display.faceNeighbors[size_t(f)])
+        if (!seen[size_t(g)]) {
+          seen[size_t(g)] = 1;
+          next.push_back(g);
+          faces.push_back(g);
+        }
+    frontier = next;
+  }
+  std::vector<glm::vec3> points;
+  for (int f : faces)
+    points.insert(points.end(), &pos[size_t(f) * 4], &pos[size_t(f) * 4] + 4);
+  if (points.empty() || !(glm::length(normal) > 0)) return c;
+  c.setDirection(normal);
+  c.fitPoints(points, aspect, 1.3f);
+  const auto p = pipeline.mesh().point(Mesh::VertexHandle(v));
+  c.target = glm::vec3(float(p[0]), float(p[1]), float(p[2]));
+  c.sceneCenter = display.geometry.center();
+  c.sceneRadius = display.geometry.radius();
+  return c;
+}
+
 std::unique_ptr<HeadlessRenderer> HeadlessRenderer::create(const std::string& backend, std::string* error) {
   std::unique_ptr<HeadlessRenderer> r(new HeadlessRenderer());
   r->context_ = createOffscreenContext(backend, error);

@@ -23,6 +23,11 @@ Camera defaultCamera(const MeshDisplay& display, int upAxis = 1, float aspect = 
 Camera portCamera(const LayoutPipeline& pipeline, const MeshDisplay& display, int port, int upAxis = 1,
                   float aspect = 4.0f / 3.0f, bool orthographic = false);
 
+// "Look at the port": the port's vertex in the middle of the view, seen along the normal of the faces round it, with
+// its neighbourhood of about `rings` rings of faces filling the view (the default camera when there is no such port).
+Camera lookAtPortCamera(const LayoutPipeline& pipeline, const MeshDisplay& display, int port, int upAxis = 1,
+                        float aspect = 4.0f / 3.0f, bool orthographic = false, int rings = 3);
+
 class HeadlessRenderer {
 public:
   // Creates the offscreen context (backend "osmesa" or "auto") and the renderer; nullptr and a one-line

@@ -95,4 +95,8 @@ glm::vec4 rampColor(float t) {
   return glm::vec4(c, 1.0f);
 }
 
+glm::vec4 pickedPortColor() {
+  return glm::vec4(1.0f, 0.9f, 0.0f, 1);
+}
+
 } // namespace ql

@@ -17,6 +17,9 @@ std::vector<int> greedyColoring(const std::vector<std::vector<int>>& adjacency, 
 std::vector<std::vector<int>> patchAdjacency(const std::vector<int>& patchOfFace, int numPatches,
                                              const std::vector<std::vector<int>>& faceNeighbors);
 
+// The colour of the picked port's marker (bright yellow), used for nothing else.
+glm::vec4 pickedPortColor();
+
 // Colour of an irregular vertex of the given valence (3 blue, 5 red, 6 purple, 2 teal, >= 7 amber).
 glm::vec4 valenceColor(int valence);
 

@@ -135,6 +135,20 @@ struct SceneBuilder {
     }
   }
 
+  // The picked port: its half-edge as a thick bright yellow band with a dark rim (a colour used for nothing else),
+  // and a dark arrow on top.
+  void addPickedPort(int port) {
+    const glm::vec4 yellow = pickedPortColor();
+    const int h = topo().ports[size_t(port)];
+    const glm::vec3 p0 = vertexPosition(pipe.mesh(), topo().from(h));
+    const glm::vec3 p1 = vertexPosition(pipe.mesh(), topo().to[size_t(h)]);
+    LineLayer& band = lines(style.portWidth * 5.0f, 1.5f);
+    band.depthBias = pointBias();
+    band.addPolyline({p0, p0 + 0.8f * (p1 - p0)}, packColor(yellow));
+    std::vector<uint32_t> dark = {packColor(glm::vec4(0.05f, 0.05f, 0.05f, 1))};
+    addPortArrows({port}, style.portWidth * 1.8f, &dark);
+  }
+
   // Layout arcs, crossing nodes, and patch colours (bad patches of `check` in red when `markDefects`).
   void addArrangement(const LayoutCheck& check, bool markDefects) {
     int numPatches = int(check.patches.size());
@@ -204,6 +218,22 @@ struct SceneBuilder {
     const auto& cands = pipe.candidates().candidates;
     for (int id : ids)
       if (id >= 0 && id < int(cands.size())) layer.addPolyline(candidatePoints(cands[size_t(id)]), packColor(color));
+  }
+
+  // Greys out what is drawn so far (faces, pieces, lines): a layout kept while the fixings leave none.
+  void grey() {
+    auto fade = [](glm::vec4 c) {
+      const float l = 0.3f * c.r + 0.59f * c.g + 0.11f * c.b;
+      const glm::vec4 g(0.55f + 0.4f * l, 0.55f + 0.4f * l, 0.55f + 0.4f * l, c.a);
+      return mix(c, g, 0.85f);
+    };
+    for (glm::vec4& c : faceColor)
+      c = fade(c);
+    for (glm::vec4& c : pieceColor)
+      c = fade(c);
+    for (LineLayer& l : scene.overlay.lines)
+      for (uint32_t& c : l.colors)
+        c = packColor(mix(fade(unpackColor(c)), glm::vec4(0.6f, 0.6f, 0.62f, 1), 0.5f));
   }
 
   void addFixings(const StageView& view) {
@@ -477,8 +507,7 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
       b.faceColor[size_t(f)] = col;
     }
     b.addPortArrows(otherPorts, style.portWidth * 1.3f, &otherColors);
-    std::vector<uint32_t> picked = {packColor(glm::vec4(0.05f, 0.05f, 0.05f, 1))};
-    b.addPortArrows({view.port}, style.portWidth * 1.8f, &picked);
+    b.addPickedPort(view.port);
     std::snprintf(buf, sizeof buf, "port %d: %d left STAs, %d right STAs, %d initial (%d candidates)", view.port, nLeft,
                   nRight, nZero, int(ids.size()));
     b.scene.caption = buf;
@@ -553,7 +582,11 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
     break;
   }
   }
-  if (view.stage >= Stage::Candidates) b.addFixings(view);
+  if (view.greyed && stageNeedsSolution(view.stage)) {
+    b.grey();
+    b.scene.caption = "the last valid layout, greyed: " + b.scene.caption;
+  }
+  b.addFixings(view);
   b.addIrregular();
   return b.finish();
 }

@@ -34,6 +34,8 @@ struct StageView {
   int64_t alphaMilli = 1000;  // candidates: energies En = X + alpha Y for the colours (thousandths)
   std::vector<int> forcedIn;  // candidates fixed in by the user (drawn green from the candidates stage on)
   std::vector<int> forcedOut; // candidates fixed out (drawn red)
+  bool greyed = false;        // steps, layout, ties: the solution shown is the last valid one, kept greyed while the
+                              // current fixings leave no layout
 };
 
 // Sizes in pixels at the screenshot reference height (720 px), colours straight RGBA.
@@ -72,7 +74,7 @@ struct StageScene {
   std::string caption; // one line: what is shown, with counts
 };
 
-// Builds the scene of `view`. `solution` may be null for the stages before steps. Throws InputError when the
+// Builds the scene of `view` (the fixings drawn in every stage). `solution` may be null for the stages before steps. Throws InputError when the
 // port, step or tie is out of range or the stage needs a solution that is missing.
 StageScene buildStageScene(const LayoutPipeline& pipeline, const MeshDisplay& display, const LayoutSolution* solution,
                            const StageView& view, const FigureStyle& style = FigureStyle());
