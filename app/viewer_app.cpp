@@ -64,7 +64,8 @@ void* glfwLoader(const char* name) {
 
 bool sameView(const StageView& a, const StageView& b) {
   return a.stage == b.stage && a.port == b.port && a.candidate == b.candidate && a.step == b.step && a.tie == b.tie &&
-         a.alphaMilli == b.alphaMilli && a.forcedIn == b.forcedIn && a.forcedOut == b.forcedOut;
+         a.alphaMilli == b.alphaMilli && a.forcedIn == b.forcedIn && a.forcedOut == b.forcedOut &&
+         a.greyed == b.greyed;
 }
 
 namespace {
@@ -337,12 +338,13 @@ void ViewerApp::drainWorker() {
     requestRedraw();
     if (load->generation == requestedGeneration_) {
       if (!load->mesh) {
-        showError(load->source + ": " + load->error);
+        showError(messageNamingPath(load->source, load->error));
         pendingLayout_.reset();
       } else {
         const bool first = !mesh_;
         mesh_ = load->mesh;
         solution_.reset();
+        keptAfterInfeasible_ = false;
         scene_.reset();
         shownSolveId_ = -1;
         renderer_->setSurface(mesh_->display->geometry, mesh_->display->packedVertices);
@@ -351,7 +353,8 @@ void ViewerApp::drainWorker() {
         fixings_ = FixingsModel();
         nav_ = StageNavigator();
         nav_.setCounts(int(mesh_->pipeline->topology().ports.size()), 0, 0);
-        if (mesh_->source != "default" && mesh_->source.rfind("gen:", 0) != 0) settings_.addRecent(mesh_->source);
+        settings_.addRecent(mesh_->source);
+        statusLine_.clear(); // "wrote ..." and the like were about the previous mesh
         glfwSetWindowTitle(window_, ("quadlayout - " + meshSourceName(mesh_->source)).c_str());
         if (pendingLayout_) {
           try {
@@ -373,7 +376,20 @@ void ViewerApp::drainWorker() {
     if (mesh_ && solve->meshGeneration == mesh_->generation && solve->solveId == requestedSolveId_) {
       solvePending_ = false;
       lastSolveMs_ = solve->ms;
-      if (solve->solution && (!solve->cancelled || !solve->solution->ties.empty())) {
+      const bool noLayout = solve->solution && !solve->cancelled && solve->solution->ties.empty() &&
+                            solve->solution->solver.status == SolverStatus::Infeasible;
+      if (noLayout && (!fixings_.in().empty() || !fixings_.out().empty())) {
+        // The fixings leave no quad layout: say so in words, keep the last valid layout (greyed) until the user acts.
+        const bool keep = solution_ && !solution_->ties.empty();
+        if (!keep) {
+          solution_ = solve->solution;
+          solutionId_ = solve->solveId;
+          nav_.setCounts(int(mesh_->pipeline->topology().ports.size()), int(solution_->solver.steps.size()), 0);
+        }
+        keptAfterInfeasible_ = keep;
+        solveStatus_ = infeasibleFixingsMessage(mesh_->pipeline->candidates(), fixings_.in(), fixings_.out());
+      } else if (solve->solution && (!solve->cancelled || !solve->solution->ties.empty())) {
+        keptAfterInfeasible_ = false;
         solution_ = solve->solution;
         solutionId_ = solve->solveId;
         const SolverResult& r = solution_->solver;
@@ -438,6 +454,7 @@ void ViewerApp::syncScene() {
   want.forcedIn = fixings_.in();
   want.forcedOut = fixings_.out();
   want.alphaMilli = alphaMilli_;
+  want.greyed = keptAfterInfeasible_;
   const int solveId = stageNeedsSolution(want.stage) ? solutionId_ : 0;
   const bool shown = scene_ && sameView(shownView_, want) && shownSolveId_ == solveId;
   const bool asked = sceneRequested_ && sameView(requestedView_, want) && requestedSceneSolveId_ == solveId &&

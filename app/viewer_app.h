@@ -116,6 +116,7 @@ private:
   std::shared_ptr<const LayoutSolution> solution_;
   int solutionId_ = 0, requestedSolveId_ = 0;
   bool solvePending_ = false;
+  bool keptAfterInfeasible_ = false; // solution_ is the last valid one; the current fixings leave no layout
   int requestedFixingsRevision_ = -1;
   int64_t requestedAlphaMilli_ = 0;
   std::string solveStatus_;

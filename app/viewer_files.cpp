@@ -69,7 +69,7 @@ void ViewerApp::loadLayoutFile(const std::string& path) {
     geometricLengths_ = f.length == LengthMode::Geometric; // candidate ids are the same in both modes
     openMesh(f.mesh); // the fixings and alpha are applied when the mesh arrives
   } catch (const std::exception& e) {
-    showError(path + ": " + e.what());
+    showError(messageNamingPath(path, e.what()));
   }
 }
 

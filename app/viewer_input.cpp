@@ -84,7 +84,11 @@ void ViewerApp::pickAt(const glm::vec2& px) {
   if (!mesh_) return;
   const LayoutPipeline& pl = *mesh_->pipeline;
   const ScreenProjector proj = projector();
-  const float radius = 10.0f * uiScale_;
+  // A few pixels of the screen (framebuffer pixels per window pixel on HiDPI), not scaled with the UI.
+  int winW = 1, fbW = 1, h = 1;
+  glfwGetWindowSize(window_, &winW, &h);
+  glfwGetFramebufferSize(window_, &fbW, &h);
+  const float radius = kPickRadiusPixels * (winW > 0 ? float(fbW) / float(winW) : 1.0f);
   const Stage stage = nav_.stage();
   if (stage == Stage::Candidates || stage == Stage::Sta) {
     // A port first (pick it and show its STAs); else a candidate polyline (force it in, or release it).
@@ -100,7 +104,7 @@ void ViewerApp::pickAt(const glm::vec2& px) {
     else
       for (const Candidate& c : pl.candidates().candidates)
         ids.push_back(c.id);
-    int c = pickCandidate(pl, ids, proj, px, radius);
+    int c = pickCandidate(pl, ids, proj, px, radius, mesh_->display.get());
     if (c >= 0) {
       if (fixings_.isIn(c))
         fixings_.remove(c);
@@ -130,7 +134,7 @@ void ViewerApp::pickAt(const glm::vec2& px) {
       ids.push_back(id);
     std::sort(ids.begin(), ids.end());
     ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-    int c = pickCandidate(pl, ids, proj, px, radius);
+    int c = pickCandidate(pl, ids, proj, px, radius, mesh_->display.get());
     if (c >= 0) {
       if (fixings_.isOut(c) || fixings_.isIn(c))
         fixings_.remove(c);

@@ -70,24 +70,54 @@ int pickPort(const LayoutPipeline& pipeline, const MeshDisplay& display, const S
 }
 
 int pickCandidate(const LayoutPipeline& pipeline, const std::vector<int>& ids, const ScreenProjector& proj,
-                  const glm::vec2& px, float maxDistance) {
+                  const glm::vec2& px, float maxDistance, const MeshDisplay* display) {
   const auto& cands = pipeline.candidates().candidates;
+  const QuadTopology& topo = pipeline.topology();
   int best = -1;
   float bestDist = maxDistance;
+  auto consider = [&](int id, const glm::vec3& a, const glm::vec3& b) {
+    glm::vec2 sa, sb;
+    if (!proj.project(a, &sa) || !proj.project(b, &sb)) return;
+    float d = distanceToSegment(px, sa, sb);
+    if (d < bestDist) bestDist = d, best = id;
+  };
+  if (!display) {
+    for (int id : ids) {
+      if (id < 0 || id >= int(cands.size())) continue;
+      auto pts = candidatePolyline3d(pipeline.mesh(), topo, cands[size_t(id)], 2);
+      for (size_t i = 1; i < pts.size(); ++i)
+        consider(id, toGlm(pts[i - 1]), toGlm(pts[i]));
+    }
+    return best;
+  }
+  // With the display: piece by piece, skipping the pieces on faces turned away from the camera (behind the surface).
+  const auto& pos = display->geometry.positions;
+  auto faceFacing = [&](int f, const glm::vec3& p) {
+    if (f < 0 || size_t(f) * 4 + 3 >= pos.size()) return false;
+    const glm::vec3* q = &pos[size_t(f) * 4];
+    return proj.facing(p, glm::cross(q[2] - q[0], q[3] - q[1]));
+  };
+  auto inFace = [&](int f, const FacePoint& t) {
+    const glm::vec3* q = &pos[size_t(f) * 4];
+    const float u = float(t.u.toDouble()), v = float(t.v.toDouble());
+    return (1 - u) * (1 - v) * q[0] + u * (1 - v) * q[1] + u * v * q[2] + (1 - u) * v * q[3];
+  };
+  std::vector<PolylinePiece> pieces;
   for (int id : ids) {
     if (id < 0 || id >= int(cands.size())) continue;
-    auto pts = candidatePolyline3d(pipeline.mesh(), pipeline.topology(), cands[size_t(id)], 2);
-    glm::vec2 prev;
-    bool havePrev = false;
-    for (const auto& p : pts) {
-      glm::vec2 s;
-      bool ok = proj.project(toGlm(p), &s);
-      if (ok && havePrev) {
-        float d = distanceToSegment(px, prev, s);
-        if (d < bestDist) bestDist = d, best = id;
+    candidatePieces(topo, cands[size_t(id)], pieces);
+    for (const PolylinePiece& pc : pieces) {
+      if (pc.isEdge()) {
+        const glm::vec3 a = toGlm(pipeline.mesh().point(Mesh::VertexHandle(topo.from(pc.halfedge))));
+        const glm::vec3 b = toGlm(pipeline.mesh().point(Mesh::VertexHandle(topo.to[size_t(pc.halfedge)])));
+        const glm::vec3 m = 0.5f * (a + b);
+        if (faceFacing(topo.face[size_t(pc.halfedge)], m) ||
+            faceFacing(topo.face[size_t(QuadTopology::opp(pc.halfedge))], m))
+          consider(id, a, b);
+      } else if (size_t(pc.face) * 4 + 3 < pos.size()) {
+        const glm::vec3 a = inFace(pc.face, pc.a), b = inFace(pc.face, pc.b);
+        if (faceFacing(pc.face, 0.5f * (a + b))) consider(id, a, b);
       }
-      prev = s;
-      havePrev = ok;
     }
   }
   return best;

@@ -31,9 +31,13 @@ float distanceToSegment(const glm::vec2& p, const glm::vec2& a, const glm::vec2&
 int pickPort(const LayoutPipeline& pipeline, const MeshDisplay& display, const ScreenProjector& proj,
              const glm::vec2& px, float maxDistance);
 
-// The candidate (among `ids`) whose 3D polyline passes nearest to `px` within `maxDistance`; -1 when none.
+// The candidate (among `ids`) whose 3D polyline passes nearest to `px` within `maxDistance`; -1 when none. With
+// `display`, the parts of polylines on faces turned away from the camera (hidden behind the surface) are skipped.
 int pickCandidate(const LayoutPipeline& pipeline, const std::vector<int>& ids, const ScreenProjector& proj,
-                  const glm::vec2& px, float maxDistance);
+                  const glm::vec2& px, float maxDistance, const MeshDisplay* display = nullptr);
+
+// Picking takes what lies within this many window pixels of the cursor, or nothing.
+constexpr float kPickRadiusPixels = 6.0f;
 
 // Click versus drag: a press and release closer than this (framebuffer pixels, scaled by the UI scale) is a click.
 constexpr float kClickSlopPixels = 4.0f;

@@ -42,6 +42,7 @@ void ViewerApp::smokeStep() {
     want.forcedIn = fixings_.in();
     want.forcedOut = fixings_.out();
     want.alphaMilli = alphaMilli_;
+    want.greyed = keptAfterInfeasible_;
     if (scene_ && sameView(shownView_, want) && !sceneRequested_) {
       if (++smokeFrames_ >= 3) {
         std::printf("smoke test: stage %s: %s\n", stageName(nav_.stage()), scene_->caption.c_str());

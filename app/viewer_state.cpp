@@ -1,6 +1,7 @@
 #include "app/viewer_state.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -267,7 +268,41 @@ LayoutFile LayoutFile::fromText(const std::string& text) {
 
 // ---- ViewerSettings ----------------------------------------------------------------------------------------
 
-void ViewerSettings::addRecent(const std::string& path) {
+std::string describeFixing(const CandidateSet& candidates, int id, bool in) {
+  std::string what = in ? "forcing in " : "forcing out ";
+  if (id < 0 || id >= int(candidates.candidates.size())) return what + "candidate " + std::to_string(id);
+  const Candidate& c = candidates.candidates[size_t(id)];
+  const std::string to = c.endsOnBoundary() ? "the boundary" : "port " + std::to_string(c.port1);
+  return what + "the separatrix from port " + std::to_string(c.port0) + " to " + to + " (" + std::to_string(c.X) +
+         " x " + std::to_string(c.Y) + ")";
+}
+
+std::string infeasibleFixingsMessage(const CandidateSet& candidates, const std::vector<int>& in,
+                                     const std::vector<int>& out) {
+  std::vector<std::string> parts;
+  for (int id : in)
+    parts.push_back(describeFixing(candidates, id, true));
+  for (int id : out)
+    parts.push_back(describeFixing(candidates, id, false));
+  if (parts.empty()) return "no quad layout exists on this mesh";
+  std::string text;
+  for (size_t i = 0; i < parts.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == parts.size() ? " and " : ", ") + parts[i];
+  text[0] = char(std::toupper(static_cast<unsigned char>(text[0])));
+  return text + (parts.size() == 1 ? " leaves no quad layout; undo it or remove it from the list"
+                                   : " leave no quad layout; undo them or remove them from the list");
+}
+
+std::string messageNamingPath(const std::string& path, const std::string& error) {
+  if (path.empty() || error.rfind(path, 0) == 0) return error;
+  return path + ": " + error;
+}
+
+void ViewerSettings::addRecent(const std::string& file) {
+  if (file.empty() || file == "default" || file.rfind("gen:", 0) == 0) return;
+  std::error_code ec;
+  const std::filesystem::path abs = std::filesystem::absolute(file, ec);
+  const std::string path = ec ? file : abs.lexically_normal().string();
   recentFiles.erase(std::remove(recentFiles.begin(), recentFiles.end(), path), recentFiles.end());
   recentFiles.insert(recentFiles.begin(), path);
   if (recentFiles.size() > 10) recentFiles.resize(10);

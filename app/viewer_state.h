@@ -112,12 +112,25 @@ struct ViewerSettings {
   bool wireframe = true, flatShading = false;
   std::vector<std::string> recentFiles; // most recent first, at most 10
 
-  // Adds a file at the front of the recent list (no duplicates).
-  void addRecent(const std::string& path);
+  // Adds a file at the front of the recent list (no duplicates), as an absolute path (relative to the working
+  // folder), so that it opens from any folder later; "default" and "gen:..." are not files and are not added.
+  void addRecent(const std::string& file);
   std::string toText() const;
   // Parses toText()'s format; unknown or malformed lines are ignored (settings never block the start).
   static ViewerSettings fromText(const std::string& text);
 };
+
+// A fixing in words, naming the separatrix by its ports and size: "forcing in the separatrix from port 60 to port 72
+// (9 x 13)" ("... from port 3 to the boundary (4 x 0)"; "forcing out ..." when !in).
+std::string describeFixing(const CandidateSet& candidates, int id, bool in);
+// The status when the fixings leave no quad layout: every fixing in words (describeFixing, joined by "and"), then
+// "leaves no quad layout; undo it or remove it from the list" (plural for several). No energy.
+std::string infeasibleFixingsMessage(const CandidateSet& candidates, const std::vector<int>& in,
+                                     const std::vector<int>& out);
+
+// An error about a file for the user: `error` as it is when it already names `path` at its start, else
+// "path: error" (so the path is named once).
+std::string messageNamingPath(const std::string& path, const std::string& error);
 
 // The settings folder: $XDG_CONFIG_HOME/quadlayout, else $HOME/.config/quadlayout; "" when neither is set.
 std::string configDir();

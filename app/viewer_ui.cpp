@@ -118,8 +118,8 @@ void ViewerApp::drawLeftPanel() {
     if (ImGui::Button("Look at the port")) {
       int x0, x1, fbW, fbH;
       sceneArea(&x0, &x1, &fbW, &fbH);
-      camera_ = portCamera(*mesh_->pipeline, *mesh_->display, nav_.port(), camera_.upAxis,
-                           float(std::max(x1 - x0, 1)) / float(std::max(fbH, 1)), camera_.orthographic);
+      camera_ = lookAtPortCamera(*mesh_->pipeline, *mesh_->display, nav_.port(), camera_.upAxis,
+                                 float(std::max(x1 - x0, 1)) / float(std::max(fbH, 1)), camera_.orthographic);
     }
     if (ImGui::BeginListBox("##stas", ImVec2(-1, 7.5f * ImGui::GetTextLineHeightWithSpacing()))) {
       if (ImGui::Selectable("all STAs of the port", nav_.view().candidate < 0)) nav_.setCandidate(-1);
@@ -160,7 +160,9 @@ void ViewerApp::drawLeftPanel() {
   } else if (mesh_ && ImGui::Button("Solve again")) {
     requestSolve();
   }
-  ImGui::TextWrapped("%s", solveStatus_.c_str());
+  if (keptAfterInfeasible_) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.75f, 0.2f, 0.1f, 1));
+  phraseWrappedText(solveStatus_);
+  if (keptAfterInfeasible_) ImGui::PopStyleColor();
   if (mesh_) {
     const StageTimings& t = mesh_->pipeline->timings();
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
@@ -184,7 +186,7 @@ void ViewerApp::drawRightPanel() {
                ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);
   sectionTitle("Shown");
-  if (scene_) ImGui::TextWrapped("%s: %s", stageTitle(shownView_.stage), scene_->caption.c_str());
+  if (scene_) phraseWrappedText(std::string(stageTitle(shownView_.stage)) + ": " + scene_->caption);
   if (sceneRequested_) ImGui::TextDisabled("building the scene...");
   if (!nav_.ready())
     ImGui::TextDisabled(solvePending_ ? "this stage needs the solution: solving..."
@@ -276,7 +278,9 @@ void ViewerApp::drawDialogs() {
   if (ImGui::BeginPopupModal("Open mesh", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::Text("A quad mesh (OBJ, OFF, PLY, OM), a .qlayout file, or 'default':");
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    bool go = ImGui::InputText("##path", openPath_, sizeof openPath_, ImGuiInputTextFlags_EnterReturnsTrue);
+    // The old path is selected when the field gets the focus, so typing replaces it.
+    bool go = ImGui::InputText("##path", openPath_, sizeof openPath_,
+                               ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
     if (ImGui::Button("Open") || go) {
       std::string p = openPath_;
       if (p.size() > 8 && p.substr(p.size() - 8) == ".qlayout")
@@ -291,12 +295,21 @@ void ViewerApp::drawDialogs() {
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) ImGui::CloseCurrentPopup();
     if (!settings_.recentFiles.empty()) {
       ImGui::Separator();
-      ImGui::TextDisabled("recent files");
+      ImGui::TextDisabled("recent files (click to open)");
+      std::string chosen;
       for (const std::string& f : settings_.recentFiles)
-        if (ImGui::Selectable(f.c_str())) copyTo(openPath_, sizeof openPath_, f);
+        if (ImGui::Selectable(f.c_str())) chosen = f;
+      if (!chosen.empty()) {
+        copyTo(openPath_, sizeof openPath_, chosen);
+        if (chosen.size() > 8 && chosen.substr(chosen.size() - 8) == ".qlayout")
+          loadLayoutFile(chosen);
+        else
+          openMesh(chosen);
+        ImGui::CloseCurrentPopup();
+      }
     }
     ImGui::EndPopup();
   }
@@ -310,7 +323,7 @@ void ViewerApp::drawDialogs() {
     ImGui::TextUnformatted(errorMessage_.c_str());
     ImGui::PopTextWrapPos();
     if (mesh_) ImGui::TextDisabled("(the previous mesh stays open)");
-    if (ImGui::Button("OK") || ImGui::IsKeyPressed(GLFW_KEY_ENTER)) {
+    if (ImGui::Button("OK") || ImGui::IsKeyPressed(GLFW_KEY_ENTER) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
       errorMessage_.clear();
       ImGui::CloseCurrentPopup();
     }
@@ -318,6 +331,12 @@ void ViewerApp::drawDialogs() {
   }
 
   if (shot_.open) {
+    // Opens in the middle of the 3D area, clear of both panels.
+    int x0, x1, fbW, fbH;
+    sceneArea(&x0, &x1, &fbW, &fbH);
+    const float toUi = fbW > 0 ? ImGui::GetIO().DisplaySize.x / float(fbW) : 1.0f;
+    ImGui::SetNextWindowPos(ImVec2(0.5f * float(x0 + x1) * toUi, 0.5f * ImGui::GetIO().DisplaySize.y),
+                            ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowSize(ImVec2(420 * uiScale_, 0), ImGuiCond_Appearing);
     if (ImGui::Begin("Screenshot", &shot_.open, ImGuiWindowFlags_AlwaysAutoResize)) {
       ImGui::InputInt("width", &shot_.width);

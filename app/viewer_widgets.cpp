@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 namespace ql {
 
@@ -34,6 +36,32 @@ bool arrow(const char* id, ImGuiDir dir, WidgetProbe* probe) {
 
 } // namespace
 
+void phraseWrappedText(const std::string& text) {
+  // Phrases: the text cut after each ", " (the separator stays with its phrase).
+  std::vector<std::string> phrases;
+  for (size_t start = 0; start < text.size();) {
+    size_t comma = text.find(", ", start);
+    size_t end = comma == std::string::npos ? text.size() : comma + 2;
+    phrases.push_back(text.substr(start, end - start));
+    start = end;
+  }
+  const float right = ImGui::GetContentRegionMax().x;
+  bool first = true;
+  for (const std::string& p : phrases) {
+    const float w = ImGui::CalcTextSize(p.c_str()).x;
+    if (!first) {
+      ImGui::SameLine(0, 0);
+      if (ImGui::GetCursorPosX() + w > right) ImGui::NewLine();
+    }
+    if (ImGui::GetCursorPosX() + w > right) {
+      ImGui::TextWrapped("%s", p.c_str()); // a phrase wider than the line (rare)
+    } else {
+      ImGui::TextUnformatted(p.c_str());
+    }
+    first = false;
+  }
+}
+
 bool stageNavigatorWidget(StageNavigator& nav, const NavigatorInfo& info, WidgetProbe* probe) {
   const StageView before = nav.view();
   for (int s = 0; s < kStageCount; ++s) {
@@ -42,13 +70,22 @@ bool stageNavigatorWidget(StageNavigator& nav, const NavigatorInfo& info, Widget
     std::snprintf(label, sizeof label, "%d  %s", s + 1, stageTitle(st));
     const bool available = !stageNeedsSolution(st) || info.haveSolution;
     if (!available) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    const float labelStart = ImGui::GetCursorPosX();
     if (ImGui::Selectable(label, nav.stage() == st)) nav.setStage(st);
     if (probe) probe->record(std::string("stage:") + stageName(st));
     if (!available) ImGui::PopStyleColor();
     if (!info.counts[s].empty()) {
+      // Right-aligned after the title with at least a gap of one em; on a line of its own when both do not fit.
       const float w = ImGui::CalcTextSize(info.counts[s].c_str()).x;
-      ImGui::SameLine(std::max(ImGui::GetContentRegionMax().x - w, ImGui::GetCursorPosX()));
+      const float labelEnd = labelStart + ImGui::CalcTextSize(label).x + ImGui::GetFontSize();
+      const float right = ImGui::GetContentRegionMax().x - w;
+      if (labelEnd <= right) {
+        ImGui::SameLine(right);
+      } else {
+        ImGui::SetCursorPosX(std::max(right, labelStart + 2 * ImGui::GetFontSize()));
+      }
       ImGui::TextDisabled("%s", info.counts[s].c_str());
+      if (probe) probe->record(std::string("count:") + stageName(st));
     }
   }
   if (button("< Previous", probe)) nav.previousStage();

@@ -27,6 +27,9 @@ struct NavigatorInfo {
   std::string counts[kStageCount]; // a short count per stage, shown after its name ("136 ports")
 };
 
+// Text wrapped only between its comma-separated phrases ("energy 508.000, 24 patches"), never inside a number.
+void phraseWrappedText(const std::string& text);
+
 // The stage list, previous/next buttons and the control inside the stage (port slider, step slider with
 // arrows, tie arrows). Returns true when the navigator changed.
 bool stageNavigatorWidget(StageNavigator& nav, const NavigatorInfo& info, WidgetProbe* probe = nullptr);

@@ -163,7 +163,8 @@ TEST(ViewerSettings, RoundTripAndMalformedLinesIgnored) {
   s.addRecent("a.obj");
   s.addRecent("b b.obj");
   s.addRecent("a.obj");
-  EXPECT_EQ(s.recentFiles, std::vector<std::string>({"a.obj", "b b.obj"}));
+  const std::string cwd = std::filesystem::current_path().string();
+  EXPECT_EQ(s.recentFiles, std::vector<std::string>({cwd + "/a.obj", cwd + "/b b.obj"}));
   ql::ViewerSettings t = ql::ViewerSettings::fromText(s.toText() + "window -5 x\nnonsense line\n");
   EXPECT_EQ(t.windowWidth, 1234);
   EXPECT_EQ(t.windowHeight, 777);
@@ -175,6 +176,22 @@ TEST(ViewerSettings, RoundTripAndMalformedLinesIgnored) {
   EXPECT_FALSE(t.wireframe);
   EXPECT_TRUE(t.flatShading);
   EXPECT_EQ(t.recentFiles, s.recentFiles);
+}
+
+// Recent files open from any folder: they are stored absolute and normalised; built-in meshes are no files.
+TEST(ViewerSettings, RecentFilesAreAbsolute) {
+  ql::ViewerSettings s;
+  s.addRecent("../shared/meshes/fandisk_quad.obj");
+  s.addRecent("/tmp/./x/../y.obj");
+  s.addRecent("default");
+  s.addRecent("gen:zigzag");
+  const std::string parent = std::filesystem::current_path().parent_path().string();
+  EXPECT_EQ(s.recentFiles, std::vector<std::string>({"/tmp/y.obj", parent + "/shared/meshes/fandisk_quad.obj"}));
+}
+
+TEST(ViewerMessages, ThePathIsNamedOnce) {
+  EXPECT_EQ(ql::messageNamingPath("/nope.obj", "/nope.obj: file not found"), "/nope.obj: file not found");
+  EXPECT_EQ(ql::messageNamingPath("/nope.obj", "file not found"), "/nope.obj: file not found");
 }
 
 TEST(ViewerSettings, LiveInXdgConfigHome) {
