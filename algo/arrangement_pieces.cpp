@@ -72,8 +72,8 @@ std::vector<FacePiece> RegionFinder::facePieces() {
         const ChordRec& ch = b_.chords[size_t(df.chords[i])];
         poly = clip(poly, ch.a, ch.b, df.cells[size_t(c)][i], int(i));
       }
-      QL_ASSERT(poly.corners.size() >= 3, "cell " + std::to_string(c) + " of face " + std::to_string(df.face) +
-                                              " is no polygon");
+      QL_ASSERT(poly.corners.size() >= 3,
+                "cell " + std::to_string(c) + " of face " + std::to_string(df.face) + " is no polygon");
       const int cell = numFaces + df.base + c;
       if (regionOfCell_[size_t(cell)] < 0) flood(cell);
       const RegionInfo& r = regions_[size_t(regionOfCell_[size_t(cell)])];
@@ -91,8 +91,10 @@ std::vector<FacePiece> RegionFinder::facePieces() {
           const Rat s = paramAlong(ch.a, ch.b, FacePoint{half * (p.u + q.u), half * (p.v + q.v)});
           for (const Portion& pt : df.portions)
             if (pt.chord == chord && cmp(pt.s0, s) < 0 && cmp(s, pt.s1) < 0) {
-              if (pt.left == c) dart = pt.dartLeft;
-              else if (pt.right == c) dart = pt.dartLeft ^ 1;
+              if (pt.left == c)
+                dart = pt.dartLeft;
+              else if (pt.right == c)
+                dart = pt.dartLeft ^ 1;
               break;
             }
           QL_ASSERT(dart >= 0, "side of cell " + std::to_string(c) + " of face " + std::to_string(df.face) +

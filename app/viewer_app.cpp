@@ -298,6 +298,7 @@ int ViewerApp::run() {
 
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
+    applySyntheticInput();
     ImGui::NewFrame();
     handleInput();
     drawPanels();

@@ -8,6 +8,7 @@
 
 #include "app/viewer_picking.h"
 #include "app/viewer_state.h"
+#include "app/viewer_widgets.h"
 #include "app/viewer_worker.h"
 #include "engine/camera.h"
 #include "engine/renderer.h"
@@ -22,6 +23,9 @@ struct ViewerOptions {
   std::string cameraFile;       // --view FILE: initial camera
   std::string layoutFile;       // --layout FILE: open a saved layout
   std::string smokeTestOut;     // --smoke-test OUT.png: drive every stage, screenshot, quit
+  std::string guiScriptDir;     // --gui-script DIR: after the smoke test, drive the viewer with synthetic mouse and
+                                // keys through its dialogs, files, ties, fixings and picking, checking each outcome
+                                // (DIR holds tiny.obj and receives window captures); exit 1 on a failed check
   double smokeTimeoutSeconds = 120;
   bool hidden = false;          // --hidden: do not show the window (smoke tests)
   bool geometricLengths = false; // --length geometric: measure L_ext and L_wid on the surface (the UI's checkbox)
@@ -95,6 +99,22 @@ private:
 
   // Smoke test (--smoke-test): a small state machine run once per frame.
   void smokeStep();
+  // GUI script (--gui-script, viewer_script.cpp): synthetic input fed to ImGui before each frame, and the checks.
+  void applySyntheticInput();
+  void scriptStep();
+  struct SyntheticEvent {
+    enum Kind { Move, Press, Release, KeyDown, KeyUp, Text, Wait } kind = Wait;
+    float x = 0, y = 0; // Move: window (ImGui) coordinates
+    int key = 0;        // KeyDown / KeyUp: a GLFW key code
+    std::string text;   // Text
+  };
+  std::vector<SyntheticEvent> synthetic_; // queued, one per frame
+  size_t syntheticNext_ = 0;
+  bool scriptActive_ = false, syntheticDown_ = false, syntheticCtrl_ = false;
+  glm::vec2 syntheticMouse_{-1, -1};
+  int scriptState_ = 0, scriptFrames_ = 0, scriptFailures_ = 0, scriptValue_ = 0;
+  std::string scriptText_, scriptTyped_; // the script's mesh file: absolute, and as typed (relative)
+  WidgetProbe probe_; // where the panels drew the items the script clicks
 
   ViewerOptions options_;
   GLFWwindow* window_ = nullptr;

@@ -17,6 +17,8 @@ void printViewHelp() {
               "  --view FILE          start with the camera of FILE (as saved by the viewer or render --save-view)\n"
               "  --length L           edges (default) or geometric: how L_ext and L_wid are measured\n"
               "  --smoke-test OUT.png steps through every stage, saves a screenshot through the GUI, and exits\n"
+              "  --gui-script DIR     with --smoke-test: then drive dialogs, files, ties, fixings and picking with\n"
+              "                       synthetic mouse and keys and check them (DIR/tiny.obj is opened; the GUI test)\n"
               "  --timeout S          smoke test: give up after S seconds (default 120)\n"
               "  --hidden             do not show the window (with --smoke-test)\n"
               "  --quit-after S       close the window after S seconds; --frame-stats prints the UI frame times\n"
@@ -44,6 +46,8 @@ int runViewer(const std::vector<std::string>& args) {
       o.cameraFile = value("--view");
     } else if (a == "--smoke-test") {
       o.smokeTestOut = value("--smoke-test");
+    } else if (a == "--gui-script") {
+      o.guiScriptDir = value("--gui-script");
     } else if (a == "--timeout") {
       o.smokeTimeoutSeconds = std::atof(value("--timeout").c_str());
       if (!(o.smokeTimeoutSeconds > 0)) {

@@ -23,6 +23,10 @@ void ViewerApp::smokeStep() {
     finish(1, "timed out in state " + std::to_string(smokeState_) + " (stage " + std::to_string(smokeStage_) + ")");
     return;
   }
+  if (smokeState_ == 3) {
+    scriptStep(); // the script expects errors of its own
+    return;
+  }
   if (!errorMessage_.empty()) {
     finish(1, "error: " + errorMessage_);
     return;
@@ -93,6 +97,12 @@ void ViewerApp::smokeStep() {
     } else {
       captureWindow_ = !options_.captureWindowOut.empty();
       capturePath_ = options_.captureWindowOut;
+      if (!options_.guiScriptDir.empty()) {
+        std::printf("smoke test: wrote %s, going on with the GUI script\n", options_.smokeTestOut.c_str());
+        smokeState_ = 3;
+        scriptActive_ = true;
+        break;
+      }
       finish(0, "wrote " + options_.smokeTestOut);
     }
     break;

@@ -43,6 +43,7 @@ void ViewerApp::drawLeftPanel() {
   ImGui::Begin("##left", nullptr,
                ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);
+  probe_.rects["window:left"] = ImVec4(0, 0, ImGui::GetWindowSize().x, ImGui::GetWindowSize().y);
   ImGui::Text("quadlayout");
   ImGui::SameLine();
   ImGui::TextDisabled("%s", mesh_ ? (mesh_->source == "default" ? "default mesh" : mesh_->name.c_str()) : "");
@@ -111,11 +112,13 @@ void ViewerApp::drawLeftPanel() {
       info.counts[7] = buf;
     }
   }
-  stageNavigatorWidget(nav_, info);
+  stageNavigatorWidget(nav_, info, &probe_);
   if (mesh_ && nav_.stage() == Stage::Sta && nav_.port() < int(mesh_->pipeline->candidates().ofPort.size())) {
     // The port's STAs: pick one to show it alone (paper Fig. 1 c1-c4), or all of them.
     const auto& cands = mesh_->pipeline->candidates().candidates;
-    if (ImGui::Button("Look at the port")) {
+    const bool look = ImGui::Button("Look at the port");
+    probe_.record("Look at the port");
+    if (look) {
       int x0, x1, fbW, fbH;
       sceneArea(&x0, &x1, &fbW, &fbH);
       camera_ = lookAtPortCamera(*mesh_->pipeline, *mesh_->display, nav_.port(), camera_.upAxis,
@@ -300,8 +303,11 @@ void ViewerApp::drawDialogs() {
       ImGui::Separator();
       ImGui::TextDisabled("recent files (click to open)");
       std::string chosen;
-      for (const std::string& f : settings_.recentFiles)
+      for (size_t i = 0; i < settings_.recentFiles.size(); ++i) {
+        const std::string& f = settings_.recentFiles[i];
         if (ImGui::Selectable(f.c_str())) chosen = f;
+        probe_.record("recent:" + std::to_string(i));
+      }
       if (!chosen.empty()) {
         copyTo(openPath_, sizeof openPath_, chosen);
         if (chosen.size() > 8 && chosen.substr(chosen.size() - 8) == ".qlayout")
@@ -366,6 +372,8 @@ void ViewerApp::drawDialogs() {
         if (!saveScreenshot(o, shot_.path, &error)) showError("screenshot: " + error);
       }
       ImGui::TextDisabled("the camera is saved next to it (.view.json)");
+      const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+      probe_.rects["window:Screenshot"] = ImVec4(at.x, at.y, at.x + size.x, at.y + size.y);
     }
     ImGui::End();
   }
