@@ -145,4 +145,37 @@ TEST_F(ImGuiFrames, FixingsKeysUndoAndRedo) {
   EXPECT_EQ(fixings.in(), std::vector<int>({1, 2})) << "plain Z is not undo";
 }
 
+// A long count ("10000, 10766 ms") in a narrow panel never runs into its stage title: it keeps a gap after the
+// title or moves to the next line.
+TEST_F(ImGuiFrames, StageCountsKeepAGapAfterTheirTitles) {
+  ql::StageNavigator nav;
+  nav.setCounts(8, 3, 2);
+  ql::NavigatorInfo info;
+  info.haveSolution = true;
+  for (int s = 0; s < ql::kStageCount; ++s)
+    info.counts[s] = s == 5 ? "10000, 10766 ms" : "12";
+  for (float width : {500.0f, 230.0f}) {
+    auto draw = [&] {
+      ImGui::NewFrame();
+      ImGui::SetNextWindowPos(ImVec2(0, 0));
+      ImGui::SetNextWindowSize(ImVec2(width, 600));
+      ImGui::Begin("narrow", nullptr, ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoSavedSettings);
+      ql::stageNavigatorWidget(nav, info, &probe);
+      ImGui::End();
+      ImGui::Render();
+    };
+    draw();
+    draw();
+    for (int s = 0; s < ql::kStageCount; ++s) {
+      const ImVec4 row = probe.rects.at(std::string("stage:") + ql::stageName(ql::Stage(s)));
+      const ImVec4 count = probe.rects.at(std::string("count:") + ql::stageName(ql::Stage(s)));
+      const std::string title = std::to_string(s + 1) + "  " + ql::stageTitle(ql::Stage(s));
+      const float end = row.x + ImGui::CalcTextSize(title.c_str()).x;
+      EXPECT_TRUE(count.x >= end + 0.5f * ImGui::GetFontSize() || count.y >= row.w - 1)
+          << "width " << width << ", stage " << s << ": count at " << count.x << " after a title ending at " << end;
+      EXPECT_LE(count.z, width) << "width " << width << ", stage " << s;
+    }
+  }
+}
+
 } // namespace

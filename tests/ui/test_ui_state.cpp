@@ -189,6 +189,22 @@ TEST(ViewerSettings, RecentFilesAreAbsolute) {
   EXPECT_EQ(s.recentFiles, std::vector<std::string>({"/tmp/y.obj", parent + "/shared/meshes/fandisk_quad.obj"}));
 }
 
+// Fixings that leave no layout are said in words, by ports and size, without an energy.
+TEST(ViewerMessages, InfeasibleFixingsInWords) {
+  ql::CandidateSet set;
+  set.candidates.resize(3);
+  set.candidates[1].id = 1, set.candidates[1].port0 = 60, set.candidates[1].port1 = 72;
+  set.candidates[1].X = 9, set.candidates[1].Y = 13;
+  set.candidates[2].id = 2, set.candidates[2].port0 = 5, set.candidates[2].port1 = -1;
+  set.candidates[2].X = 4, set.candidates[2].Y = 0;
+  EXPECT_EQ(ql::infeasibleFixingsMessage(set, {1}, {}),
+            "Forcing in the separatrix from port 60 to port 72 (9 x 13) leaves no quad layout; undo it or remove it "
+            "from the list");
+  EXPECT_EQ(ql::infeasibleFixingsMessage(set, {1}, {2}),
+            "Forcing in the separatrix from port 60 to port 72 (9 x 13) and forcing out the separatrix from port 5 to "
+            "the boundary (4 x 0) leave no quad layout; undo them or remove them from the list");
+}
+
 TEST(ViewerMessages, ThePathIsNamedOnce) {
   EXPECT_EQ(ql::messageNamingPath("/nope.obj", "/nope.obj: file not found"), "/nope.obj: file not found");
   EXPECT_EQ(ql::messageNamingPath("/nope.obj", "file not found"), "/nope.obj: file not found");
