@@ -79,6 +79,47 @@ TEST_F(PickFixture, PicksACandidateUnderItsPolyline) {
   EXPECT_EQ(ql::pickCandidate(*pipeline, ids, proj, glm::vec2(1, 1), 3.0f), -1);
 }
 
+// With the display, a candidate that runs only over faces turned away from the camera (behind the cube) is not
+// picked under its midpoint, while one that runs only over faces towards the camera still is.
+TEST_F(PickFixture, CandidatesBehindTheSurfaceAreNotPicked) {
+  const ql::QuadTopology& topo = pipeline->topology();
+  auto facing = [&](int f, const glm::vec3& at) {
+    const glm::vec3* q = &display.geometry.positions[size_t(f) * 4];
+    return proj.facing(at, glm::cross(q[2] - q[0], q[3] - q[1]));
+  };
+  int front = 0, back = 0;
+  for (const ql::Candidate& c : pipeline->candidates().candidates) {
+    bool allFront = true, allBack = true;
+    for (const ql::PolylinePiece& pc : ql::candidatePieces(topo, c)) {
+      std::vector<int> faces;
+      if (pc.isEdge())
+        faces = {topo.face[size_t(pc.halfedge)], topo.face[size_t(ql::QuadTopology::opp(pc.halfedge))]};
+      else
+        faces = {pc.face};
+      for (int f : faces) {
+        if (f < 0) continue;
+        const bool toward = facing(f, display.geometry.positions[size_t(f) * 4]);
+        allFront = allFront && toward;
+        allBack = allBack && !toward;
+      }
+    }
+    auto pts = ql::candidatePolyline3d(pipeline->mesh(), topo, c, 2);
+    const auto& m = pts[pts.size() / 2];
+    glm::vec2 px;
+    if (!proj.project(glm::vec3(float(m[0]), float(m[1]), float(m[2])), &px)) continue;
+    if (allBack) {
+      ++back;
+      EXPECT_EQ(ql::pickCandidate(*pipeline, {c.id}, proj, px, 3.0f), c.id) << "without the display";
+      EXPECT_EQ(ql::pickCandidate(*pipeline, {c.id}, proj, px, 3.0f, &display), -1) << "candidate " << c.id;
+    } else if (allFront) {
+      ++front;
+      EXPECT_EQ(ql::pickCandidate(*pipeline, {c.id}, proj, px, 3.0f, &display), c.id) << "candidate " << c.id;
+    }
+  }
+  EXPECT_GT(front, 0);
+  EXPECT_GT(back, 0);
+}
+
 TEST(PickMath, DistanceToSegment) {
   EXPECT_FLOAT_EQ(ql::distanceToSegment({0, 1}, {-1, 0}, {1, 0}), 1.0f);
   EXPECT_FLOAT_EQ(ql::distanceToSegment({3, 0}, {-1, 0}, {1, 0}), 2.0f);
