@@ -233,7 +233,7 @@ struct SceneBuilder {
       c = fade(c);
     for (LineLayer& l : scene.overlay.lines)
       for (uint32_t& c : l.colors)
-        c = packColor(mix(fade(unpackColor(c)), glm::vec4(0.6f, 0.6f, 0.62f, 1), 0.5f));
+        c = packColor(mix(unpackColor(c), glm::vec4(0.42f, 0.42f, 0.45f, 1), 0.6f));
   }
 
   void addFixings(const StageView& view) {

@@ -8,6 +8,7 @@ set -u
 bin=${1:?usage: gui_smoke.sh QUADLAYOUT_BINARY OUT_DIR}
 out=${2:?usage: gui_smoke.sh QUADLAYOUT_BINARY OUT_DIR}
 mkdir -p "$out"
+out=$(cd "$out" && pwd) # absolute: the viewer runs in it, and its script changes the working folder
 rm -f "$out/smoke.png" "$out/window.png" "$out"/gui_*.png
 rm -rf "$out/config"
 # A small mesh file for the Open dialog and the recent files: an L of three unit squares.
