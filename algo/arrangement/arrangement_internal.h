@@ -3,6 +3,7 @@
 #pragma once
 #include <vector>
 
+#include "algo/arrangement/arrangement.h"
 #include "algo/arrangement/arrangement_geometry.h"
 
 namespace ql {

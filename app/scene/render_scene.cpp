@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 
 #include "algo/candidates/motorcycle.h"
 #include "algo/core/error.h"
@@ -33,12 +34,20 @@ struct SceneBuilder {
   const MeshDisplay& display;
   const FigureStyle& style;
   std::vector<glm::vec4> faceColor;
+  const std::vector<FacePiece>* pieces = nullptr; // cut faces drawn as their pieces (colours in pieceColor)
+  std::vector<glm::vec4> pieceColor;
   StageScene scene;
 
   SceneBuilder(const LayoutPipeline& p, const MeshDisplay& d, const FigureStyle& s)
       : pipe(p), display(d), style(s), faceColor(size_t(p.topology().numFaces), s.surfaceColor) {}
 
   const QuadTopology& topo() const { return pipe.topology(); }
+  // Holds an arrangement for the lifetime of the builder (its pieces are read in finish()).
+  const LayoutCheck& keep(LayoutCheck check) {
+    kept = std::make_unique<LayoutCheck>(std::move(check));
+    return *kept;
+  }
+  std::unique_ptr<LayoutCheck> kept;
   float lineBias() const { return 0.12f * display.meanEdgeLength; }
   float pointBias() const { return 0.25f * display.meanEdgeLength; }
 
@@ -58,13 +67,42 @@ struct SceneBuilder {
     return out;
   }
 
-  void colorPatches(const std::vector<int>& patchOfFace, int numPatches) {
+  // Patch colours per face (and per piece of `check`'s cut faces), so that patches that share an arc or a face
+  // get different colours.
+  void colorPatches(const std::vector<int>& patchOfFace, int numPatches, const LayoutCheck* check = nullptr) {
     auto adj = patchAdjacency(patchOfFace, numPatches, display.faceNeighbors);
+    auto link = [&](int a, int b) {
+      if (a < 0 || b < 0 || a == b || a >= numPatches || b >= numPatches) return;
+      adj[size_t(a)].push_back(b);
+      adj[size_t(b)].push_back(a);
+    };
+    if (check) {
+      std::vector<int> sideOf(check->arcs.size() * 2, -1); // per dart: the patch on its left
+      for (size_t p = 0; p < check->patches.size(); ++p)
+        for (size_t k = 0; k < check->patches[p].arcs.size(); ++k)
+          sideOf[size_t(check->patches[p].arcs[k]) * 2 + (check->patches[p].forward[k] ? 0 : 1)] = int(p);
+      for (size_t a = 0; a < check->arcs.size(); ++a)
+        link(sideOf[2 * a], sideOf[2 * a + 1]);
+      for (size_t i = 0; i < check->pieces.size(); ++i)
+        for (size_t j = i + 1; j < check->pieces.size() && check->pieces[j].face == check->pieces[i].face; ++j)
+          link(check->pieces[i].patch, check->pieces[j].patch);
+      for (auto& list : adj) {
+        std::sort(list.begin(), list.end());
+        list.erase(std::unique(list.begin(), list.end()), list.end());
+      }
+    }
     const auto& palette = patchPalette();
     std::vector<int> color = greedyColoring(adj, int(palette.size()));
     for (size_t f = 0; f < faceColor.size() && f < patchOfFace.size(); ++f) {
       int p = patchOfFace[f];
       if (p >= 0 && p < numPatches) faceColor[f] = palette[size_t(color[size_t(p)])];
+    }
+    if (!check) return;
+    pieces = &check->pieces;
+    pieceColor.assign(check->pieces.size(), style.surfaceColor);
+    for (size_t i = 0; i < check->pieces.size(); ++i) {
+      int p = check->pieces[i].patch;
+      if (p >= 0 && p < numPatches) pieceColor[i] = palette[size_t(color[size_t(p)])];
     }
   }
 
@@ -100,10 +138,24 @@ struct SceneBuilder {
     }
   }
 
+  // The picked port: its half-edge as a thick bright yellow band with a dark rim (a colour used for nothing else),
+  // and a dark arrow on top.
+  void addPickedPort(int port) {
+    const glm::vec4 yellow = pickedPortColor();
+    const int h = topo().ports[size_t(port)];
+    const glm::vec3 p0 = vertexPosition(pipe.mesh(), topo().from(h));
+    const glm::vec3 p1 = vertexPosition(pipe.mesh(), topo().to[size_t(h)]);
+    LineLayer& band = lines(style.portWidth * 5.0f, 1.5f);
+    band.depthBias = pointBias();
+    band.addPolyline({p0, p0 + 0.8f * (p1 - p0)}, packColor(yellow));
+    std::vector<uint32_t> dark = {packColor(glm::vec4(0.05f, 0.05f, 0.05f, 1))};
+    addPortArrows({port}, style.portWidth * 1.8f, &dark);
+  }
+
   // Layout arcs, crossing nodes, and patch colours (bad patches of `check` in red when `markDefects`).
   void addArrangement(const LayoutCheck& check, bool markDefects) {
     int numPatches = int(check.patches.size());
-    colorPatches(check.patchOfFace, numPatches);
+    colorPatches(check.patchOfFace, numPatches, &check);
     int overlaps = 0, bad = 0;
     if (markDefects) {
       std::vector<char> badPatch(static_cast<size_t>(numPatches), 0);
@@ -121,6 +173,10 @@ struct SceneBuilder {
       for (size_t f = 0; f < faceColor.size() && f < check.patchOfFace.size(); ++f) {
         int p = check.patchOfFace[f];
         if (p >= 0 && p < numPatches && badPatch[size_t(p)]) faceColor[f] = glm::vec4(0.93f, 0.33f, 0.31f, 1);
+      }
+      for (size_t i = 0; i < check.pieces.size(); ++i) {
+        int p = check.pieces[i].patch;
+        if (p >= 0 && p < numPatches && badPatch[size_t(p)]) pieceColor[i] = glm::vec4(0.93f, 0.33f, 0.31f, 1);
       }
     }
     LineLayer& arcs = lines(style.separatrixWidth);
@@ -167,6 +223,22 @@ struct SceneBuilder {
       if (id >= 0 && id < int(cands.size())) layer.addPolyline(candidatePoints(cands[size_t(id)]), packColor(color));
   }
 
+  // Greys out what is drawn so far (faces, pieces, lines): a layout kept while the fixings leave none.
+  void grey() {
+    auto fade = [](glm::vec4 c) {
+      const float l = 0.3f * c.r + 0.59f * c.g + 0.11f * c.b;
+      const glm::vec4 g(0.55f + 0.4f * l, 0.55f + 0.4f * l, 0.55f + 0.4f * l, c.a);
+      return mix(c, g, 0.85f);
+    };
+    for (glm::vec4& c : faceColor)
+      c = fade(c);
+    for (glm::vec4& c : pieceColor)
+      c = fade(c);
+    for (LineLayer& l : scene.overlay.lines)
+      for (uint32_t& c : l.colors)
+        c = packColor(mix(unpackColor(c), glm::vec4(0.42f, 0.42f, 0.45f, 1), 0.6f));
+  }
+
   void addFixings(const StageView& view) {
     for (int pass = 0; pass < 2; ++pass) {
       const std::vector<int>& ids = pass == 0 ? view.forcedIn : view.forcedOut;
@@ -176,7 +248,40 @@ struct SceneBuilder {
     }
   }
 
+  // The pieces as surface triangles (a fan per convex piece), placed bilinearly in their face, with the face's
+  // frame coordinates for the wireframe; their faces get alpha 0 in vertexColors (not drawn).
+  void addPieces() {
+    if (!pieces || pieces->empty()) return;
+    const SurfaceGeometry& g = display.geometry;
+    SurfaceGeometry& out = scene.pieces;
+    out.boundsMin = g.boundsMin, out.boundsMax = g.boundsMax;
+    for (size_t i = 0; i < pieces->size(); ++i) {
+      const FacePiece& pc = (*pieces)[i];
+      const size_t f4 = size_t(pc.face) * 4;
+      if (f4 + 3 >= g.positions.size()) continue;
+      faceColor[size_t(pc.face)].a = 0;
+      const uint32_t base = uint32_t(out.positions.size()), color = packColor(pieceColor[i]);
+      for (const FacePoint& q : pc.corners) {
+        const float u = float(q.u.toDouble()), v = float(q.v.toDouble());
+        const float w[4] = {(1 - u) * (1 - v), u * (1 - v), u * v, (1 - u) * v};
+        glm::vec3 p(0), n(0);
+        for (size_t k = 0; k < 4; ++k) {
+          p += w[k] * g.positions[f4 + k];
+          n += w[k] * g.normals[f4 + k];
+        }
+        const float len = glm::length(n);
+        out.positions.push_back(p);
+        out.normals.push_back(len > 0 ? n / len : g.normals[f4]);
+        out.corners.emplace_back(u, v);
+        scene.pieceColors.push_back(color);
+      }
+      for (uint32_t k = 1; k + 1 < uint32_t(pc.corners.size()); ++k)
+        out.triangles.insert(out.triangles.end(), {base, base + k, base + k + 1});
+    }
+  }
+
   StageScene finish() {
+    addPieces();
     scene.vertexColors.resize(faceColor.size() * 4);
     for (size_t f = 0; f < faceColor.size(); ++f) {
       uint32_t c = packColor(faceColor[f]);
@@ -406,8 +511,7 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
       b.faceColor[size_t(f)] = col;
     }
     b.addPortArrows(otherPorts, style.portWidth * 1.3f, &otherColors);
-    std::vector<uint32_t> picked = {packColor(glm::vec4(0.05f, 0.05f, 0.05f, 1))};
-    b.addPortArrows({view.port}, style.portWidth * 1.8f, &picked);
+    b.addPickedPort(view.port);
     std::snprintf(buf, sizeof buf, "port %d: %d left STAs, %d right STAs, %d initial (%d candidates)", view.port, nLeft,
                   nRight, nZero, int(ids.size()));
     b.scene.caption = buf;
@@ -462,7 +566,7 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
     if (s.fractional)
       b.addSupport(s);
     else
-      b.addArrangement(pipe.arrangement(s.selection, true), true);
+      b.addArrangement(b.keep(pipe.arrangement(s.selection, true, true)), true);
     break;
   }
   case Stage::Layout:
@@ -476,7 +580,9 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
     std::snprintf(buf, sizeof buf, "%s%d of %d, energy %.3f, ", view.stage == Stage::Ties ? "solution " : "layout ",
                   k + 1, int(solution->ties.size()), double(solution->solver.energy) / 1000.0);
     b.scene.caption = buf;
-    b.addArrangement(solution->ties[size_t(k)], false);
+    const std::vector<int>& sel =
+        k < int(solution->solver.ties.size()) ? solution->solver.ties[size_t(k)] : solution->solver.best;
+    b.addArrangement(b.keep(pipe.arrangement(sel, true, true)), false);
     break;
   }
   case Stage::Motorcycle: {
@@ -507,7 +613,11 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
     break;
   }
   }
-  if (view.stage >= Stage::Candidates && view.stage != Stage::Motorcycle) b.addFixings(view);
+  if (view.greyed && stageNeedsSolution(view.stage)) {
+    b.grey();
+    b.scene.caption = "the last valid layout, greyed: " + b.scene.caption;
+  }
+  if (view.stage != Stage::Motorcycle) b.addFixings(view);
   b.addIrregular();
   return b.finish();
 }

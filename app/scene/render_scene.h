@@ -35,6 +35,8 @@ struct StageView {
   int64_t alphaMilli = 1000;  // candidates: energies En = X + alpha Y for the colours (thousandths)
   std::vector<int> forcedIn;  // candidates fixed in by the user (drawn green from the candidates stage on)
   std::vector<int> forcedOut; // candidates fixed out (drawn red)
+  bool greyed = false;        // steps, layout, ties: the solution shown is the last valid one, kept greyed while the
+                              // current fixings leave no layout
 };
 
 // Sizes in pixels at the screenshot reference height (720 px), colours straight RGBA.
@@ -66,12 +68,14 @@ std::vector<int> staRectangleFaces(const QuadTopology& topo, const Candidate& c)
 
 // One stage, ready to upload.
 struct StageScene {
-  std::vector<uint32_t> vertexColors; // per surface vertex
+  std::vector<uint32_t> vertexColors; // per surface vertex; alpha 0 on the faces that `pieces` replaces
+  SurfaceGeometry pieces;             // the cut faces of a layout, split exactly along its arcs (may be empty)
+  std::vector<uint32_t> pieceColors;  // per vertex of `pieces`
   Overlay overlay;
   std::string caption; // one line: what is shown, with counts
 };
 
-// Builds the scene of `view`. `solution` may be null for the stages before steps. Throws InputError when the
+// Builds the scene of `view` (the fixings drawn in every stage). `solution` may be null for the stages before steps. Throws InputError when the
 // port, step or tie is out of range or the stage needs a solution that is missing.
 StageScene buildStageScene(const LayoutPipeline& pipeline, const MeshDisplay& display, const LayoutSolution* solution,
                            const StageView& view, const FigureStyle& style = FigureStyle());

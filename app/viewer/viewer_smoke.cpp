@@ -23,6 +23,10 @@ void ViewerApp::smokeStep() {
     finish(1, "timed out in state " + std::to_string(smokeState_) + " (stage " + std::to_string(smokeStage_) + ")");
     return;
   }
+  if (smokeState_ == 3) {
+    scriptStep(); // the script expects errors of its own
+    return;
+  }
   if (!errorMessage_.empty()) {
     finish(1, "error: " + errorMessage_);
     return;
@@ -42,6 +46,7 @@ void ViewerApp::smokeStep() {
     want.forcedIn = fixings_.in();
     want.forcedOut = fixings_.out();
     want.alphaMilli = alphaMilli_;
+    want.greyed = keptAfterInfeasible_;
     if (scene_ && sameView(shownView_, want) && !sceneRequested_) {
       if (++smokeFrames_ >= 3) {
         std::printf("smoke test: stage %s: %s\n", stageName(nav_.stage()), scene_->caption.c_str());
@@ -92,6 +97,12 @@ void ViewerApp::smokeStep() {
     } else {
       captureWindow_ = !options_.captureWindowOut.empty();
       capturePath_ = options_.captureWindowOut;
+      if (!options_.guiScriptDir.empty()) {
+        std::printf("smoke test: wrote %s, going on with the GUI script\n", options_.smokeTestOut.c_str());
+        smokeState_ = 3;
+        scriptActive_ = true;
+        break;
+      }
       finish(0, "wrote " + options_.smokeTestOut);
     }
     break;

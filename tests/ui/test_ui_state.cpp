@@ -163,7 +163,8 @@ TEST(ViewerSettings, RoundTripAndMalformedLinesIgnored) {
   s.addRecent("a.obj");
   s.addRecent("b b.obj");
   s.addRecent("a.obj");
-  EXPECT_EQ(s.recentFiles, std::vector<std::string>({"a.obj", "b b.obj"}));
+  const std::string cwd = std::filesystem::current_path().string();
+  EXPECT_EQ(s.recentFiles, std::vector<std::string>({cwd + "/a.obj", cwd + "/b b.obj"}));
   ql::ViewerSettings t = ql::ViewerSettings::fromText(s.toText() + "window -5 x\nnonsense line\n");
   EXPECT_EQ(t.windowWidth, 1234);
   EXPECT_EQ(t.windowHeight, 777);
@@ -175,6 +176,38 @@ TEST(ViewerSettings, RoundTripAndMalformedLinesIgnored) {
   EXPECT_FALSE(t.wireframe);
   EXPECT_TRUE(t.flatShading);
   EXPECT_EQ(t.recentFiles, s.recentFiles);
+}
+
+// Recent files open from any folder: they are stored absolute and normalised; built-in meshes are no files.
+TEST(ViewerSettings, RecentFilesAreAbsolute) {
+  ql::ViewerSettings s;
+  s.addRecent("../shared/meshes/fandisk_quad.obj");
+  s.addRecent("/tmp/./x/../y.obj");
+  s.addRecent("default");
+  s.addRecent("gen:zigzag");
+  const std::string parent = std::filesystem::current_path().parent_path().string();
+  EXPECT_EQ(s.recentFiles, std::vector<std::string>({"/tmp/y.obj", parent + "/shared/meshes/fandisk_quad.obj"}));
+}
+
+// Fixings that leave no layout are said in words, by ports and size, without an energy.
+TEST(ViewerMessages, InfeasibleFixingsInWords) {
+  ql::CandidateSet set;
+  set.candidates.resize(3);
+  set.candidates[1].id = 1, set.candidates[1].port0 = 60, set.candidates[1].port1 = 72;
+  set.candidates[1].X = 9, set.candidates[1].Y = 13;
+  set.candidates[2].id = 2, set.candidates[2].port0 = 5, set.candidates[2].port1 = -1;
+  set.candidates[2].X = 4, set.candidates[2].Y = 0;
+  EXPECT_EQ(ql::infeasibleFixingsMessage(set, {1}, {}),
+            "Forcing in the separatrix from port 60 to port 72 (9 x 13) leaves no quad layout; undo it or remove it "
+            "from the list");
+  EXPECT_EQ(ql::infeasibleFixingsMessage(set, {1}, {2}),
+            "Forcing in the separatrix from port 60 to port 72 (9 x 13) and forcing out the separatrix from port 5 to "
+            "the boundary (4 x 0) leave no quad layout; undo them or remove them from the list");
+}
+
+TEST(ViewerMessages, ThePathIsNamedOnce) {
+  EXPECT_EQ(ql::messageNamingPath("/nope.obj", "/nope.obj: file not found"), "/nope.obj: file not found");
+  EXPECT_EQ(ql::messageNamingPath("/nope.obj", "file not found"), "/nope.obj: file not found");
 }
 
 TEST(ViewerSettings, LiveInXdgConfigHome) {
