@@ -62,6 +62,12 @@ double parseSeconds(const std::string& option, const std::string& text) {
   return v;
 }
 
+double timeLimitOption(const ParsedArgs& args) {
+  if (!args.has("time-limit")) return kDefaultTimeLimitSeconds;
+  const double seconds = parseSeconds("time-limit", args.get("time-limit"));
+  return seconds == 0 ? -1 : seconds; // 0: no limit
+}
+
 std::vector<int> parseIdList(const std::string& option, const std::string& text) {
   std::vector<int> ids;
   size_t start = 0;

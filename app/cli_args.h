@@ -36,4 +36,10 @@ double parseSeconds(const std::string& option, const std::string& text);
 // Parses "3,17,20" into ids; throws UsageError naming the option.
 std::vector<int> parseIdList(const std::string& option, const std::string& text);
 
+// Seconds a solve may take unless --time-limit says otherwise (solve, table and render); then the incumbent and
+// its gap are reported (solve, table) or the best layout found is drawn (render).
+constexpr double kDefaultTimeLimitSeconds = 60;
+// The solver's time limit from --time-limit: kDefaultTimeLimitSeconds when absent, -1 (none) for 0.
+double timeLimitOption(const ParsedArgs& args);
+
 } // namespace ql

@@ -26,9 +26,6 @@ const std::vector<OptionSpec> kSolveOptions = {
     {"time-limit", true}, {"node-limit", true}, {"memory-limit", true}, {"ties", true},      {"force-in", true},
     {"force-out", true},  {"plain-nogood", false}, {"no-timings", false}, {"stages-only", false}, {"help", false}};
 
-// Seconds a solve may take unless --time-limit says otherwise: then the incumbent and its gap are reported.
-constexpr double kDefaultTimeLimit = 60;
-
 // Everything `solve` and `table` share: the parsed options.
 struct SolveSettings {
   int64_t alphaMilli = 1000;
@@ -51,11 +48,7 @@ SolveSettings readSettings(const ParsedArgs& a) {
     else if (m == "glpk-nogood") s.solver.method = SolverMethod::GlpkNoGood;
     else throw UsageError("option --solver: '" + m + "' is not one of bnb, glpk-nogood");
   }
-  s.solver.timeLimitSeconds = kDefaultTimeLimit;
-  if (a.has("time-limit")) {
-    s.solver.timeLimitSeconds = parseSeconds("time-limit", a.get("time-limit"));
-    if (s.solver.timeLimitSeconds == 0) s.solver.timeLimitSeconds = -1; // 0: no limit
-  }
+  s.solver.timeLimitSeconds = timeLimitOption(a);
   if (a.has("node-limit"))
     s.solver.nodeLimit = parseInteger("node-limit", a.get("node-limit"), 1, 4000000000000000000LL);
   if (a.has("memory-limit")) {

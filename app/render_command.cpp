@@ -1,6 +1,4 @@
 // `quadlayout render MESH --stage STAGE --out FILE.png [...]`: one stage of one mesh as a PNG, headless.
-#include <sys/stat.h>
-
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -10,54 +8,11 @@
 #include "app/cli_args.h"
 #include "app/render_headless.h"
 #include "app/render_mesh_source.h"
+#include "app/render_options.h"
 #include "app/viewer_entry.h"
 
 namespace ql {
 namespace {
-
-const std::vector<OptionSpec> kRenderOptions = {
-    {"stage", true},  {"out", true},       {"width", true},        {"height", true},     {"alpha", true},
-    {"view", true},   {"save-view", true}, {"transparent", false}, {"port", true},       {"step", true},
-    {"tie", true},    {"candidate", true}, {"supersample", true},  {"flat", false},      {"no-wireframe", false},
-    {"up", true},     {"backend", true},   {"time-limit", true},   {"node-limit", true}, {"max-wid", true},
-    {"length", true}, {"ortho", false},    {"help", false}};
-
-void printRenderHelp() {
-  std::printf("usage: quadlayout render MESH --stage STAGE --out FILE.png [options]\n"
-              "Renders one stage of MESH to a PNG without a display (offscreen OpenGL through OSMesa).\n"
-              "MESH: an OBJ, OFF, PLY or OM file of an all-quad mesh, 'default' for the built-in mesh, or a\n"
-              "      procedural one: gen:cube:N, gen:large:QUADS, gen:torus, gen:blob:N.\n"
-              "STAGE: mesh, ports, initial, sta, candidates, steps, layout, ties.\n"
-              "\n"
-              "  --width W --height H  image size in pixels, 1..8192 (default 1600 x 1200)\n"
-              "  --supersample S       render S x S samples per pixel and filter down, 1..4 (default 2)\n"
-              "  --transparent         transparent background (straight alpha in the PNG)\n"
-              "  --view FILE           camera file (JSON, as written by --save-view or the viewer)\n"
-              "  --save-view FILE      write the camera used to FILE, to reuse it for other figures\n"
-              "  --up x|y|z            up axis of the default view (default y)\n"
-              "  --ortho               orthographic projection\n"
-              "  --flat                flat shading (default smooth)\n"
-              "  --no-wireframe        hide the mesh edges\n"
-              "  --port P              sta: the port whose STAs are shown (default 0); without --view the camera\n"
-              "                        looks at its STAs\n"
-              "  --candidate C         sta: show only candidate C (one STA of the port)\n"
-              "  --step K              steps: the solver step (default the last one)\n"
-              "  --tie K               ties: which equal-optimal layout, 0 = the optimum (default 0)\n"
-              "  --alpha A             energy weight of L_wid, A >= 1 (default 1)\n"
-              "  --max-wid W           sweep STAs up to L_wid = W (default unlimited)\n"
-              "  --length L            edges (default) or geometric: how L_ext and L_wid are measured\n"
-              "  --time-limit S        stop the solver after S seconds and show its best layout\n"
-              "  --node-limit N        stop the solver after N nodes\n"
-              "  --backend B           offscreen backend: osmesa or auto (default auto)\n"
-              "Exit codes: 0 written, 1 the solver or the renderer failed, 2 bad arguments or input.\n");
-}
-
-bool folderOf(const std::string& path, std::string* folder) {
-  size_t slash = path.find_last_of('/');
-  *folder = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
-  struct stat st;
-  return stat(folder->c_str(), &st) == 0 && S_ISDIR(st.st_mode);
-}
 
 int fail(int code, const std::string& message) {
   std::fprintf(stderr, "quadlayout render: %s\n", message.c_str());
@@ -68,81 +23,28 @@ int fail(int code, const std::string& message) {
 
 int runRender(const std::vector<std::string>& args) {
   // Everything that can be checked before the (possibly long) computation is checked first: exit 2.
-  ParsedArgs a;
-  Stage stage = Stage::Layout;
-  StageView view;
-  ScreenshotOptions shot;
-  shot.width = 1600;
-  shot.height = 1200;
-  DrawStyle draw;
-  int upAxis = 1;
-  int64_t alphaMilli = 1000;
-  CandidateOptions candidateOptions;
-  SolverOptions solverOptions;
-  std::string backend = "auto", out, meshArg;
+  RenderOptions o;
   try {
-    a = parseArgs(args, kRenderOptions);
-    if (a.has("help")) {
+    o = parseRenderOptions(args);
+    if (o.help) {
       printRenderHelp();
       return 0;
-    }
-    if (a.positional.size() != 1) throw UsageError("render takes exactly one MESH");
-    meshArg = a.positional[0];
-    if (!a.has("stage"))
-      throw UsageError("missing --stage (mesh, ports, initial, sta, candidates, steps, layout, ties)");
-    if (!parseStage(a.get("stage"), &stage))
-      throw UsageError("--stage: '" + a.get("stage") +
-                       "' is not one of mesh, ports, initial, sta, candidates, steps, layout, ties");
-    view.stage = stage;
-    if (!a.has("out")) throw UsageError("missing --out FILE.png");
-    out = a.get("out");
-    std::string folder;
-    if (!folderOf(out, &folder)) throw UsageError("--out: folder '" + folder + "' does not exist");
-    if (a.has("width")) shot.width = int(parseInteger("width", a.get("width"), 1, kMaxScreenshotSide));
-    if (a.has("height")) shot.height = int(parseInteger("height", a.get("height"), 1, kMaxScreenshotSide));
-    if (a.has("supersample")) shot.supersample = int(parseInteger("supersample", a.get("supersample"), 1, 4));
-    shot.transparentBackground = a.has("transparent");
-    if (a.has("flat")) draw.shading = Shading::Flat;
-    if (a.has("no-wireframe")) draw.wireframe = false;
-    if (a.has("port")) view.port = int(parseInteger("port", a.get("port"), 0, 2000000000));
-    if (a.has("candidate")) view.candidate = int(parseInteger("candidate", a.get("candidate"), 0, 2000000000));
-    if (a.has("step")) view.step = int(parseInteger("step", a.get("step"), 0, 2000000000));
-    if (a.has("tie")) view.tie = int(parseInteger("tie", a.get("tie"), 0, 2000000000));
-    if (a.has("alpha")) alphaMilli = parseAlphaMilli(a.get("alpha"));
-    view.alphaMilli = alphaMilli;
-    candidateOptions.alphaMilli = alphaMilli;
-    if (a.has("max-wid")) candidateOptions.maxWid = int(parseInteger("max-wid", a.get("max-wid"), 0, 1000000000));
-    if (a.has("length")) candidateOptions.length = parseLengthMode(a.get("length"));
-    if (a.has("time-limit")) solverOptions.timeLimitSeconds = parseSeconds("time-limit", a.get("time-limit"));
-    if (a.has("node-limit"))
-      solverOptions.nodeLimit = parseInteger("node-limit", a.get("node-limit"), 1, 4000000000000000000LL);
-    if (a.has("backend")) {
-      backend = a.get("backend");
-      if (backend != "osmesa" && backend != "auto")
-        throw UsageError("--backend: '" + backend + "' is not one of " + offscreenBackendNames());
-    }
-    if (a.has("up")) {
-      std::string u = a.get("up");
-      if (u == "x")
-        upAxis = 0;
-      else if (u == "y")
-        upAxis = 1;
-      else if (u == "z")
-        upAxis = 2;
-      else
-        throw UsageError("--up: '" + u + "' is not one of x, y, z");
     }
   } catch (const UsageError& e) {
     return fail(2, std::string(e.what()) + " (try quadlayout render --help)");
   } catch (const InputError& e) {
     return fail(2, e.what());
   }
+  const Stage stage = o.view.stage;
+  const StageView& view = o.view;
+  const std::string& meshArg = o.mesh;
+  SolverOptions solverOptions = o.solver;
 
   std::shared_ptr<const Mesh> mesh;
   std::unique_ptr<LayoutPipeline> pipeline;
   try {
     mesh = std::make_shared<const Mesh>(loadMeshSource(meshArg));
-    pipeline = std::make_unique<LayoutPipeline>(mesh, candidateOptions);
+    pipeline = std::make_unique<LayoutPipeline>(mesh, o.candidates);
   } catch (const InputError& e) {
     return fail(2, e.what());
   } catch (const std::exception& e) {
@@ -153,7 +55,7 @@ int runRender(const std::vector<std::string>& args) {
   if (stageNeedsSolution(stage)) {
     try {
       solverOptions.recordSteps = stage == Stage::Steps;
-      solution = std::make_unique<LayoutSolution>(pipeline->solve(alphaMilli, solverOptions));
+      solution = std::make_unique<LayoutSolution>(pipeline->solve(o.alphaMilli, solverOptions));
     } catch (const InputError& e) {
       return fail(2, e.what());
     } catch (const std::exception& e) {
@@ -172,26 +74,26 @@ int runRender(const std::vector<std::string>& args) {
     return fail(2, e.what());
   }
 
-  const float aspect = float(shot.width) / float(shot.height);
-  Camera camera = stage == Stage::Sta ? portCamera(*pipeline, display, view.port, upAxis, aspect, a.has("ortho"))
-                                      : defaultCamera(display, upAxis, aspect, a.has("ortho"));
+  const float aspect = float(o.shot.width) / float(o.shot.height);
+  Camera camera = stage == Stage::Sta ? portCamera(*pipeline, display, view.port, o.upAxis, aspect, o.orthographic)
+                                      : defaultCamera(display, o.upAxis, aspect, o.orthographic);
   try {
-    if (a.has("view")) camera = loadCamera(a.get("view"), camera);
+    if (!o.viewFile.empty()) camera = loadCamera(o.viewFile, camera);
   } catch (const std::exception& e) {
     return fail(2, e.what());
   }
 
   std::string error;
-  auto renderer = HeadlessRenderer::create(backend, &error);
+  auto renderer = HeadlessRenderer::create(o.backend, &error);
   if (!renderer) return fail(1, "no offscreen OpenGL: " + error);
   try {
-    Image img = renderer->render(display, scene, camera, draw, shot);
-    writePng(out, img);
-    if (a.has("save-view")) saveCamera(a.get("save-view"), camera);
+    Image img = renderer->render(display, scene, camera, o.draw, o.shot);
+    writePng(o.out, img);
+    if (!o.saveViewFile.empty()) saveCamera(o.saveViewFile, camera);
   } catch (const std::exception& e) {
     return fail(1, e.what());
   }
-  std::printf("%s: %s: %s\n", out.c_str(), stageName(stage), scene.caption.c_str());
+  std::printf("%s: %s: %s\n", o.out.c_str(), stageName(stage), scene.caption.c_str());
   return 0;
 }
 

@@ -4,11 +4,14 @@ if(NOT TARGET quadlayout_engine)
   return()
 endif()
 
-# The app's render files are compiled again into the tests (the app itself is an executable).
+# The app's render files (and render's option parsing) are compiled again into the tests (the app itself is an
+# executable).
 set(QL_APP_RENDER_SOURCES
   ${CMAKE_SOURCE_DIR}/app/render_scene.cpp
   ${CMAKE_SOURCE_DIR}/app/render_palette.cpp
-  ${CMAKE_SOURCE_DIR}/app/render_headless.cpp)
+  ${CMAKE_SOURCE_DIR}/app/render_headless.cpp
+  ${CMAKE_SOURCE_DIR}/app/render_options.cpp
+  ${CMAKE_SOURCE_DIR}/app/cli_args.cpp)
 
 # ---- render: golden images and engine behaviour, through OSMesa -------------
 file(GLOB QL_TEST_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/render/*.cpp)

@@ -91,6 +91,24 @@ TEST(RenderCommand, BadArgumentsExitTwo) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// The help states render's time limit with the same default as solve's.
+TEST(RenderCommand, HelpStatesSolvesDefaultTimeLimit) {
+  if (!fs::exists(QL_BINARY)) GTEST_FAIL() << "quadlayout binary " << QL_BINARY << " was not built";
+  auto timeLimitLine = [](const std::string& command) {
+    const fs::path out = workDir() / "help.txt";
+    const std::string cmd = std::string("\"") + QL_BINARY + "\" " + command + " --help >\"" + out.string() + "\"";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << command;
+    std::ifstream in(out);
+    for (std::string line; std::getline(in, line);)
+      if (line.find("--time-limit") != std::string::npos) return line.substr(line.find('('));
+    return std::string("no --time-limit line");
+  };
+  const std::string render = timeLimitLine("render");
+  EXPECT_NE(render.find("default 60"), std::string::npos) << render;
+  EXPECT_NE(render.find("0: none"), std::string::npos) << render;
+  EXPECT_EQ(render, timeLimitLine("solve"));
+}
+
 TEST(RenderCommand, MalformedViewFileIsInputError) {
   QL_REQUIRE_BINARY();
   fs::path view = workDir() / "broken_view.json";

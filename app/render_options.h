@@ -1,0 +1,38 @@
+// The options of `quadlayout render` as a plain struct, parsed and checked before anything is computed.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "algo/candidates.h"
+#include "algo/solver.h"
+#include "app/render_scene.h"
+#include "engine/scene.h"
+#include "engine/screenshot.h"
+
+namespace ql {
+
+struct RenderOptions {
+  bool help = false; // --help: print the help and nothing else
+  std::string mesh;  // the MESH argument
+  std::string out;   // --out FILE.png (its folder exists)
+  StageView view;    // --stage and its sub-selection (--port, --candidate, --step, --tie)
+  ScreenshotOptions shot;
+  DrawStyle draw;
+  int upAxis = 1; // --up: 0 x, 1 y, 2 z
+  bool orthographic = false;
+  int64_t alphaMilli = 1000;
+  CandidateOptions candidates;
+  SolverOptions solver; // the time limit is solve's default unless --time-limit says otherwise
+  std::string backend = "auto";
+  std::string viewFile;     // --view FILE ("" for none)
+  std::string saveViewFile; // --save-view FILE ("" for none)
+};
+
+// Parses the arguments after "render"; throws UsageError (or InputError for a bad value) with one line.
+RenderOptions parseRenderOptions(const std::vector<std::string>& args);
+
+// Prints the help of `quadlayout render` on stdout.
+void printRenderHelp();
+
+} // namespace ql
