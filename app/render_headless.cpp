@@ -13,34 +13,52 @@ Camera defaultCamera(const MeshDisplay& display, int upAxis, float aspect, bool 
   return c;
 }
 
+std::vector<glm::vec3> portStaPoints(const LayoutPipeline& pipeline, const MeshDisplay& display, int port) {
+  std::vector<glm::vec3> points;
+  const QuadTopology& topo = pipeline.topology();
+  if (port < 0 || port >= int(topo.ports.size())) return points;
+  const auto& pos = display.geometry.positions;
+  const Mesh& mesh = pipeline.mesh();
+  std::vector<int> faces;
+  for (int id : pipeline.candidates().ofPort[size_t(port)]) {
+    const Candidate& c = pipeline.candidates().candidates[size_t(id)];
+    for (int f : staRectangleFaces(topo, c))
+      faces.push_back(f);
+    for (const OpenMesh::Vec3d& p : candidatePolyline3d(mesh, topo, c, 6))
+      points.emplace_back(float(p[0]), float(p[1]), float(p[2]));
+  }
+  // The faces round the port's vertex, so a port with only Y = 0 candidates still gets a view.
+  const int v = topo.from(topo.ports[size_t(port)]);
+  for (int h : topo.outgoing(v))
+    if (topo.face[size_t(h)] >= 0) faces.push_back(topo.face[size_t(h)]);
+  for (int f : faces)
+    points.insert(points.end(), pos.begin() + std::ptrdiff_t(f) * 4, pos.begin() + std::ptrdiff_t(f) * 4 + 4);
+  return points;
+}
+
 Camera portCamera(const LayoutPipeline& pipeline, const MeshDisplay& display, int port, int upAxis, float aspect,
                   bool orthographic) {
   Camera c = defaultCamera(display, upAxis, aspect, orthographic);
   const QuadTopology& topo = pipeline.topology();
   if (port < 0 || port >= int(topo.ports.size())) return c;
   const auto& pos = display.geometry.positions;
-  std::vector<int> faces;
-  for (int id : pipeline.candidates().ofPort[size_t(port)])
-    for (int f : staRectangleFaces(topo, pipeline.candidates().candidates[size_t(id)]))
-      faces.push_back(f);
-  // The faces round the port's vertex, so a port with only Y = 0 candidates still gets a view.
-  const int v = topo.from(topo.ports[size_t(port)]);
-  for (int h : topo.outgoing(v))
-    if (topo.face[size_t(h)] >= 0) faces.push_back(topo.face[size_t(h)]);
+  // Looking along the mean normal of the STA rectangles and of the faces round the port.
   glm::vec3 normal(0);
-  std::vector<glm::vec3> points;
-  for (int f : faces) {
+  auto addNormal = [&](int f) {
     const glm::vec3* q = &pos[size_t(f) * 4];
     normal += glm::cross(q[2] - q[0], q[3] - q[1]);
-    points.insert(points.end(), q, q + 4);
-  }
+  };
+  for (int id : pipeline.candidates().ofPort[size_t(port)])
+    for (int f : staRectangleFaces(topo, pipeline.candidates().candidates[size_t(id)]))
+      addNormal(f);
+  for (int h : topo.outgoing(topo.from(topo.ports[size_t(port)])))
+    if (topo.face[size_t(h)] >= 0) addNormal(topo.face[size_t(h)]);
+  const std::vector<glm::vec3> points = portStaPoints(pipeline, display, port);
   if (points.empty() || !(glm::length(normal) > 0)) return c;
-  const float wholeMesh = c.distance;
   c.setDirection(normal);
-  c.fitPoints(points, aspect, 1.8f);
-  c.distance = std::max(c.distance, 0.45f * wholeMesh); // keep some of the surroundings around small STAs
-  c.sceneCenter = display.geometry.center();
-  c.sceneRadius = display.geometry.radius();
+  c.framePoints(points, aspect, 1.25f);
+  // At least two mean edge lengths high.
+  c.distance = std::max(c.distance, display.meanEdgeLength / std::tan(0.5f * c.fovY));
   return c;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "algo/pipeline.h"
 
@@ -18,8 +19,13 @@ namespace ql {
 // The home view of a mesh: the default direction with the given up axis, framed tightly for `aspect`.
 Camera defaultCamera(const MeshDisplay& display, int upAxis = 1, float aspect = 4.0f / 3.0f, bool orthographic = false);
 
-// A view of the STAs of `port`: looking along the mean normal of their rectangles (or of the port's faces) and
-// framing them with room around; the default camera when the mesh has no such port.
+// The points a view of the STAs of `port` frames: their rectangles' corners, their polylines, and the corners of
+// the faces round the port's vertex; empty when the mesh has no such port.
+std::vector<glm::vec3> portStaPoints(const LayoutPipeline& pipeline, const MeshDisplay& display, int port);
+
+// A view of the STAs of `port`: looking along the mean normal of their rectangles and of the port's faces, with
+// the bounding box of portStaPoints centred and filling 80% of the picture's tighter side (at least 2 mean edge
+// lengths high); the default camera when the mesh has no such port.
 Camera portCamera(const LayoutPipeline& pipeline, const MeshDisplay& display, int port, int upAxis = 1,
                   float aspect = 4.0f / 3.0f, bool orthographic = false);
 

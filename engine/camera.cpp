@@ -106,6 +106,58 @@ void Camera::fitPoints(const std::vector<glm::vec3>& points, float aspect, float
   distance = std::max(distance, 1e-3f * sceneRadius);
 }
 
+void Camera::framePoints(const std::vector<glm::vec3>& points, float aspect, float margin) {
+  if (points.empty()) return;
+  aspect = std::max(aspect, 1e-4f);
+  margin = std::max(margin, 1.0f);
+  const glm::vec3 back = direction(yaw, pitch, upAxis); // from the target towards the eye
+  const glm::vec3 up0 = upBasis(upAxis) * glm::vec3(0, 1, 0);
+  const glm::vec3 right = glm::normalize(glm::cross(up0, back));
+  const glm::vec3 up = glm::cross(back, right);
+  const float ty = std::tan(0.5f * fovY), tx = ty * aspect;
+  glm::vec3 lo = points[0], hi = points[0];
+  for (const glm::vec3& p : points)
+    lo = glm::min(lo, p), hi = glm::max(hi, p);
+  target = 0.5f * (lo + hi);
+  const float minDistance = 1e-3f * std::max(0.5f * glm::length(hi - lo), 1e-6f);
+  if (orthographic) { // exact: centre the box of the view-plane coordinates
+    float x0 = 1e30f, x1 = -1e30f, y0 = 1e30f, y1 = -1e30f;
+    for (const glm::vec3& p : points) {
+      const float x = glm::dot(p - target, right), y = glm::dot(p - target, up);
+      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    }
+    target += 0.5f * (x0 + x1) * right + 0.5f * (y0 + y1) * up;
+    const float halfHeight = std::max(0.5f * (y1 - y0), 0.5f * (x1 - x0) / aspect);
+    distance = std::max(margin * halfHeight / ty, minDistance);
+    return;
+  }
+  // Perspective: the nearest eye that holds every point within the shrunk frustum, then the target moved by the
+  // offset of the projected box's centre (at the target's depth); a few rounds make the offset negligible.
+  auto fitDistance = [&]() {
+    float need = 0;
+    for (const glm::vec3& p : points) {
+      const glm::vec3 o = p - target;
+      const float x = std::fabs(glm::dot(o, right)), y = std::fabs(glm::dot(o, up));
+      need = std::max(need, glm::dot(o, back) + margin * std::max(x / tx, y / ty));
+    }
+    distance = std::max(need, minDistance);
+  };
+  for (int round = 0; round < 12; ++round) {
+    fitDistance();
+    float u0 = 1e30f, u1 = -1e30f, v0 = 1e30f, v1 = -1e30f;
+    for (const glm::vec3& p : points) {
+      const glm::vec3 o = p - target;
+      const float depth = std::max(distance - glm::dot(o, back), 1e-12f);
+      const float u = glm::dot(o, right) / (depth * tx), v = glm::dot(o, up) / (depth * ty);
+      u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
+    }
+    const float cu = 0.5f * (u0 + u1), cv = 0.5f * (v0 + v1);
+    if (std::fabs(cu) < 1e-3f && std::fabs(cv) < 1e-3f) break;
+    target += (cu * tx * distance) * right + (cv * ty * distance) * up;
+  }
+  fitDistance();
+}
+
 void Camera::setDirection(const glm::vec3& towardsEye) {
   float len = glm::length(towardsEye);
   if (!(len > 0)) return;

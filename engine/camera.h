@@ -38,6 +38,10 @@ struct Camera {
   // Frames `points` tightly for the given aspect ratio, keeping the direction (target = their box centre);
   // `margin` > 1 leaves room around them. Also sets the scene sphere from their bounding box.
   void fitPoints(const std::vector<glm::vec3>& points, float aspect, float margin = 1.06f);
+  // Frames `points` for the given aspect ratio, keeping the direction: moves the target in the view plane until
+  // their projected bounding box is centred in the picture, and the distance until that box fills the picture's
+  // tighter side up to 1 / `margin`. The scene sphere is not changed.
+  void framePoints(const std::vector<glm::vec3>& points, float aspect, float margin);
   // Turns the camera so that the eye lies in direction `towardsEye` from the target (keeps target and distance).
   void setDirection(const glm::vec3& towardsEye);
   // Frames the scene sphere again, keeping the direction.
