@@ -1,6 +1,7 @@
 #include "algo/candidate_lengths.h"
 
 #include <cmath>
+#include <string>
 
 #include "algo/error.h"
 
@@ -76,7 +77,18 @@ int64_t milli(double length, double unit) {
 } // namespace
 
 void measureGeometricLengths(const Mesh& mesh, const QuadTopology& topo, CandidateSet& set, int64_t alphaMilli) {
+  // Coordinates far beyond 1e150 make an edge's squared length, and so its length, overflow to infinity.
+  for (auto eh : mesh.edges())
+    if (!std::isfinite(mesh.calc_edge_length(eh))) {
+      const auto h = mesh.halfedge_handle(eh, 0);
+      throw InputError("--length geometric: the edge from vertex " + std::to_string(mesh.from_vertex_handle(h).idx()) +
+                       " to vertex " + std::to_string(mesh.to_vertex_handle(h).idx()) +
+                       " is too long to measure (its length overflows; huge coordinates?)");
+    }
   const double unit = meanEdgeLength(mesh);
+  if (!std::isfinite(unit))
+    throw InputError(
+        "--length geometric: the mesh's edge lengths add up beyond the range of doubles (huge coordinates?)");
   for (Candidate& c : set.candidates) {
     if (!c.explicitPieces.empty() || c.halfedge0 < 0) continue;
     if (!(unit > 0)) throw InputError("--length geometric: the mesh's edges have no length");

@@ -112,3 +112,29 @@ TEST(CandidateLengths, AlphaRoundsTheWidthTermHalfUp) {
   EXPECT_EQ(parseLengthMode("edges"), LengthMode::Edges);
   EXPECT_THROW(parseLengthMode("metres"), InputError);
 }
+
+// A vertex at 1e300 makes its edges' lengths overflow to infinity: the measured lengths would all be 0 or NaN, so
+// the pipeline rejects the mesh with one line naming an edge; counted in edges the same mesh is laid out.
+TEST(CandidateLengths, OverflowingEdgeLengthsAreAnInputError) {
+  auto mesh = std::make_shared<Mesh>(makeSubdividedCube(2));
+  mesh->set_point(Mesh::VertexHandle(0), Mesh::Point(1e300, 0, 0));
+  CandidateOptions geometric;
+  geometric.length = LengthMode::Geometric;
+  try {
+    LayoutPipeline measured(mesh, geometric);
+    ADD_FAILURE() << "a mesh with an edge of infinite length was measured";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    EXPECT_NE(message.find("vertex 0"), std::string::npos) << message;
+    EXPECT_NE(message.find("too long to measure"), std::string::npos) << message;
+  }
+  EXPECT_NO_THROW(LayoutPipeline edges(mesh));
+  // Finite but large coordinates are measured: the lengths scale away.
+  auto large = std::make_shared<Mesh>(makeSubdividedCube(2));
+  for (auto v : large->vertices())
+    large->set_point(v, large->point(v) * 1e100);
+  LayoutPipeline measured(large, geometric);
+  for (const Candidate& c : measured.candidates().candidates)
+    EXPECT_EQ(c.extMilli, 1000 * c.X) << "candidate " << c.id;
+}
