@@ -13,9 +13,10 @@ if [ "${QL_SKIP_SANITIZE:-0}" != "1" ]; then
   ql_say "running the tests again under AddressSanitizer + UBSan"
   export LSAN_OPTIONS="suppressions=$QL_ROOT/tests/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-  # Our own code (algo, ui) with leak checks; the tests that load Mesa (OSMesa/llvmpipe, GLX under Xvfb) without:
+  # Our own code (algo, ui, the fuzz test of mesh input) with leak checks; the tests that load Mesa (OSMesa/llvmpipe,
+  # GLX under Xvfb) without:
   # Mesa's dlopen'ed drivers leak unnamed allocations and LeakSanitizer's tracer can crash on llvmpipe threads.
-  (cd build-asan && ASAN_OPTIONS="detect_leaks=1:abort_on_error=0" ctest --output-on-failure -j "$QL_JOBS" -L 'algo|ui')
+  (cd build-asan && ASAN_OPTIONS="detect_leaks=1:abort_on_error=0" ctest --output-on-failure -j "$QL_JOBS" -L 'algo|ui|fuzz')
   (cd build-asan && ASAN_OPTIONS="detect_leaks=0:abort_on_error=0" ctest --output-on-failure -j "$QL_JOBS" -L 'render|gui')
 fi
 ql_say "all tests passed"
