@@ -47,17 +47,22 @@ if(QUADLAYOUT_BUILD_VIEWER)
 endif()
 
 # ---- app: the quadlayout executable ----------------------------------------
-# app/cli is the command line; app/scene (what a stage draws) and app/viewer (the ImGui viewer) are libraries of
-# their own (cmake/viewer.cmake), linked by the executable and by the tests.
-file(GLOB QL_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/cli/*.cpp)
+# app/cli is the command line (a library, so that the tests link its option parsing, and main.cpp);
+# app/scene (what a stage draws) and app/viewer (the ImGui viewer) are libraries of their own
+# (cmake/viewer.cmake).
+file(GLOB QL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/cli/*.cpp)
+list(REMOVE_ITEM QL_CLI_SOURCES ${CMAKE_SOURCE_DIR}/app/cli/main.cpp)
 if(TARGET quadlayout_viewer)
-  add_executable(quadlayout ${QL_APP_SOURCES})
-  target_link_libraries(quadlayout PRIVATE quadlayout_viewer)
+  add_library(quadlayout_cli STATIC ${QL_CLI_SOURCES})
+  target_link_libraries(quadlayout_cli PUBLIC quadlayout_viewer quadlayout_algo)
 else()
-  list(REMOVE_ITEM QL_APP_SOURCES ${CMAKE_SOURCE_DIR}/app/cli/render_command.cpp)
-  add_executable(quadlayout ${QL_APP_SOURCES} ${CMAKE_SOURCE_DIR}/app/no_viewer/no_viewer.cpp)
+  list(REMOVE_ITEM QL_CLI_SOURCES ${CMAKE_SOURCE_DIR}/app/cli/render_command.cpp
+    ${CMAKE_SOURCE_DIR}/app/cli/render_options.cpp)
+  add_library(quadlayout_cli STATIC ${QL_CLI_SOURCES} ${CMAKE_SOURCE_DIR}/app/no_viewer/no_viewer.cpp)
+  target_link_libraries(quadlayout_cli PUBLIC quadlayout_algo)
 endif()
-target_link_libraries(quadlayout PRIVATE quadlayout_algo)
+add_executable(quadlayout ${CMAKE_SOURCE_DIR}/app/cli/main.cpp)
+target_link_libraries(quadlayout PRIVATE quadlayout_cli)
 
 # ---- tests -----------------------------------------------------------------
 if(QUADLAYOUT_BUILD_TESTS)
@@ -65,6 +70,7 @@ if(QUADLAYOUT_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   file(GLOB QL_TEST_ALGO_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/algo/*.cpp)
+  list(REMOVE_ITEM QL_TEST_ALGO_SOURCES ${CMAKE_SOURCE_DIR}/tests/algo/test_mesh_fuzz.cpp)
   add_executable(test_algo ${QL_TEST_ALGO_SOURCES})
   target_link_libraries(test_algo PRIVATE quadlayout_algo GTest::gtest GTest::gtest_main)
   target_compile_definitions(test_algo PRIVATE
@@ -77,6 +83,12 @@ if(QUADLAYOUT_BUILD_TESTS)
   add_test(NAME layering COMMAND sh ${CMAKE_SOURCE_DIR}/tests/layering/check_layering.sh ${CMAKE_SOURCE_DIR})
   add_test(NAME layering_self_test COMMAND sh ${CMAKE_SOURCE_DIR}/tests/layering/check_layering.sh --self-test)
   set_tests_properties(layering layering_self_test PROPERTIES LABELS algo)
+  # The fuzz test of mesh input on its own (ctest -L fuzz): seeded mutated files through the loader and the binary.
+  add_executable(test_fuzz ${CMAKE_SOURCE_DIR}/tests/algo/test_mesh_fuzz.cpp)
+  target_link_libraries(test_fuzz PRIVATE quadlayout_algo GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_fuzz PRIVATE QL_BINARY="$<TARGET_FILE:quadlayout>")
+  add_dependencies(test_fuzz quadlayout)
+  gtest_discover_tests(test_fuzz PROPERTIES LABELS fuzz TIMEOUT 300 DISCOVERY_TIMEOUT 60)
   include(cmake/tests_viewer.cmake OPTIONAL)
 endif()
 

@@ -7,7 +7,7 @@ endif()
 # ---- render: golden images and engine behaviour, through OSMesa -------------
 file(GLOB QL_TEST_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/render/*.cpp)
 add_executable(test_render ${QL_TEST_RENDER_SOURCES})
-target_link_libraries(test_render PRIVATE quadlayout_scene GTest::gtest GTest::gtest_main)
+target_link_libraries(test_render PRIVATE quadlayout_cli GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_render PRIVATE
   QL_MESH_DIR="${QUADLAYOUT_MESH_DIR}"
   QL_BINARY="$<TARGET_FILE:quadlayout>"
