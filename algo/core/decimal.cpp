@@ -23,9 +23,10 @@ std::string milliText(int64_t t) {
 }
 
 std::string milliTextFixed(int64_t t) {
+  const uint64_t a = t < 0 ? uint64_t(-(t + 1)) + 1 : uint64_t(t);
   char frac[8];
-  std::snprintf(frac, sizeof frac, "%03d", int(t % 1000));
-  return std::to_string(t / 1000) + "." + frac;
+  std::snprintf(frac, sizeof frac, "%03u", unsigned(a % 1000));
+  return std::string(t < 0 ? "-" : "") + std::to_string(a / 1000) + "." + frac;
 }
 
 int64_t parseAlphaMilli(const std::string& text) {

@@ -8,7 +8,7 @@ namespace ql {
 // The shortest exact decimal: 12000 -> "12", 12500 -> "12.5", -125 -> "-0.125".
 std::string milliText(int64_t thousandths);
 
-// Three decimals always: 1500 -> "1.500" (non-negative values).
+// Three decimals always: 1500 -> "1.500", -125 -> "-0.125".
 std::string milliTextFixed(int64_t thousandths);
 
 // Parses a decimal alpha such as "1", "2.5", "1.125" exactly into thousandths; throws InputError when it has

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "algo/candidates/motorcycle.h"
+#include "algo/core/decimal.h"
 #include "algo/core/error.h"
 #include "algo/output/layout_quality.h"
 #include "algo/output/motorcycle_export.h"
@@ -537,10 +538,10 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
     }
     const CandidateStats& st = pipe.candidates().stats;
     std::snprintf(buf, sizeof buf,
-                  "%d candidates (%d initial, %d left, %d right STAs), coloured by energy %.3f (purple) to "
-                  "%.3f (amber)",
-                  st.count, st.wid0, st.staLeft, st.staRight, double(lo == INT64_MAX ? 0 : lo) / 1000.0,
-                  double(hi == INT64_MIN ? 0 : hi) / 1000.0);
+                  "%d candidates (%d initial, %d left, %d right STAs), coloured by energy %s (purple) to "
+                  "%s (amber)",
+                  st.count, st.wid0, st.staLeft, st.staRight, milliTextFixed(lo == INT64_MAX ? 0 : lo).c_str(),
+                  milliTextFixed(hi == INT64_MIN ? 0 : hi).c_str());
     b.scene.caption = buf;
     break;
   }
@@ -555,8 +556,8 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
     if (k >= int(steps.size()))
       throw InputError("step " + std::to_string(view.step) + " out of range 0.." + std::to_string(steps.size() - 1));
     const SolverStep& s = steps[size_t(k)];
-    std::snprintf(buf, sizeof buf, "step %d of %d: %s %.3f%s, ", k, int(steps.size()),
-                  s.fromSearch ? "incumbent" : "bound", double(s.bound) / 1000.0,
+    std::snprintf(buf, sizeof buf, "step %d of %d: %s %s%s, ", k, int(steps.size()),
+                  s.fromSearch ? "incumbent" : "bound", milliTextFixed(s.bound).c_str(),
                   s.fractional              ? " (fractional relaxation, rejected by a pooled cut)"
                   : s.fromPool              ? " (rejected by a pooled cut)"
                   : s.fromNeighbourhood     ? " (neighbourhood search)"
@@ -577,8 +578,8 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
     if (k < 0 || k >= int(solution->ties.size()))
       throw InputError("tie " + std::to_string(view.tie) + " out of range 0.." +
                        std::to_string(solution->ties.size() - 1));
-    std::snprintf(buf, sizeof buf, "%s%d of %d, energy %.3f, ", view.stage == Stage::Ties ? "solution " : "layout ",
-                  k + 1, int(solution->ties.size()), double(solution->solver.energy) / 1000.0);
+    std::snprintf(buf, sizeof buf, "%s%d of %d, energy %s, ", view.stage == Stage::Ties ? "solution " : "layout ",
+                  k + 1, int(solution->ties.size()), milliTextFixed(solution->solver.energy).c_str());
     b.scene.caption = buf;
     const std::vector<int>& sel =
         k < int(solution->solver.ties.size()) ? solution->solver.ties[size_t(k)] : solution->solver.best;

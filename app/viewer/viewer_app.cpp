@@ -78,7 +78,7 @@ std::function<Mesh()> meshMaker(const std::string& source) {
 
 ViewerApp::ViewerApp(const ViewerOptions& options) : options_(options) {
   settings_ = loadSettings();
-  geometricLengths_ = options.geometricLengths;
+  request_.candidates.length = options.geometricLengths ? LengthMode::Geometric : LengthMode::Edges;
   style_.wireframe = settings_.wireframe;
   style_.shading = settings_.flatShading ? Shading::Flat : Shading::Smooth;
   style_.background = glm::vec4(1, 1, 1, 1);
@@ -359,8 +359,7 @@ void ViewerApp::drainWorker() {
         glfwSetWindowTitle(window_, ("quadlayout - " + meshSourceName(mesh_->source)).c_str());
         if (pendingLayout_) {
           try {
-            alphaMilli_ = pendingLayout_->alphaMilli;
-            alpha_ = float(alphaMilli_) / 1000.0f;
+            request_.alphaMilli = pendingLayout_->alphaMilli;
             fixings_.loadText(pendingLayout_->fixingsText, int(mesh_->pipeline->candidates().candidates.size()));
             nav_.setStage(Stage::Layout);
           } catch (const std::exception& e) {
@@ -434,7 +433,7 @@ void ViewerApp::drainWorker() {
 void ViewerApp::requestSolve() {
   if (!mesh_) return;
   SolveRequest r;
-  r.alphaMilli = alphaMilli_;
+  r.alphaMilli = request_.alphaMilli;
   r.forceIn = fixings_.in();
   r.forceOut = fixings_.out();
   r.fixingsRevision = fixings_.revision();
@@ -449,12 +448,12 @@ void ViewerApp::requestSolve() {
 void ViewerApp::syncScene() {
   if (!mesh_) return;
   // Fixings or alpha changed since the last request: re-solve at once (a running solve is cancelled).
-  if (fixings_.revision() != requestedFixingsRevision_ || alphaMilli_ != requestedAlphaMilli_) requestSolve();
+  if (fixings_.revision() != requestedFixingsRevision_ || request_.alphaMilli != requestedAlphaMilli_) requestSolve();
   if (!nav_.ready()) return;
   StageView want = nav_.view();
   want.forcedIn = fixings_.in();
   want.forcedOut = fixings_.out();
-  want.alphaMilli = alphaMilli_;
+  want.alphaMilli = request_.alphaMilli;
   want.greyed = keptAfterInfeasible_;
   const int solveId = stageNeedsSolution(want.stage) ? solutionId_ : 0;
   const bool shown = scene_ && sameView(shownView_, want) && shownSolveId_ == solveId;
@@ -470,9 +469,7 @@ void ViewerApp::syncScene() {
 
 void ViewerApp::openMesh(const std::string& source) {
   pendingSource_ = source;
-  CandidateOptions options;
-  options.length = geometricLengths_ ? LengthMode::Geometric : LengthMode::Edges;
-  requestedGeneration_ = worker_->requestLoad(source, meshMaker(source), options);
+  requestedGeneration_ = worker_->requestLoad(source, meshMaker(source), request_.candidates);
   solvePending_ = false;
   requestRedraw();
 }

@@ -141,9 +141,7 @@ private:
   int64_t requestedAlphaMilli_ = 0;
   std::string solveStatus_;
   double lastSolveMs_ = 0;
-  float alpha_ = 1.0f;
-  bool geometricLengths_ = false; // load with CandidateOptions::length = Geometric
-  int64_t alphaMilli_ = 1000;
+  LayoutRequest request_; // what a load (the length mode) and a solve (alpha in thousandths) ask for
   std::unique_ptr<LayoutFile> pendingLayout_; // applied once its mesh is loaded
 
   std::shared_ptr<const StageScene> scene_;

@@ -50,7 +50,7 @@ void ViewerApp::saveLayoutFile(const std::string& path) {
   if (!mesh_) return;
   LayoutFile f;
   f.mesh = mesh_->source;
-  f.alphaMilli = alphaMilli_;
+  f.alphaMilli = request_.alphaMilli;
   f.length = mesh_->pipeline->lengthMode();
   f.fixingsText = fixings_.toText();
   if (solution_) f.selection = solution_->solver.best;
@@ -66,7 +66,7 @@ void ViewerApp::loadLayoutFile(const std::string& path) {
   try {
     LayoutFile f = LayoutFile::fromText(readWholeFile(path));
     pendingLayout_ = std::make_unique<LayoutFile>(f);
-    geometricLengths_ = f.length == LengthMode::Geometric; // candidate ids are the same in both modes
+    request_.candidates.length = f.length; // candidate ids are the same in both modes
     openMesh(f.mesh); // the fixings and alpha are applied when the mesh arrives
   } catch (const std::exception& e) {
     showError(messageNamingPath(path, e.what()));

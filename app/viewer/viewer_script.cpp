@@ -122,7 +122,7 @@ void ViewerApp::scriptStep() {
     StageView want = nav_.view();
     want.forcedIn = fixings_.in();
     want.forcedOut = fixings_.out();
-    want.alphaMilli = alphaMilli_;
+    want.alphaMilli = request_.alphaMilli;
     want.greyed = keptAfterInfeasible_;
     return scene_ && nav_.stage() == s && sameView(shownView_, want) && !sceneRequested_;
   };

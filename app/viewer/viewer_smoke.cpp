@@ -45,7 +45,7 @@ void ViewerApp::smokeStep() {
     StageView want = nav_.view();
     want.forcedIn = fixings_.in();
     want.forcedOut = fixings_.out();
-    want.alphaMilli = alphaMilli_;
+    want.alphaMilli = request_.alphaMilli;
     want.greyed = keptAfterInfeasible_;
     if (scene_ && sameView(shownView_, want) && !sceneRequested_) {
       if (++smokeFrames_ >= 3) {

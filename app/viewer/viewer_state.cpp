@@ -197,10 +197,7 @@ std::string LayoutFile::toText() const {
   std::ostringstream o;
   o << "quadlayout-layout 1\n";
   o << "mesh " << mesh << '\n';
-  o << "alpha " << alphaMilli / 1000 << '.';
-  char frac[8];
-  std::snprintf(frac, sizeof frac, "%03d", int(alphaMilli % 1000));
-  o << frac << '\n';
+  o << "alpha " << milliTextFixed(alphaMilli) << '\n';
   o << "length " << toString(length) << '\n';
   o << fixingsText;
   if (!fixingsText.empty() && fixingsText.back() != '\n') o << '\n';

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "algo/core/decimal.h"
 #include "app/scene/render_headless.h"
 #include "app/scene/render_palette.h"
 #include "app/viewer/viewer_app.h"
@@ -72,7 +73,7 @@ void ViewerApp::drawLeftPanel() {
     const int k = nav_.step();
     if (k >= 0 && k < int(solution_->solver.steps.size())) {
       const SolverStep& st = solution_->solver.steps[size_t(k)];
-      std::snprintf(buf, sizeof buf, "%s %.3f, %s%s", st.fromSearch ? "incumbent" : "bound", double(st.bound) / 1000.0,
+      std::snprintf(buf, sizeof buf, "%s %s, %s%s", st.fromSearch ? "incumbent" : "bound", milliTextFixed(st.bound).c_str(),
                     st.valid ? "valid" : "invalid",
                     st.fractional              ? " (fractional, pooled cut)"
                     : st.fromPool              ? " (pooled cut)"
@@ -82,7 +83,7 @@ void ViewerApp::drawLeftPanel() {
       info.stepText = buf;
     }
     if (nav_.tie() < int(solution_->ties.size())) {
-      std::snprintf(buf, sizeof buf, "energy %.3f, %d patches", double(solution_->solver.energy) / 1000.0,
+      std::snprintf(buf, sizeof buf, "energy %s, %d patches", milliTextFixed(solution_->solver.energy).c_str(),
                     int(solution_->ties[size_t(nav_.tie())].patches.size()));
       info.tieText = buf;
     }
@@ -133,11 +134,11 @@ void ViewerApp::drawLeftPanel() {
         char label[128];
         const int other = c.port0 == nav_.port() ? c.port1 : c.port0;
         const std::string target = other < 0 ? std::string("boundary") : "port " + std::to_string(other);
-        std::snprintf(label, sizeof label, "#%d %s %dx%d -> %s, En %.3f", id,
+        std::snprintf(label, sizeof label, "#%d %s %dx%d -> %s, En %s", id,
                       c.side == StaSide::Left    ? "left "
                       : c.side == StaSide::Right ? "right"
                                                  : "init ",
-                      c.X, c.Y, target.c_str(), double(candidateEnergy(c, alphaMilli_)) / 1000.0);
+                      c.X, c.Y, target.c_str(), milliTextFixed(candidateEnergy(c, request_.alphaMilli)).c_str());
         if (ImGui::Selectable(label, nav_.view().candidate == id)) nav_.setCandidate(id);
       }
       ImGui::EndListBox();
@@ -145,12 +146,20 @@ void ViewerApp::drawLeftPanel() {
   }
 
   sectionTitle("Solver");
-  if (ImGui::SliderFloat("alpha", &alpha_, 1.0f, 10.0f, "%.3f")) {
-    alphaMilli_ = std::max<int64_t>(1000, int64_t(std::lround(double(alpha_) * 1000.0)));
-    requestSolve(); // live: cancels the running solve and restarts with the new alpha
+  // alpha is kept in thousandths; the slider alone sees it as a float.
+  float alpha = float(request_.alphaMilli) / 1000.0f;
+  if (ImGui::SliderFloat("alpha", &alpha, 1.0f, 10.0f, "%.3f")) {
+    const int64_t milli = std::max<int64_t>(1000, int64_t(std::lround(double(alpha) * 1000.0)));
+    if (milli != request_.alphaMilli) {
+      request_.alphaMilli = milli;
+      requestSolve(); // live: cancels the running solve and restarts with the new alpha
+    }
   }
-  if (ImGui::Checkbox("measured lengths", &geometricLengths_) && mesh_)
-    openMesh(mesh_->source); // the candidates are measured again: the mesh is reloaded
+  bool measured = request_.candidates.length == LengthMode::Geometric;
+  if (ImGui::Checkbox("measured lengths", &measured)) {
+    request_.candidates.length = measured ? LengthMode::Geometric : LengthMode::Edges;
+    if (mesh_) openMesh(mesh_->source); // the candidates are measured again: the mesh is reloaded
+  }
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("L_ext and L_wid measured on the surface (--length geometric) instead of counted in edges");
   if (solvePending_) {
@@ -160,7 +169,7 @@ void ViewerApp::drawLeftPanel() {
     char overlay[96];
     std::snprintf(overlay, sizeof overlay, "%lld nodes", (long long)p.nodes.load());
     ImGui::ProgressBar(frac, ImVec2(-1, 0), overlay);
-    ImGui::Text("bound %.3f / incumbent %.3f", double(bound) / 1000.0, double(inc) / 1000.0);
+    ImGui::Text("bound %s / incumbent %s", milliTextFixed(bound).c_str(), milliTextFixed(inc).c_str());
     if (ImGui::Button("Cancel")) worker_->cancelSolve();
   } else if (mesh_ && ImGui::Button("Solve again")) {
     requestSolve();
