@@ -240,8 +240,8 @@ inline std::string writeObj(const Soup& s, Dice& dice) {
   return out;
 }
 
-inline std::string writeOff(const Soup& s) {
-  std::string out = "OFF\n" + std::to_string(s.points.size()) + " " + std::to_string(s.faces.size()) + " 0\n";
+// The points ("x y z") and faces ("n v0 v1 ...") lines that OFF and ascii PLY share.
+inline void appendAsciiPointsAndFaces(const Soup& s, std::string& out) {
   for (const auto& p : s.points)
     out += number(p[0]) + " " + number(p[1]) + " " + number(p[2]) + "\n";
   for (const auto& f : s.faces) {
@@ -250,6 +250,11 @@ inline std::string writeOff(const Soup& s) {
       out += " " + std::to_string(v);
     out += "\n";
   }
+}
+
+inline std::string writeOff(const Soup& s) {
+  std::string out = "OFF\n" + std::to_string(s.points.size()) + " " + std::to_string(s.faces.size()) + " 0\n";
+  appendAsciiPointsAndFaces(s, out);
   return out;
 }
 
@@ -266,14 +271,7 @@ inline std::string writePly(const Soup& s, Format format, Dice& dice) {
   out += "element face " + std::to_string(s.faces.size()) + "\n";
   out += std::string("property list uchar ") + (unsignedIndices ? "uint" : "int") + " vertex_indices\nend_header\n";
   if (format == Format::PlyAscii) {
-    for (const auto& p : s.points)
-      out += number(p[0]) + " " + number(p[1]) + " " + number(p[2]) + "\n";
-    for (const auto& f : s.faces) {
-      out += std::to_string(f.size());
-      for (long long v : f)
-        out += " " + std::to_string(v);
-      out += "\n";
-    }
+    appendAsciiPointsAndFaces(s, out);
     return out;
   }
   const bool big = format == Format::PlyBig;

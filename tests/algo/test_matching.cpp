@@ -177,6 +177,17 @@ void allMatchings(int n, const std::vector<MatchingEdge>& edges, const std::vect
   }
 }
 
+// Every perfect matching of allowed edges that holds the forced ones.
+std::vector<std::vector<int>> matchingsWith(int n, const std::vector<MatchingEdge>& edges,
+                                            const std::vector<char>& allowed, const std::vector<int>& forced) {
+  std::vector<char> used(n, 0);
+  std::vector<int> cur;
+  for (int id : forced) used[edges[id].a] = used[edges[id].b] = 1, cur.push_back(id);
+  std::vector<std::vector<int>> all;
+  allMatchings(n, edges, allowed, used, cur, all);
+  return all;
+}
+
 // Every perfect matching of the allowed edges.
 std::vector<std::vector<int>> allMatchings(int n, const std::vector<MatchingEdge>& edges,
                                            const std::vector<char>& allowed) {
@@ -213,11 +224,7 @@ TEST(Matching, ReducedCostsBoundEveryOtherMatching) {
       if (!allowed[id]) {
         EXPECT_EQ(rc[id], -1);
       }
-    std::vector<char> used(n, 0);
-    std::vector<int> cur;
-    for (int id : forced) used[edges[id].a] = used[edges[id].b] = 1, cur.push_back(id);
-    std::vector<std::vector<int>> all;
-    allMatchings(n, edges, allowed, used, cur, all);
+    const std::vector<std::vector<int>> all = matchingsWith(n, edges, allowed, forced);
     for (const auto& mm : all) {
       int64_t w = 0, sum = 0;
       for (int id : mm) {
@@ -279,11 +286,7 @@ TEST(Matching, ReusedRelaxationAgreesWithTheStatelessMatching) {
       ++feasible;
       EXPECT_EQ(r.weight, expected.weight);
       expectConsistent(n, edges, allowed, forced, r);
-      std::vector<char> used(n, 0);
-      std::vector<int> cur;
-      for (int id : forced) used[edges[id].a] = used[edges[id].b] = 1, cur.push_back(id);
-      std::vector<std::vector<int>> all;
-      allMatchings(n, edges, allowed, used, cur, all);
+      const std::vector<std::vector<int>> all = matchingsWith(n, edges, allowed, forced);
       for (const auto& mm : all) {
         int64_t w = 0, sum = 0;
         for (int id : mm) {
