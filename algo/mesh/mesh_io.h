@@ -1,4 +1,5 @@
-// Reading quad meshes (OBJ, OFF, PLY, OM through OpenMesh) with the checks of ALGORITHM.md section 1.
+// Reading quad meshes (OBJ, OFF, PLY and OpenMesh's binary .om, all with the project's own parsers) with the checks
+// of ALGORITHM.md section 1.
 #pragma once
 #include <string>
 
