@@ -1,5 +1,6 @@
-// Internal data of one arrangement build, shared by the graph part (arrangement.cpp) and the patch regions
-// (arrangement_regions.cpp). Not part of the library's interface.
+// Internal data of one arrangement build, shared by the reading of the polylines (arrangement_polylines.cpp), the
+// graph part (arrangement.cpp), the patch regions (arrangement_regions.cpp) and the quad-layout test with its defects
+// (layout_defects.cpp). Not part of the library's interface.
 #pragma once
 #include <vector>
 
