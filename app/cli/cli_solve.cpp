@@ -1,13 +1,19 @@
 // `quadlayout solve` and `quadlayout table`.
+#include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
+#include <exception>
 #include <memory>
+#include <mutex>
+#include <thread>
 
 #include "algo/candidates/motorcycle.h"
+#include "algo/core/decimal.h"
 #include "algo/core/error.h"
 #include "algo/mesh/default_mesh.h"
 #include "algo/mesh/mesh_io.h"
-#include "algo/output/json_writer.h"
 #include "algo/output/layout_quality.h"
 #include "algo/output/motorcycle_export.h"
 #include "algo/output/report.h"
@@ -124,13 +130,15 @@ void printSolveHelp() {
 void printTableHelp() {
   std::printf(
       "usage: quadlayout table MESH... [--alpha A] [--length L] [--time-limit S (default 60, 0: none)]\n"
-      "                                [--solver S] [--max-wid W]\n"
+      "                                [--node-limit N] [--solver S] [--max-wid W] [--jobs J] [--no-timings]\n"
       "Solves each mesh and prints a Markdown table with the paper's Table 1 columns (model, N1, N2, M, T)\n"
       "plus irregular vertices, ports, candidates, energy, whether the optimum was proven, and the quality\n"
       "columns: LB (the least patch count of any quad layout), MC (patches of the motorcycle T-layout), N2 / LB,\n"
       "and the shape of N2's patches: corner angles' mean and worst deviation from 90 degrees, mean and worst\n"
       "ratio of opposite side lengths (docs/quality.md).\n"
-      "T is the time in seconds from the loaded mesh to the proven layout.\n");
+      "T is the time in seconds from the loaded mesh to the proven layout (0 with --no-timings).\n"
+      "--jobs J solves J meshes at once (default 1); the rows stay in input order, and with --node-limit the table\n"
+      "is the same for every J.\n");
 }
 
 int runSolve(const std::vector<std::string>& args) {
@@ -177,41 +185,102 @@ int runSolve(const std::vector<std::string>& args) {
   return 0;
 }
 
+namespace {
+
+// One row of the table for one mesh (the mesh is loaded, its stages built and solved here).
+std::string tableRow(const std::string& file, const SolveSettings& s) {
+  auto mesh = loadMeshArgument(file);
+  auto t0 = std::chrono::steady_clock::now();
+  LayoutPipeline pl(mesh, s.request.candidates);
+  std::string name = file;
+  size_t slash = name.find_last_of('/');
+  if (slash != std::string::npos) name = name.substr(slash + 1);
+  const QuadTopology& t = pl.topology();
+  char buf[1024];
+  if (t.irregularVertices.empty()) {
+    std::snprintf(buf, sizeof buf, "| %s | 0 | 0 | 0 | %d | - | - | - | - | nothing to lay out | %d | %d | - | - | - | - | - |\n",
+                  name.c_str(), pl.initial().numPatches, layoutLowerBound(t), traceMotorcycles(t).numPatches());
+    return buf;
+  }
+  LayoutSolution sol = pl.solve(s.request.alphaMilli, s.solver);
+  const double secs = s.timings ? msSince(t0) / 1000.0 : 0.0;
+  const LayoutCheck* best = sol.best();
+  const int n2 = best ? int(best->patches.size()) : 0, lb = layoutLowerBound(t);
+  const ShapeStats shape = best ? layoutShape(*best) : ShapeStats();
+  std::snprintf(buf, sizeof buf,
+                "| %s | %d | %d | %d | %d | %d | %lld | %.2f | %s | %s | %d | %d | %.2f | %.1f | %.1f | %.2f | %.2f |\n",
+                name.c_str(), int(t.irregularVertices.size()), int(t.ports.size()),
+                int(pl.candidates().candidates.size()), pl.initial().numPatches, n2, (long long)sol.solver.M, secs,
+                milliText(sol.solver.energy).c_str(),
+                sol.solver.status == SolverStatus::Optimal ? "yes" : toString(sol.solver.status), lb,
+                traceMotorcycles(t).numPatches(), double(n2) / lb, shape.angleMean, shape.angleWorst,
+                shape.ratioMean, shape.ratioWorst);
+  return buf;
+}
+
+} // namespace
+
 int runTable(const std::vector<std::string>& args) {
-  std::vector<OptionSpec> specs = {{"alpha", true},   {"time-limit", true}, {"solver", true},
-                                   {"max-wid", true}, {"length", true},     {"help", false}};
+  std::vector<OptionSpec> specs = {{"alpha", true},   {"time-limit", true}, {"node-limit", true}, {"solver", true},
+                                   {"max-wid", true}, {"length", true},     {"jobs", true},       {"no-timings", false},
+                                   {"help", false}};
   ParsedArgs a = parseArgs(args, specs);
   if (a.positional.empty()) throw UsageError("table needs at least one MESH");
   SolveSettings s = readSettings(a);
   s.solver.maxTies = 1;
+  const int files = int(a.positional.size());
+  const int jobs = a.has("jobs") ? int(parseInteger("jobs", a.get("jobs"), 1, 256)) : 1;
   std::printf("| model | irregular | ports | candidates | N1 | N2 | M | T (s) | energy | optimal | LB | MC | N2 / LB "
               "| angle mean | angle worst | ratio mean | ratio worst |\n");
   std::printf("|:---|---:|---:|---:|---:|---:|---:|---:|---:|:---:|---:|---:|---:|---:|---:|---:|---:|\n");
-  for (const std::string& file : a.positional) {
-    auto mesh = loadMeshArgument(file);
-    auto t0 = std::chrono::steady_clock::now();
-    LayoutPipeline pl(mesh, s.request.candidates);
-    std::string name = file;
-    size_t slash = name.find_last_of('/');
-    if (slash != std::string::npos) name = name.substr(slash + 1);
-    const QuadTopology& t = pl.topology();
-    if (t.irregularVertices.empty()) {
-      std::printf("| %s | 0 | 0 | 0 | %d | - | - | - | - | nothing to lay out | %d | %d | - | - | - | - | - |\n",
-                  name.c_str(), pl.initial().numPatches, layoutLowerBound(t), traceMotorcycles(t).numPatches());
-      continue;
+  std::fflush(stdout);
+  if (jobs == 1) {
+    for (const std::string& file : a.positional) {
+      std::fputs(tableRow(file, s).c_str(), stdout);
+      std::fflush(stdout);
     }
-    LayoutSolution sol = pl.solve(s.request.alphaMilli, s.solver);
-    double secs = msSince(t0) / 1000.0;
-    const LayoutCheck* best = sol.best();
-    const int n2 = best ? int(best->patches.size()) : 0, lb = layoutLowerBound(t);
-    const ShapeStats shape = best ? layoutShape(*best) : ShapeStats();
-    std::printf("| %s | %d | %d | %d | %d | %d | %lld | %.2f | %s | %s | %d | %d | %.2f | %.1f | %.1f | %.2f | %.2f |\n",
-                name.c_str(), int(t.irregularVertices.size()), int(t.ports.size()),
-                int(pl.candidates().candidates.size()), pl.initial().numPatches, n2, (long long)sol.solver.M, secs,
-                JsonWriter::milliText(sol.solver.energy).c_str(),
-                sol.solver.status == SolverStatus::Optimal ? "yes" : toString(sol.solver.status), lb,
-                traceMotorcycles(t).numPatches(), double(n2) / lb, shape.angleMean, shape.angleWorst,
-                shape.ratioMean, shape.ratioWorst);
+    return 0;
+  }
+  // Rows are made by `jobs` threads, each taking the next mesh, and printed in input order as soon as every row
+  // before them is there. A mesh that fails ends the table at its row, as in a serial run.
+  std::vector<std::string> rows(static_cast<size_t>(files));
+  std::vector<std::exception_ptr> errors(static_cast<size_t>(files));
+  std::vector<char> done(static_cast<size_t>(files), 0);
+  std::mutex mutex;
+  std::condition_variable ready;
+  std::atomic<int> next{0};
+  std::atomic<bool> stop{false};
+  auto work = [&] {
+    for (int i = next++; i < files && !stop; i = next++) {
+      std::string row;
+      std::exception_ptr error;
+      try {
+        row = tableRow(a.positional[size_t(i)], s);
+      } catch (...) {
+        error = std::current_exception();
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      rows[size_t(i)] = std::move(row);
+      errors[size_t(i)] = error;
+      done[size_t(i)] = 1;
+      ready.notify_all();
+    }
+  };
+  std::vector<std::thread> threads;
+  struct Join {
+    std::vector<std::thread>& threads;
+    std::atomic<bool>& stop;
+    ~Join() {
+      stop = true;
+      for (std::thread& t : threads) t.join();
+    }
+  } joinLater{threads, stop};
+  for (int k = 0; k < std::min(jobs, files); ++k) threads.emplace_back(work);
+  for (int i = 0; i < files; ++i) {
+    std::unique_lock<std::mutex> lock(mutex);
+    ready.wait(lock, [&] { return done[size_t(i)] != 0; });
+    if (errors[size_t(i)]) std::rethrow_exception(errors[size_t(i)]);
+    std::fputs(rows[size_t(i)].c_str(), stdout);
     std::fflush(stdout);
   }
   return 0;

@@ -346,6 +346,36 @@ TEST(Cli, TableHasThePaperColumnsAndOneRowPerMesh) {
   EXPECT_EQ(rows, 2);
 }
 
+// Several meshes on several threads: the same table as one at a time (rows in input order), with a node limit.
+TEST(Cli, TableJobsGiveTheSerialTable) {
+  TempDir tmp;
+  std::string meshes = "default";
+  for (const char* name : {"duck_miq_8_quad.obj", "fandisk_quad.obj", "cup_qf_1k.obj"}) {
+    const std::filesystem::path p = std::filesystem::path(QL_MESH_DIR) / name;
+    if (std::filesystem::exists(p)) meshes += " " + p.string();
+  }
+  meshes += " default";
+  const std::string common = "table " + meshes + " --node-limit 300 --no-timings";
+  RunResult serial = run(common, tmp);
+  ASSERT_EQ(serial.exitCode, 0) << serial.err;
+  for (const char* jobs : {"2", "3", "8"}) {
+    RunResult parallel = run(common + " --jobs " + jobs, tmp);
+    ASSERT_EQ(parallel.exitCode, 0) << parallel.err;
+    EXPECT_EQ(parallel.out, serial.out) << "--jobs " << jobs;
+  }
+  EXPECT_NE(serial.out.find("| 0.00 |"), std::string::npos) << "--no-timings writes T as 0";
+  // A mesh that cannot be read ends the table at its row, after the rows before it, with exit 2.
+  const std::string bad = (tmp.path / "missing.obj").string();
+  RunResult stopped = run("table default " + bad + " default --node-limit 300 --no-timings --jobs 2", tmp);
+  EXPECT_EQ(stopped.exitCode, 2);
+  EXPECT_NE(stopped.err.find("missing.obj"), std::string::npos) << stopped.err;
+  int rows = 0;
+  std::istringstream in(stopped.out);
+  for (std::string line; std::getline(in, line);) rows += line.rfind("| default", 0) == 0;
+  EXPECT_EQ(rows, 1);
+  EXPECT_EQ(run("table default --jobs 0", tmp).exitCode, 2);
+}
+
 TEST(Cli, StagesOnlyReportsTheStagesWithoutSolving) {
   TempDir tmp;
   RunResult r = run("solve default --stages-only", tmp);
