@@ -1,5 +1,5 @@
 // Which connected component of the mesh an arc, a patch or a defect of an arrangement lies in, and which components
-// a selection lays out validly (component_solve.h searches one component while the others are held).
+// a selection lays out validly (solve_by_components.h searches one component while the others are held).
 #pragma once
 #include <vector>
 

@@ -190,7 +190,7 @@ LayoutSolution LayoutPipeline::solve(int64_t alphaMilli, const SolverOptions& op
                          ") has no irregular vertex: it stays one patch that is not a disk, so the mesh has no quad "
                          "layout";
   } else if (topo_.components > 1) {
-    // One component at a time, the others held (component_solve.h).
+    // One component at a time, the others held (solve_by_components.h).
     // The ids are checked here: the components' solves see only their own share of them.
     const int numCandidates = int(candidates_.candidates.size());
     for (const auto* ids : {&options.forceIn, &options.forceOut, &options.incumbent})

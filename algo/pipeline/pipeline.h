@@ -56,12 +56,12 @@ public:
   bool initialIsLayout() const { return initialValid_; }
 
   // The integer program for a given alpha (weights = energies in thousandths). On an open mesh whose candidates
-  // reach the boundary its nodes and edges include the boundary gadget (boundary_ports.h) after the ports and
+  // reach the boundary its nodes and edges include the boundary gadget (boundary_gadget.h) after the ports and
   // candidates.
   LayoutProblem problem(int64_t alphaMilli) const;
   const BoundaryPorts& boundaryPorts() const { return boundaryPorts_; }
   // Solves for alpha (thousandths) with the given options (incumbent and overlap cuts are added here). A mesh of
-  // several components is solved one component at a time (component_solve.h).
+  // several components is solved one component at a time (solve_by_components.h).
   // Const and thread-compatible: several solves may run on one pipeline from different threads.
   LayoutSolution solve(int64_t alphaMilli, const SolverOptions& options) const;
   // Full arrangement (geometry and labels) of any selection, e.g. a solver step for display; with `withPieces` also

@@ -15,7 +15,7 @@
 // that together hold every matching except those violating the cut. Children are produced lazily: one heap entry
 // (a "generator") stands for the not yet evaluated children of one branching and yields them one at a time in the
 // order of their lower bounds. The heap order is (bound, creation order): deterministic. The searches for better
-// incumbents run on a helper thread between fixed node counts (solver_slices.h).
+// incumbents run on a helper thread between fixed node counts (search_slices.h).
 #include <algorithm>
 #include <cstdint>
 #include <memory>
@@ -120,7 +120,7 @@ private:
   void mark(const Node& node);
   void unmark(const Node& node);
   // Minimum-weight perfect matching under fix_ (its reduced costs in rc4_); with `mode` AllowFractional it
-  // may be the fractional optimum instead (solver_relaxation.h).
+  // may be the fractional optimum instead (relaxation.h).
   MatchingResult relax(MatchingRelaxation::Mode mode = MatchingRelaxation::Mode::Warm);
   // Makes an evaluated node from the last relaxation; false when a violated pooled cut cannot be broken under
   // the fixings (no valid selection below the node).
@@ -138,7 +138,7 @@ private:
   // Examines an evaluated node's matching: pool, oracle, then ties or branching. Returns the branching made
   // (null when none).
   std::shared_ptr<Branching> examine(const Node& node);
-  // Takes the running slice's report of the searches (merge) and starts the next slice (solver_slices.h).
+  // Takes the running slice's report of the searches (merge) and starts the next slice (search_slices.h).
   void improveIncumbent();
   // The report of a slice: its cuts pooled, its better layouts the incumbent (recorded as steps).
   void mergeSlice(SliceReport report);

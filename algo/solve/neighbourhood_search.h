@@ -1,6 +1,6 @@
 // A second primal heuristic for the branch-and-bound: large-neighbourhood search.
 //
-// The cycle-exchange search (solver_cycle_search.h) only takes exchanges that are valid in one step. On meshes
+// The cycle-exchange search (cycle_search.h) only takes exchanges that are valid in one step. On meshes
 // whose base complex is made of long spiralling separatrices, replacing one of them needs many candidates changed
 // at once, through selections that are not quad layouts. This search frees the ports near a seed port (the
 // nearest by candidate energy, plus the ports the incumbent pairs them with), keeps the rest of the incumbent

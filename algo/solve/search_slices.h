@@ -1,4 +1,4 @@
-// The branch-and-bound's two searches for better incumbents (solver_cycle_search.h, solver_neighbourhood.h), run
+// The branch-and-bound's two searches for better incumbents (cycle_search.h, neighbourhood_search.h), run
 // slice by slice on a helper thread while the tree goes on.
 //
 // A slice starts at a node count the tree fixes (every SolverOptions::improveEvery nodes) from the cuts pooled up

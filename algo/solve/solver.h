@@ -34,7 +34,7 @@ struct SolverStep {
                                    // cycle) and `selection` is its support, not a matching
   bool fromSearch = false;         // not a node: a better incumbent found by a search (valid; bound is its
                                    // energy): the cycle-exchange search, or
-  bool fromNeighbourhood = false;  // the neighbourhood search (solver_neighbourhood.h)
+  bool fromNeighbourhood = false;  // the neighbourhood search (neighbourhood_search.h)
   std::vector<SelectionCut> cuts;  // the defects found (overlaps, bad patches)
 };
 
@@ -52,7 +52,7 @@ struct SolverOptions {
   std::vector<int> incumbent;      // a valid selection known up front (the base complex), may be empty
   int64_t improveEvery = 1024;     // bnb: popped nodes between two slices of the searches that improve the
                                    // incumbent (the cycle-exchange search, then the neighbourhood search:
-                                   // solver_cycle_search.h, solver_neighbourhood.h); 0: never
+                                   // cycle_search.h, neighbourhood_search.h); 0: never
   const std::atomic<bool>* cancel = nullptr;          // set to stop the solve (checked between steps)
   std::function<void(const SolverProgress&)> progress; // called now and then from the solving thread
   bool recordSteps = false;        // keep a SolverStep per examined selection

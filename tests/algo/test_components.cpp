@@ -1,4 +1,4 @@
-// Meshes of several connected components, laid out one component at a time (component_solve.h): the same optimum
+// Meshes of several connected components, laid out one component at a time (solve_by_components.h): the same optimum
 // and the same ties as one search over the whole mesh, fixings per component, limits, and what has no layout.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The cycle-exchange search (solver_cycle_search.h) on random problems checked by brute force, and the
+// The cycle-exchange search (cycle_search.h) on random problems checked by brute force, and the
 // branch-and-bound with the search running after every node.
 #include <gtest/gtest.h>
 

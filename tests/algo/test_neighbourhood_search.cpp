@@ -1,4 +1,4 @@
-// The neighbourhood search (solver_neighbourhood.h): what it frees, that what it returns is valid and cheaper,
+// The neighbourhood search (neighbourhood_search.h): what it frees, that what it returns is valid and cheaper,
 // that it finds exchanges the cycle search cannot, and the branch-and-bound with it against brute force.
 #include <gtest/gtest.h>
 
@@ -140,7 +140,7 @@ TEST(NeighbourhoodSearch, ReturnsOnlyCheaperValidSelectionsThatKeepTheFixings) {
 }
 
 TEST(NeighbourhoodSearch, SlicesOnTheHelperThreadAreDeterministicAndKeepValidity) {
-  // The searches run slice by slice on a helper thread (solver_slices.h): two instances given the same slices
+  // The searches run slice by slice on a helper thread (search_slices.h): two instances given the same slices
   // report the same improvements and cuts; every improvement is valid, cheaper than the last and keeps the
   // fixings; no valid selection violates a reported cut; slices run until both searches are exhausted.
   std::mt19937 rng(5150);
