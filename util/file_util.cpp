@@ -14,6 +14,12 @@ namespace {
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) { throw FileError(path + ": " + what); }
 
+// A temporary path next to `path` (same folder, unique per process and call, ending in ".partial").
+std::string temporarySibling(const std::string& path) {
+  static std::atomic<int> counter{0};
+  return path + "." + std::to_string(getpid()) + "_" + std::to_string(counter++) + ".partial";
+}
+
 } // namespace
 
 std::string readWholeFile(const std::string& path) {
@@ -31,11 +37,6 @@ std::string readWholeFile(const std::string& path) {
   data.resize(static_cast<size_t>(size));
   if (size > 0 && !in.read(&data[0], size)) fail(path, "cannot read the file");
   return data;
-}
-
-std::string temporarySibling(const std::string& path) {
-  static std::atomic<int> counter{0};
-  return path + "." + std::to_string(getpid()) + "_" + std::to_string(counter++) + ".partial";
 }
 
 void writeFileAtomically(const std::string& path, const std::string& content) {

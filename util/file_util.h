@@ -18,7 +18,4 @@ std::string readWholeFile(const std::string& path);
 // path when it cannot be written (the temporary file is removed then).
 void writeFileAtomically(const std::string& path, const std::string& content);
 
-// A temporary path next to `path` (same folder, unique per process and call, ending in ".partial").
-std::string temporarySibling(const std::string& path);
-
 } // namespace ql

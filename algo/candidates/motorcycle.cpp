@@ -22,10 +22,6 @@ const char* toString(MotorcycleStop s) {
   return "?";
 }
 
-int MotorcycleTrail::endVertex(const QuadTopology& topo) const {
-  return halfedges.empty() ? -1 : topo.to[halfedges.back()];
-}
-
 int MotorcycleLayout::numQuadPatches() const {
   int n = 0;
   for (const MotorcyclePatch& p : patches)
@@ -108,29 +104,8 @@ void runMotorcycles(const QuadTopology& t, MotorcycleLayout& out) {
 
 // Flood fill of the faces across non-separating edges, then each patch's boundary loops, wedges and Euler number.
 void labelPatches(const QuadTopology& t, MotorcycleLayout& out) {
-  out.patchOfFace.assign(t.numFaces, -1);
-  std::vector<int> stack;
-  int numPatches = 0;
-  for (int f0 = 0; f0 < t.numFaces; ++f0) {
-    if (out.patchOfFace[f0] >= 0) continue;
-    const int id = numPatches++;
-    out.patchOfFace[f0] = id;
-    stack.assign(1, f0);
-    while (!stack.empty()) {
-      const int f = stack.back();
-      stack.pop_back();
-      const int h0 = t.faceHalfedge[f];
-      int h = h0;
-      do {
-        const int g = t.face[h ^ 1];
-        if (g >= 0 && out.trailsOnEdge[h / 2] == 0 && out.patchOfFace[g] < 0) {
-          out.patchOfFace[g] = id;
-          stack.push_back(g);
-        }
-        h = t.next[h];
-      } while (h != h0);
-    }
-  }
+  const int numPatches = labelFaceRegions(
+      t, [&](int e) { return out.trailsOnEdge[e] > 0; }, out.patchOfFace);
   out.patches.assign(numPatches, MotorcyclePatch());
   // Euler number of each closed region: distinct vertices and edges of its faces.
   std::vector<int> vertexStamp(t.numVertices, -1), edgeStamp(t.numEdges, -1);

@@ -25,7 +25,6 @@ struct MotorcycleTrail {
   int port = -1;              // the port it started from
   std::vector<int> halfedges; // halfedges[0] is the port's halfedge; halfedges[k] is taken at step k + 1
   MotorcycleStop stop = MotorcycleStop::Irregular;
-  int endVertex(const QuadTopology& topo) const; // to(last halfedge), -1 when empty
 };
 
 // One face region of the T-layout.

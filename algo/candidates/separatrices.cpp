@@ -44,29 +44,8 @@ InitialLayout traceInitialSeparatrices(const QuadTopology& topo) {
     out.separatrices.push_back(std::move(sep));
   }
   // Flood fill the base complex: faces adjacent across edges not on any initial separatrix.
-  out.patchOfFace.assign(topo.numFaces, -1);
-  std::vector<int> stack;
-  for (int f0 = 0; f0 < topo.numFaces; ++f0) {
-    if (out.patchOfFace[f0] >= 0) continue;
-    int id = out.numPatches++;
-    out.patchOfFace[f0] = id;
-    stack.push_back(f0);
-    while (!stack.empty()) {
-      int f = stack.back();
-      stack.pop_back();
-      int h0 = topo.faceHalfedge[f];
-      int h = h0;
-      do {
-        int g = h ^ 1;
-        int nf = topo.face[g];
-        if (nf >= 0 && !out.edgeOnSeparatrix[h / 2] && out.patchOfFace[nf] < 0) {
-          out.patchOfFace[nf] = id;
-          stack.push_back(nf);
-        }
-        h = topo.next[h];
-      } while (h != h0);
-    }
-  }
+  out.numPatches = labelFaceRegions(
+      topo, [&](int e) { return out.edgeOnSeparatrix[e] != 0; }, out.patchOfFace);
   return out;
 }
 

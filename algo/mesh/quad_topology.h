@@ -65,4 +65,33 @@ struct QuadTopology {
 // Builds the flat topology and the port list (ports by vertex index, then counter-clockwise).
 QuadTopology buildQuadTopology(const Mesh& mesh);
 
+// The connected regions of faces, adjacent across the edges e with isCut(e) false: regionOfFace[f] per face, the
+// regions numbered in the order of their smallest face. Returns the number of regions.
+template <class IsCut> int labelFaceRegions(const QuadTopology& topo, IsCut isCut, std::vector<int>& regionOfFace) {
+  regionOfFace.assign(topo.numFaces, -1);
+  std::vector<int> stack;
+  int regions = 0;
+  for (int f0 = 0; f0 < topo.numFaces; ++f0) {
+    if (regionOfFace[f0] >= 0) continue;
+    const int id = regions++;
+    regionOfFace[f0] = id;
+    stack.assign(1, f0);
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      const int h0 = topo.faceHalfedge[f];
+      int h = h0;
+      do {
+        const int g = topo.face[h ^ 1];
+        if (g >= 0 && !isCut(h / 2) && regionOfFace[g] < 0) {
+          regionOfFace[g] = id;
+          stack.push_back(g);
+        }
+        h = topo.next[h];
+      } while (h != h0);
+    }
+  }
+  return regions;
+}
+
 } // namespace ql

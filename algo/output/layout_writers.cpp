@@ -1,7 +1,6 @@
 #include "algo/output/layout_writers.h"
 
 #include <algorithm>
-#include <charconv>
 #include <ostream>
 #include <set>
 

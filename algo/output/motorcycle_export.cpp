@@ -1,7 +1,6 @@
 #include "algo/output/motorcycle_export.h"
 
 #include <algorithm>
-#include <charconv>
 #include <ostream>
 
 #include "algo/core/error.h"
@@ -11,10 +10,6 @@
 namespace ql {
 
 namespace {
-
-bool separatingEdge(const QuadTopology& t, const MotorcycleLayout& l, int e) {
-  return l.trailsOnEdge[e] > 0 || t.face[2 * e] < 0 || t.face[2 * e + 1] < 0;
-}
 
 int trailEdgesAt(const QuadTopology& t, const MotorcycleLayout& l, int v) {
   int n = 0;
@@ -26,7 +21,7 @@ int trailEdgesAt(const QuadTopology& t, const MotorcycleLayout& l, int v) {
 int separatingEdgesAt(const QuadTopology& t, const MotorcycleLayout& l, int v) {
   int n = 0;
   for (int h : t.outgoing(v))
-    n += separatingEdge(t, l, h / 2) ? 1 : 0;
+    n += l.separating(t, h) ? 1 : 0;
   return n;
 }
 
@@ -51,7 +46,7 @@ MotorcycleGraph buildMotorcycleGraph(const QuadTopology& t, const MotorcycleLayo
   for (int u : g.nodes.vertices) {
     if (!t.boundaryVertex[u] && !t.irregular(u) && trailEdgesAt(t, l, u) == 3) ++g.tJunctions;
     for (int h0 : t.outgoing(u)) {
-      if (!separatingEdge(t, l, h0 / 2) || edgeArc[h0 / 2] >= 0) continue;
+      if (!l.separating(t, h0) || edgeArc[h0 / 2] >= 0) continue;
       MotorcycleArc arc;
       arc.node0 = nodeOf[u];
       const int id = int(g.arcs.size());
@@ -66,7 +61,7 @@ MotorcycleGraph buildMotorcycleGraph(const QuadTopology& t, const MotorcycleLayo
         }
         int next = -1;
         for (int o : t.outgoing(w))
-          if (o / 2 != h / 2 && separatingEdge(t, l, o / 2)) next = o;
+          if (o / 2 != h / 2 && l.separating(t, o)) next = o;
         QL_ASSERT(next >= 0 && edgeArc[next / 2] < 0,
                   "arc of the motorcycle layout breaks at vertex " + std::to_string(w));
         h = next;

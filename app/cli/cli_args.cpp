@@ -70,6 +70,11 @@ double timeLimitOption(const ParsedArgs& args) {
   return seconds == 0 ? -1 : seconds; // 0: no limit
 }
 
+int64_t nodeLimitOption(const ParsedArgs& args) {
+  if (!args.has("node-limit")) return -1;
+  return parseInteger("node-limit", args.get("node-limit"), 1, 4000000000000000000LL);
+}
+
 std::vector<int> parseIdList(const std::string& option, const std::string& text) {
   std::vector<int> ids;
   size_t start = 0;

@@ -1,5 +1,6 @@
 // A small command-line option parser: `--name value` and `--flag`, with usage errors as UsageError.
 #pragma once
+#include <cstdint>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -46,5 +47,7 @@ LayoutRequest parseLayoutRequest(const ParsedArgs& args);
 constexpr double kDefaultTimeLimitSeconds = 60;
 // The solver's time limit from --time-limit: kDefaultTimeLimitSeconds when absent, -1 (none) for 0.
 double timeLimitOption(const ParsedArgs& args);
+// The solver's node limit from --node-limit: -1 (none) when absent.
+int64_t nodeLimitOption(const ParsedArgs& args);
 
 } // namespace ql

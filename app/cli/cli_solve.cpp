@@ -55,8 +55,7 @@ SolveSettings readSettings(const ParsedArgs& a) {
     else throw UsageError("option --solver: '" + m + "' is not one of bnb, glpk-nogood");
   }
   s.solver.timeLimitSeconds = timeLimitOption(a);
-  if (a.has("node-limit"))
-    s.solver.nodeLimit = parseInteger("node-limit", a.get("node-limit"), 1, 4000000000000000000LL);
+  s.solver.nodeLimit = nodeLimitOption(a);
   if (a.has("memory-limit")) {
     s.solver.memoryLimitMB = parseInteger("memory-limit", a.get("memory-limit"), 0, int64_t(1) << 40);
     if (s.solver.memoryLimitMB == 0) s.solver.memoryLimitMB = -1; // 0: no limit

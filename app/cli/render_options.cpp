@@ -92,8 +92,7 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args) {
   o.request = parseLayoutRequest(a);
   o.view.alphaMilli = o.request.alphaMilli;
   o.solver.timeLimitSeconds = timeLimitOption(a);
-  if (a.has("node-limit"))
-    o.solver.nodeLimit = parseInteger("node-limit", a.get("node-limit"), 1, 4000000000000000000LL);
+  o.solver.nodeLimit = nodeLimitOption(a);
   if (a.has("backend")) {
     o.backend = a.get("backend");
     if (o.backend != "osmesa" && o.backend != "auto")

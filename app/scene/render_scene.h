@@ -75,8 +75,9 @@ struct StageScene {
   std::string caption; // one line: what is shown, with counts
 };
 
-// Builds the scene of `view` (the fixings drawn in every stage). `solution` may be null for the stages before steps. Throws InputError when the
-// port, step or tie is out of range or the stage needs a solution that is missing.
+// Builds the scene of `view` (the fixings drawn in every stage but the motorcycle one). `solution` may be null for
+// the stages before steps. Throws InputError when the port, step or tie is out of range or the stage needs a
+// solution that is missing.
 StageScene buildStageScene(const LayoutPipeline& pipeline, const MeshDisplay& display, const LayoutSolution* solution,
                            const StageView& view, const FigureStyle& style = FigureStyle());
 

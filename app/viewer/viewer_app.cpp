@@ -450,11 +450,7 @@ void ViewerApp::syncScene() {
   // Fixings or alpha changed since the last request: re-solve at once (a running solve is cancelled).
   if (fixings_.revision() != requestedFixingsRevision_ || request_.alphaMilli != requestedAlphaMilli_) requestSolve();
   if (!nav_.ready()) return;
-  StageView want = nav_.view();
-  want.forcedIn = fixings_.in();
-  want.forcedOut = fixings_.out();
-  want.alphaMilli = request_.alphaMilli;
-  want.greyed = keptAfterInfeasible_;
+  const StageView want = wantedView();
   const int solveId = stageNeedsSolution(want.stage) ? solutionId_ : 0;
   const bool shown = scene_ && sameView(shownView_, want) && shownSolveId_ == solveId;
   const bool asked = sceneRequested_ && sameView(requestedView_, want) && requestedSceneSolveId_ == solveId &&
@@ -465,6 +461,15 @@ void ViewerApp::syncScene() {
   requestedSceneGeneration_ = mesh_->generation;
   sceneRequested_ = true;
   worker_->requestScene(mesh_, stageNeedsSolution(want.stage) ? solution_ : nullptr, solveId, want);
+}
+
+StageView ViewerApp::wantedView() const {
+  StageView want = nav_.view();
+  want.forcedIn = fixings_.in();
+  want.forcedOut = fixings_.out();
+  want.alphaMilli = request_.alphaMilli;
+  want.greyed = keptAfterInfeasible_;
+  return want;
 }
 
 void ViewerApp::openMesh(const std::string& source) {

@@ -80,6 +80,8 @@ private:
   // Actions.
   void openMesh(const std::string& source);
   void requestSolve();
+  // The view the scene should show now: the navigator's stage and selection with the fixings, alpha and greying.
+  StageView wantedView() const;
   void pickAt(const glm::vec2& fbPixel);
   void centreAt(const glm::vec2& fbPixel);
   // Frames the mesh in the 3D area (keeping the direction); with `home`, also the default direction.

@@ -119,11 +119,7 @@ void ViewerApp::scriptStep() {
   const bool idle = syntheticNext_ >= synthetic_.size();
   const bool solved = mesh_ && !worker_->loading() && !solvePending_ && solution_;
   auto sceneReady = [&](Stage s) {
-    StageView want = nav_.view();
-    want.forcedIn = fixings_.in();
-    want.forcedOut = fixings_.out();
-    want.alphaMilli = request_.alphaMilli;
-    want.greyed = keptAfterInfeasible_;
+    const StageView want = wantedView();
     return scene_ && nav_.stage() == s && sameView(shownView_, want) && !sceneRequested_;
   };
   const double elapsed = glfwGetTime() - smokeStart_;

@@ -42,11 +42,7 @@ void ViewerApp::smokeStep() {
     }
     break;
   case 1: { // every stage: wait until its scene is shown, draw a few frames, go on
-    StageView want = nav_.view();
-    want.forcedIn = fixings_.in();
-    want.forcedOut = fixings_.out();
-    want.alphaMilli = request_.alphaMilli;
-    want.greyed = keptAfterInfeasible_;
+    const StageView want = wantedView();
     if (scene_ && sameView(shownView_, want) && !sceneRequested_) {
       if (++smokeFrames_ >= 3) {
         std::printf("smoke test: stage %s: %s\n", stageName(nav_.stage()), scene_->caption.c_str());
