@@ -18,6 +18,7 @@ enum class MotorcycleStop {
   SameStep,  // reached a fresh vertex together with another motorcycle
   HeadOn     // met another motorcycle on one edge (the trail's last halfedge is shared)
 };
+constexpr int kMotorcycleStops = 5; // the number of MotorcycleStop values
 
 const char* toString(MotorcycleStop s);
 

@@ -132,7 +132,7 @@ std::string buildMotorcycleReport(const LayoutPipeline& pl, const MotorcycleLayo
   w.beginObject();
   writeMesh(w, t, info.file);
   writeInitial(w, pl.initial());
-  int stops[5] = {0, 0, 0, 0, 0};
+  int stops[kMotorcycleStops] = {};
   for (const MotorcycleTrail& tr : mc.trails) ++stops[int(tr.stop)];
   w.beginObject("layout");
   w.value("kind", "motorcycle");
@@ -141,7 +141,7 @@ std::string buildMotorcycleReport(const LayoutPipeline& pl, const MotorcycleLayo
   w.value("trails", int(mc.trails.size()));
   w.value("steps", mc.steps);
   w.beginObject("stops");
-  for (int k = 0; k < 5; ++k) w.value(toString(MotorcycleStop(k)), stops[k]);
+  for (int k = 0; k < kMotorcycleStops; ++k) w.value(toString(MotorcycleStop(k)), stops[k]);
   w.endObject();
   w.value("nodes", int(graph.nodes.vertices.size()));
   w.value("arcs", int(graph.arcs.size()));

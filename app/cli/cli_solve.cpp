@@ -71,6 +71,11 @@ SolveSettings readSettings(const ParsedArgs& a) {
     if (l == "motorcycle") s.motorcycle = true;
     else if (l != "optimal") throw UsageError("option --layout: '" + l + "' is not one of optimal, motorcycle");
   }
+  // The motorcycle layout runs no solve and uses no candidate: the options of those would be ignored.
+  if (s.motorcycle)
+    for (const char* o : {"alpha", "max-wid", "length", "solver", "time-limit", "node-limit", "memory-limit", "ties",
+                          "force-in", "force-out", "plain-nogood", "stages-only"})
+      if (a.has(o)) throw UsageError(std::string("option --") + o + " has no meaning with --layout motorcycle (no solve)");
   s.outDir = a.get("out");
   return s;
 }

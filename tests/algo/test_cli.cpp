@@ -454,4 +454,31 @@ TEST(Cli, MotorcycleLayoutWritesItsFiles) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("\"motorcycle_patches\": 5"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"lower_bound\": 3"), std::string::npos) << r.out;
+  // Options of the solve are refused with the motorcycle layout, which runs none.
+  for (const char* option : {"--alpha 2", "--time-limit 5", "--force-in 0", "--stages-only"}) {
+    RunResult bad = run("solve " + mesh.string() + " --layout motorcycle " + option, tmp);
+    EXPECT_EQ(bad.exitCode, 2) << option;
+    EXPECT_EQ(countLines(bad.err), 1) << bad.err;
+    EXPECT_NE(bad.err.find(std::string(option).substr(0, std::string(option).find(' '))), std::string::npos)
+        << bad.err;
+    EXPECT_TRUE(bad.out.empty()) << option;
+  }
+}
+
+// A mesh without an irregular vertex starts no motorcycle: one patch, said on stderr, and its files still written.
+TEST(Cli, MotorcycleLayoutOfAMeshWithoutIrregularVertex) {
+  TempDir tmp;
+  writeTorusGrid(tmp.path / "torus.obj", 12, 8);
+  const fs::path out = tmp.path / "out";
+  RunResult r = run("solve " + (tmp.path / "torus.obj").string() + " --layout motorcycle --no-timings --out " +
+                        out.string(),
+                    tmp);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("no motorcycle starts"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("\"patches\": 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"trails\": 0"), std::string::npos) << r.out;
+  const std::string obj = readFile(out / "base_complex.obj");
+  EXPECT_NE(obj.find("# patch 0 has no nodes"), std::string::npos) << obj;
+  EXPECT_EQ(obj.find("\nf "), std::string::npos) << "no face without nodes";
+  EXPECT_EQ(countLines(readFile(out / "patches.txt")), 12 * 8);
 }
