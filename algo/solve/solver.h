@@ -53,6 +53,10 @@ struct SolverOptions {
   int64_t improveEvery = 1024;     // bnb: popped nodes between two slices of the searches that improve the
                                    // incumbent (the cycle-exchange search, then the neighbourhood search:
                                    // cycle_search.h, neighbourhood_search.h); 0: never
+  int threads = 1;                 // bnb: threads that evaluate the open nodes (>= 1); the result does not depend on it
+  int batchNodes = 8;              // bnb: open nodes taken and evaluated together per step, against one snapshot of
+                                   // the cut pool and the incumbent (>= 1; 1: one node at a time); the result
+                                   // depends on it, not on `threads`
   const std::atomic<bool>* cancel = nullptr;          // set to stop the solve (checked between steps)
   std::function<void(const SolverProgress&)> progress; // called now and then from the solving thread
   bool recordSteps = false;        // keep a SolverStep per examined selection
