@@ -16,6 +16,12 @@
 // (a "generator") stands for the not yet evaluated children of one branching and yields them one at a time in the
 // order of their lower bounds. The heap order is (bound, creation order): deterministic. The searches for better
 // incumbents run on a helper thread between fixed node counts (search_slices.h).
+//
+// Batches: each step takes the SolverOptions::batchNodes least open entries and evaluates them (bnb_worker.h) on
+// SolverOptions::threads threads against one frozen view of the tree: the cut pool, the incumbent and the least
+// entry left in the heap. Their outcomes are merged in the order they were taken: cuts pooled, entries pushed, a
+// valid selection taken as the optimum only when no open entry comes before it (else it is an incumbent and goes
+// back to the heap). What a batch gives depends on the batch size, never on the threads.
 #include <algorithm>
 #include <cstdint>
 #include <memory>
@@ -24,23 +30,19 @@
 
 #include "algo/core/error.h"
 #include "algo/solve/bnb_nodes.h"
-#include "algo/solve/fixing_propagation.h"
-#include "algo/solve/matching.h"
+#include "algo/solve/bnb_worker.h"
 #include "algo/solve/relaxation.h"
 #include "algo/solve/search_slices.h"
 #include "algo/solve/solver.h"
 #include "algo/solve/solver_internal.h"
+#include "algo/solve/work_team.h"
 
 namespace ql {
 namespace detail {
 namespace {
 
-constexpr int64_t kInf = INT64_MAX / 4;
 constexpr int64_t kNeighbourhoodChecks = 48; // oracle calls per slice of the neighbourhood search (about)
 constexpr int64_t kClosureBudgetBytes = int64_t(128) << 20; // fixing closures kept alive at once (about)
-
-// ceil(x / 4): reduced costs are scaled by 4.
-int64_t quarterUp(int64_t x) { return x >= 0 ? (x + 3) / 4 : -(-x / 4); }
 
 enum class Stop { None, Cancel, Time, Nodes, Memory };
 
@@ -48,8 +50,12 @@ class BranchAndBound {
 public:
   BranchAndBound(const LayoutProblem& problem, const SelectionOracle& oracle, const SolverOptions& options)
       : problem_(problem), oracle_(oracle), options_(options), control_(options), n_(int(problem.candidates.size())),
-        pool_(n_), relaxation_(problem.numPorts, problem.candidates), fix_(problem, pool_, kClosureBudgetBytes),
-        member_(n_, 0), altOf_(n_, kInf), portMark_(problem.numPorts, -1) {}
+        pool_(n_), states_(problem.numPorts), batch_(std::max(1, options.batchNodes)),
+        team_(std::max(1, std::min(options.threads, batch_))) {
+    for (int t = 0; t < team_.size(); ++t)
+      workers_.push_back(
+          std::make_unique<NodeWorker>(problem, oracle, options, pool_, closureBytes_, kClosureBudgetBytes));
+  }
 
   SolverResult run();
 
@@ -60,21 +66,16 @@ private:
   SolveControl control_;
   const int n_;
   CutPool pool_;
-  MatchingRelaxation relaxation_;
   SolverResult result_;
   std::vector<Node> heap_;
   int64_t nextOrder_ = 0;
-  FixingPropagation fix_;                // the fixings of the node being handled
-  std::vector<char> member_;             // per candidate: in the selection being looked at
-  std::vector<int64_t> rc4_;             // reduced costs x 4 of the last relaxation
-  int64_t rcOwner_ = -1;                 // order of the node whose relaxation rc4_ holds
-  std::vector<int64_t> altOf_;           // per candidate: its `alt` in the selection being looked at
-  std::vector<int64_t> portMark_;        // scratch: ports of the cuts counted in a bound
-  std::vector<int> violated_;            // violatedCuts(): the last answer, for the node of order violatedOrder_
-  int64_t violatedOrder_ = -1;           // ... and a pool of violatedPool_ cuts
-  size_t violatedPool_ = 0;
+  std::shared_ptr<std::atomic<int64_t>> closureBytes_ = std::make_shared<std::atomic<int64_t>>(0);
+  WarmStateRing states_;                      // relaxation states of evaluated nodes, for their children
+  std::shared_ptr<const WarmState> rootState_; // where a child starts when its parent's state was dropped
+  const int batch_;
+  WorkTeam team_;
+  std::vector<std::unique_ptr<NodeWorker>> workers_; // one per thread of the team
   int64_t oddGapSum_ = 0, oddGapSamples_ = 0; // integral minus fractional optimum, over the nodes that had both
-  int64_t markStamp_ = 0;
   bool haveIncumbent_ = false;
   std::vector<int> incumbent_;
   int64_t incumbentEnergy_ = 0;
@@ -88,7 +89,7 @@ private:
   std::vector<SelectionCut> unsent_;             // these (pooled by the tree while the last slice ran)
   int64_t treeChecks_ = 0, treeChecksAtSlice_ = 0; // oracle calls of the tree itself: all, and at the last slice
 
-  int64_t openBytes_ = 0; // bytes of the heap entries (their kept fixings are counted by fix_)
+  int64_t openBytes_ = 0; // bytes of the heap entries (their kept fixings are counted in closureBytes_)
 
   void push(Node node) {
     openBytes_ += entryBytes(node);
@@ -114,373 +115,95 @@ private:
   }
   // True when the open entries and the kept fixings pass the memory limit.
   bool overMemory() const {
-    return options_.memoryLimitMB >= 0 && openBytes_ + fix_.closureBytes() > (options_.memoryLimitMB << 20);
+    return options_.memoryLimitMB >= 0 && openBytes_ + closureBytes_->load() > (options_.memoryLimitMB << 20);
   }
-  // Marks a node's matching in member_ and altOf_; unmark undoes it.
-  void mark(const Node& node);
-  void unmark(const Node& node);
-  // Minimum-weight perfect matching under fix_ (its reduced costs in rc4_); with `mode` AllowFractional it
-  // may be the fractional optimum instead (relaxation.h).
-  MatchingResult relax(MatchingRelaxation::Mode mode = MatchingRelaxation::Mode::Warm);
-  // Makes an evaluated node from the last relaxation; false when a violated pooled cut cannot be broken under
-  // the fixings (no valid selection below the node).
-  // With `again`, node is re-evaluated from the integral relaxation of its fractional one: it keeps its order and
-  // closure.
-  bool evaluate(MatchingResult r, std::shared_ptr<const FixLink> fix, Node& node, bool again = false);
-  // For a node about to be examined: a fractional one that no pooled cut rejects gets its integral relaxation now.
-  // True when it is to be examined now; false when it was pushed back (its bound rose) or nothing is below it.
-  bool settleFractional(Node& node);
-  // The pooled cuts that a node's matching (marked in member_) violates; kept for the next call about the same
-  // node while the pool has not grown (evaluate, settleFractional and examine ask in turn).
-  const std::vector<int>& violatedCuts(const Node& node);
-  // The node's bound puts it after another open entry or beyond what is still sought.
-  bool comesLater(const Node& node) const;
-  // Examines an evaluated node's matching: pool, oracle, then ties or branching. Returns the branching made
-  // (null when none).
-  std::shared_ptr<Branching> examine(const Node& node);
+  // The least open entry's bound is beyond what is still sought: nothing open can be better.
+  bool beyondSought(const Node& top) const {
+    return (optimal_ && top.bound > optimum_) || (!optimal_ && haveIncumbent_ && top.bound > incumbentEnergy_);
+  }
+  // The tree as the workers see it while a batch is evaluated.
+  TreeView view() const;
+  // Merges the outcome of one batch entry; `next` is the batch's next entry as it was taken (null: none). False
+  // when the search is over (the ties are full).
+  bool merge(EntryOutcome& outcome, const Node* next);
+  // A valid selection found by the tree: the optimum (or a tie) when nothing open comes before it.
+  void mergeValid(EntryOutcome& outcome, const Node* next);
   // Takes the running slice's report of the searches (merge) and starts the next slice (search_slices.h).
   void improveIncumbent();
   // The report of a slice: its cuts pooled, its better layouts the incumbent (recorded as steps).
   void mergeSlice(SliceReport report);
-  // Evaluates the next child of a generator into `child` (false when infeasible); advances gen.next.
-  bool nextChild(Node& gen, Node& child);
-  // The children of a branching on (S, C) below `node`, with their lower bounds; `poolIndex` names the cut when it
-  // is pooled (-1 otherwise).
-  std::shared_ptr<Branching> plan(const Node& node, const std::vector<int>& S, const std::vector<int>& C,
-                                  int poolIndex);
-  // Pushes the generator of a planned branching (nothing when it has no children).
-  void push(std::shared_ptr<Branching> b);
-  // A generator heap entry for a planned branching (gen null when it has no children).
-  Node generator(std::shared_ptr<Branching> b);
-  // Branches on the violated cut with the fewest children (the first on ties).
-  std::shared_ptr<Branching> branchOnBest(const Node& node, const std::vector<const SelectionCut*>& cuts,
-                                          const std::vector<int>& poolIndex);
-  // Lawler-Murty on the whole selection, with the members named by `cuts` first.
-  std::shared_ptr<Branching> branchOnSelection(const Node& node, const std::vector<SelectionCut>& cuts);
   void reportProgress(bool force);
   void finish(Stop stop);
 };
 
-void BranchAndBound::mark(const Node& node) {
-  for (size_t i = 0; i < node.matching.size(); ++i) {
-    member_[node.matching[i]] = 1;
-    altOf_[node.matching[i]] = node.alt[i];
+TreeView BranchAndBound::view() const {
+  TreeView v;
+  v.states = &states_;
+  v.rootState = rootState_.get();
+  v.hasFront = !heap_.empty();
+  if (v.hasFront) {
+    v.frontBound = heap_.front().bound;
+    v.frontOrder = heap_.front().order;
   }
+  v.optimal = optimal_;
+  v.optimum = optimum_;
+  v.haveIncumbent = haveIncumbent_;
+  v.incumbentEnergy = incumbentEnergy_;
+  v.oddGapSum = oddGapSum_;
+  v.oddGapSamples = oddGapSamples_;
+  v.liveClosureBytes = closureBytes_->load();
+  return v;
 }
 
-void BranchAndBound::unmark(const Node& node) {
-  for (int id : node.matching) {
-    member_[id] = 0;
-    altOf_[id] = kInf;
-  }
-}
-
-MatchingResult BranchAndBound::relax(MatchingRelaxation::Mode mode) {
-  MatchingResult r = relaxation_.solve(fix_.state(), &rc4_, mode);
-  ++result_.relaxations;
-  rcOwner_ = -1;
-  return r;
-}
-
-bool BranchAndBound::evaluate(MatchingResult r, std::shared_ptr<const FixLink> fix, Node& node, bool again) {
-  const int64_t order = node.order;
-  std::shared_ptr<const Closure> closure = std::move(node.closure);
-  violatedOrder_ = -1; // `again` keeps the order with a new matching
-  node = Node();
-  node.weight = r.weight;
-  node.fractional = r.fractional;
-  node.base4 = r.fractional ? r.weight4 : 4 * r.weight;
-  node.order = again ? order : nextOrder_++;
-  if (again) node.closure = std::move(closure);
-  node.fix = std::move(fix);
-  node.matching = std::move(r.edges);
-  node.alt.resize(node.matching.size());
-  rcOwner_ = node.order;
-  if (!again) relaxation_.remember(node.order); // its children's relaxations start from this one's state
-  // To drop s = uv, a matching must cover u and v by other usable edges: one u-v edge, or one at each end.
-  for (size_t i = 0; i < node.matching.size(); ++i) {
-    const int s = node.matching[i];
-    const int u = problem_.candidates[s].a, v = problem_.candidates[s].b;
-    int64_t both = kInf, atU = kInf, atV = kInf;
-    for (int e : fix_.ofPort(u)) {
-      if (e == s || rc4_[e] < 0) continue;
-      const MatchingEdge& c = problem_.candidates[e];
-      if ((c.a == u ? c.b : c.a) == v)
-        both = std::min(both, rc4_[e]);
-      else
-        atU = std::min(atU, rc4_[e]);
-    }
-    for (int e : fix_.ofPort(v)) {
-      if (e == s || rc4_[e] < 0) continue;
-      const MatchingEdge& c = problem_.candidates[e];
-      if ((c.a == v ? c.b : c.a) != u) atV = std::min(atV, rc4_[e]);
-    }
-    node.alt[i] = std::min(both, atU >= kInf || atV >= kInf ? kInf : atU + atV);
-  }
-
-  // The violated pooled cuts: each must be broken; those whose ports are apart add their costs.
-  mark(node);
-  const std::vector<int>& violated = violatedCuts(node);
-  const int64_t stamp = markStamp_++;
-  bool breakable = true;
-  // Each violated cut's least breaking cost; a cut that cannot be broken leaves nothing below the node.
-  std::vector<BoundCut> costs;
-  costs.reserve(violated.size());
-  for (int k : violated) {
-    const SelectionCut& cut = pool_.cuts()[k];
-    int64_t cost = kInf;
-    for (int s : cut.S) cost = std::min(cost, altOf_[s]);
-    for (int c : cut.C)
-      if (rc4_[c] >= 0) cost = std::min(cost, rc4_[c]);
-    if (cost >= kInf) {
-      breakable = false;
-      break;
-    }
-    costs.push_back({k, cost});
-  }
-  // Count a set of pairwise apart cuts, dearest first (then in pool order: deterministic); an unbreakable cut
-  // leaves nothing to count.
-  if (!breakable) costs.clear();
-  std::stable_sort(costs.begin(), costs.end(), [](const BoundCut& x, const BoundCut& y) { return x.cost4 > y.cost4; });
-  for (const BoundCut& bc : costs) {
-    if (bc.cost4 == 0) break; // the rest add nothing and would only block others
-    const SelectionCut& cut = pool_.cuts()[bc.cut];
-    bool apart = true;
-    auto visit = [&](int port) {
-      if (portMark_[port] == stamp) apart = false;
-      for (int e : fix_.ofPort(port)) {
-        if (rc4_[e] < 0) continue;
-        const MatchingEdge& c = problem_.candidates[e];
-        if (portMark_[c.a == port ? c.b : c.a] == stamp) apart = false;
-      }
-    };
-    for (int id : cut.S) visit(problem_.candidates[id].a), visit(problem_.candidates[id].b);
-    for (int id : cut.C) visit(problem_.candidates[id].a), visit(problem_.candidates[id].b);
-    if (!apart) continue;
-    for (auto* ids : {&cut.S, &cut.C})
-      for (int id : *ids) portMark_[problem_.candidates[id].a] = portMark_[problem_.candidates[id].b] = stamp;
-    node.boundCuts.push_back(bc);
-    node.boundCuts4 += bc.cost4;
-  }
-  unmark(node);
-  node.bound = quarterUp(node.base4 + node.boundCuts4);
-  return breakable;
-}
-
-std::shared_ptr<Branching> BranchAndBound::plan(const Node& node, const std::vector<int>& S, const std::vector<int>& C,
-                                                int poolIndex) {
-  auto b = std::make_shared<Branching>();
-  b->parent = node.fix;
-  b->parentOrder = node.order;
-  // The node's own closure when it is still what fix_ holds (nothing implied or pooled since); else a new one.
-  const bool current = node.closure && node.closure->poolSize == fix_.propagatedPool() &&
-                       node.closure->fixed.size() == fix_.fixedCount();
-  b->parentClosure = current ? node.closure : fix_.snapshot();
-  auto freeS = std::make_shared<std::vector<int>>();
-  auto freeC = std::make_shared<std::vector<int>>();
-  for (int s : S)
-    if (fix_[s] != 1) freeS->push_back(s);
-  for (int c : C)
-    if (fix_[c] != 2) freeC->push_back(c);
-  // Lower bounds of the children: the node's own bound, or better W + the child's breaking cost + the costs of
-  // the node's other bound cuts (when this cut is one of them, the others lie apart from it).
-  int64_t others4 = 0;
-  for (const BoundCut& bc : node.boundCuts)
-    if (bc.cut == poolIndex) others4 = node.boundCuts4 - bc.cost4;
-  const bool fresh = rcOwner_ == node.order;
-  auto lowerBound = [&](int64_t cost4) { return std::max(node.bound, quarterUp(node.base4 + others4 + cost4)); };
-  for (int t = 0; t < int(freeS->size()); ++t) {
-    const int64_t alt = altOf_[(*freeS)[t]];
-    if (alt >= kInf) continue; // the member's ends cannot be covered otherwise: no matching
-    b->queue.emplace_back(lowerBound(alt), t);
-  }
-  for (int j = 0; j < int(freeC->size()); ++j) {
-    const int64_t rc = fresh ? rc4_[(*freeC)[j]] : 0;
-    if (rc < 0) continue; // unusable under the fixings
-    b->queue.emplace_back(lowerBound(rc), int(freeS->size()) + j);
-  }
-  std::sort(b->queue.begin(), b->queue.end());
-  b->S = std::move(freeS);
-  b->C = std::move(freeC);
-  return b;
-}
-
-Node BranchAndBound::generator(std::shared_ptr<Branching> b) {
-  Node gen;
-  if (!b || b->queue.empty()) return gen; // every matching of the node violates the cut: nothing is left
-  gen.bound = b->queue.front().first;
-  gen.order = nextOrder_++;
-  gen.gen = std::move(b);
-  return gen;
-}
-
-void BranchAndBound::push(std::shared_ptr<Branching> b) {
-  Node gen = generator(std::move(b));
-  if (gen.gen) push(std::move(gen));
-}
-
-std::shared_ptr<Branching> BranchAndBound::branchOnBest(const Node& node,
-                                                        const std::vector<const SelectionCut*>& cuts,
-                                                        const std::vector<int>& poolIndex) {
-  // The fewest children (members not yet fixed), the first on ties.
-  size_t best = 0;
-  int bestCost = 0;
-  for (size_t i = 0; i < cuts.size(); ++i) {
-    int cost = 0;
-    for (int s : cuts[i]->S) cost += fix_[s] != 1;
-    for (int c : cuts[i]->C) cost += fix_[c] != 2;
-    if (i == 0 || cost < bestCost) {
-      best = i;
-      bestCost = cost;
-    }
-  }
-  return plan(node, cuts[best]->S, cuts[best]->C, poolIndex[best]);
-}
-
-std::shared_ptr<Branching> BranchAndBound::branchOnSelection(const Node& node,
-                                                             const std::vector<SelectionCut>& cuts) {
-  std::vector<int> ordered;
-  std::vector<char> taken(n_, 0);
-  for (const SelectionCut& cut : cuts)
-    for (int s : cut.S)
-      if (member_[s] && !taken[s]) {
-        taken[s] = 1;
-        ordered.push_back(s);
-      }
-  for (int s : node.matching)
-    if (!taken[s]) ordered.push_back(s);
-  return plan(node, ordered, {}, -1);
-}
-
-const std::vector<int>& BranchAndBound::violatedCuts(const Node& node) {
-  if (violatedOrder_ != node.order || violatedPool_ != pool_.cuts().size()) {
-    violated_ = pool_.violated(node.matching, member_);
-    violatedOrder_ = node.order;
-    violatedPool_ = pool_.cuts().size();
-  }
-  return violated_;
-}
-
-bool BranchAndBound::comesLater(const Node& node) const {
-  return (!heap_.empty() && ComesAfter()(node, heap_.front())) || (optimal_ && node.bound > optimum_) ||
-         (!optimal_ && haveIncumbent_ && node.bound > incumbentEnergy_);
-}
-
-bool BranchAndBound::settleFractional(Node& node) {
-  if (!node.fractional) return true;
-  // A pooled cut that the support violates is branched on as for a matching: every child excludes the fractional
-  // optimum. Near the energy sought (within twice the mean gap between the integral and the fractional optimum
-  // seen so far), the integral bound is computed as well: it may settle the node outright.
-  mark(node);
-  const bool rejected = !violatedCuts(node).empty();
-  unmark(node);
-  const int64_t sought = optimal_ ? optimum_ : haveIncumbent_ ? incumbentEnergy_ : kInf;
-  const bool near = oddGapSamples_ > 0 && node.bound + 2 * oddGapSum_ / oddGapSamples_ >= sought;
-  if (rejected && !near) return true;
-  // fix_ holds the node's fixings: its integral optimum now.
-  const int64_t before = node.bound; // stays valid: it may hold its generator's bound
-  MatchingResult r = relax(MatchingRelaxation::Mode::Integral);
-  const int64_t base4 = node.base4;
-  if (!r.feasible || !evaluate(std::move(r), node.fix, node, true)) return false;
-  oddGapSum_ += quarterUp(node.base4 - base4);
-  ++oddGapSamples_;
-  node.bound = std::max(node.bound, before);
-  if (comesLater(node)) {
-    push(std::move(node));
-    return false;
+bool BranchAndBound::merge(EntryOutcome& o, const Node* next) {
+  for (auto& [key, state] : o.states) states_.keep(key, std::move(state));
+  for (SelectionCut& cut : o.cuts) pool_.add(std::move(cut));
+  for (SolverStep& step : o.steps) recordStep(options_, result_, std::move(step));
+  result_.relaxations += o.relaxations;
+  result_.validityChecks += o.validityChecks;
+  treeChecks_ += o.validityChecks;
+  if (!optimal_) result_.M += o.validityChecks;
+  oddGapSum_ += o.oddGapSum;
+  oddGapSamples_ += o.oddGapSamples;
+  if (o.counted) ++result_.nodes;
+  for (Node& node : o.pushes) push(std::move(node));
+  if (o.valid) mergeValid(o, next);
+  if (tiesFull_) return false;
+  if (o.examinedEntry && !optimal_ && searches_ && !searchesDone_ && result_.nodes >= nextSearch_) {
+    nextSearch_ = result_.nodes + options_.improveEvery;
+    improveIncumbent();
   }
   return true;
 }
 
-std::shared_ptr<Branching> BranchAndBound::examine(const Node& node) {
-  const std::vector<int>& sel = node.matching;
-  mark(node);
-  struct Unmark {
-    BranchAndBound& b;
-    const Node& n;
-    ~Unmark() { b.unmark(n); }
-  } unmarkLater{*this, node};
-
-  SolverStep step;
-  step.bound = node.weight;
-  if (options_.recordSteps) step.selection = sel;
-  step.fractional = node.fractional;
-
-  // A pooled cut rejects the matching without asking the oracle.
-  const std::vector<int>& violated = violatedCuts(node);
-  if (!violated.empty()) {
-    std::vector<const SelectionCut*> cuts;
-    for (int k : violated) cuts.push_back(&pool_.cuts()[k]);
-    step.fromPool = true;
-    step.cuts = {pool_.cuts()[violated.front()]};
-    recordStep(options_, result_, std::move(step));
-    return branchOnBest(node, cuts, violated);
-  }
-
-  QL_ASSERT(!node.fractional, "the oracle asked about a fractional relaxation");
-  SelectionCheck check = oracle_(sel);
-  ++result_.validityChecks;
-  ++treeChecks_;
-  if (!optimal_) ++result_.M;
-  step.valid = check.valid;
-  step.cuts = check.cuts;
-  recordStep(options_, result_, std::move(step));
-
-  if (check.valid) {
-    QL_ASSERT(node.bound == node.weight, "a valid selection violates a pooled cut");
-    if (!optimal_) {
-      optimal_ = true;
-      optimum_ = node.weight;
-    }
-    QL_ASSERT(node.weight == optimum_, "a tie with a different energy");
-    result_.ties.push_back(sel);
-    if (int(result_.ties.size()) >= options_.maxTies) {
-      tiesFull_ = true;
-      return nullptr;
-    }
-    return branchOnSelection(node, {});
-  }
-
-  // Pool the oracle's cuts; branch on the best violated one.
-  std::vector<SelectionCut> normalized;
-  normalized.reserve(check.cuts.size());
-  for (const SelectionCut& raw : check.cuts) {
-    SelectionCut cut = raw;
-    for (int id : cut.S) QL_ASSERT(id >= 0 && id < n_, "oracle cut names candidate " + std::to_string(id));
-    for (int id : cut.C) QL_ASSERT(id >= 0 && id < n_, "oracle cut names candidate " + std::to_string(id));
-    if (!normalizeCut(cut)) continue;
-    pool_.add(cut);
-    normalized.push_back(std::move(cut));
-  }
-  std::vector<const SelectionCut*> cuts;
-  for (const SelectionCut& cut : normalized)
-    if (violates(cut, member_)) cuts.push_back(&cut);
-  if (!cuts.empty()) return branchOnBest(node, cuts, std::vector<int>(cuts.size(), -1));
-  return branchOnSelection(node, normalized);
-}
-
-bool BranchAndBound::nextChild(Node& gen, Node& child) {
-  const Branching& b = *gen.gen;
-  const int64_t lowerBound = b.queue[gen.next].first;
-  auto link = b.child(b.queue[gen.next].second);
-  ++gen.next;
-  if (gen.next < int(b.queue.size())) gen.bound = b.queue[gen.next].first;
-  if (b.parentClosure) {
-    if (!fix_.loadClosure(*b.parentClosure, link.get())) return false;
-    if (!fix_.propagate(b.parentClosure->fixed.size(), b.parentClosure->poolSize)) return false;
+void BranchAndBound::mergeValid(EntryOutcome& o, const Node* next) {
+  Node& node = o.examined;
+  if (optimal_) {
+    if (node.weight > optimum_) return; // found in the batch that proved a cheaper optimum: no tie
   } else {
-    fix_.loadFixings(link.get());
-    if (!fix_.propagate()) return false;
+    // Best first, a valid selection is optimal when no open entry comes before it: none in the heap, none of the
+    // batch's entries still to merge (they were taken in heap order: `next` is the least of them).
+    const bool first = (heap_.empty() || !ComesAfter()(node, heap_.front())) && (!next || !ComesAfter()(node, *next));
+    if (!first) {
+      if (!haveIncumbent_ || node.weight < incumbentEnergy_) {
+        haveIncumbent_ = true;
+        incumbent_ = node.matching;
+        incumbentEnergy_ = node.weight;
+      }
+      push(std::move(node)); // examined again when its turn comes
+      return;
+    }
+    optimal_ = true;
+    optimum_ = node.weight;
   }
-  relaxation_.startFrom(b.parentOrder);
-  MatchingResult r = relax(MatchingRelaxation::Mode::AllowFractional);
-  if (!r.feasible || !evaluate(std::move(r), std::move(link), child)) return false;
-  child.closure = fix_.snapshot();
-  // The child's valid selections also lie below the generator: its bound is at least the generator's.
-  child.bound = std::max(child.bound, lowerBound);
-  return true;
+  QL_ASSERT(node.weight == optimum_, "a tie with a different energy");
+  result_.ties.push_back(node.matching);
+  if (int(result_.ties.size()) >= options_.maxTies) {
+    tiesFull_ = true;
+    return;
+  }
+  if (o.tieGenerator.gen) push(std::move(o.tieGenerator));
 }
-
 
 void BranchAndBound::improveIncumbent() {
   if (searches_->running()) mergeSlice(searches_->take());
@@ -565,31 +288,30 @@ SolverResult BranchAndBound::run() {
     }
   }
 
-  fix_.loadFixings(root.get());
-  MatchingResult r = relax();
-  if (!r.feasible) {
+  Node rootNode;
+  EntryOutcome rootOutcome;
+  bool noMatching = false;
+  const bool rootFeasible = workers_[0]->evaluateRoot(root, nextOrder_++, rootNode, rootOutcome, noMatching);
+  result_.relaxations += rootOutcome.relaxations;
+  if (noMatching) {
     result_.status = SolverStatus::Infeasible;
     result_.failure = "no perfect matching of the " + std::to_string(problem_.numPorts) + " ports by the " +
                       std::to_string(n_) + " candidates with " + fixingsText(options_);
     result_.cutPool = pool_.cuts();
     return std::move(result_);
   }
-  // What the fixings and the pooled cuts imply, then the root relaxation under it.
-  Node rootNode;
-  if (fix_.propagate()) {
-    r = relax(MatchingRelaxation::Mode::AllowFractional);
-    if (r.feasible && evaluate(std::move(r), root, rootNode)) {
-      rootNode.closure = fix_.snapshot();
-      push(std::move(rootNode));
-    }
+  if (rootFeasible) {
+    rootState_ = rootOutcome.states.front().second;
+    states_.keep(rootOutcome.states.front().first, rootState_);
+    push(std::move(rootNode));
   }
   reportProgress(true);
 
   Stop stop = Stop::None;
+  std::vector<Node> batch;
+  std::vector<EntryOutcome> outcomes;
   while (!heap_.empty() && !tiesFull_) {
-    const Node& top = heap_.front();
-    if (optimal_ && top.bound > optimum_) break;
-    if (!optimal_ && haveIncumbent_ && top.bound > incumbentEnergy_) break;
+    if (beyondSought(heap_.front())) break;
     if (control_.cancelled()) {
       stop = Stop::Cancel;
       break;
@@ -606,45 +328,33 @@ SolverResult BranchAndBound::run() {
       stop = Stop::Memory;
       break;
     }
-    Node node = pop();
-    Node ready; // an evaluated node to examine now
-    if (node.gen) {
-      // Yield the generator's next child and evaluate it.
-      Node child;
-      const bool feasible = nextChild(node, child);
-      if (node.next < int(node.gen->queue.size())) push(std::move(node));
-      if (!feasible) {
-        ++result_.nodes;
-        continue;
+    // The batch: the least open entries, no more than the node limit leaves, none beyond what is sought.
+    const int64_t room = options_.nodeLimit >= 0 ? options_.nodeLimit - result_.nodes : batch_;
+    batch.clear();
+    do
+      batch.push_back(pop());
+    while (int64_t(batch.size()) < std::min<int64_t>(batch_, room) && !heap_.empty() && !beyondSought(heap_.front()));
+    std::vector<std::pair<int64_t, int64_t>> taken; // (bound, order) of each entry as it was taken
+    for (const Node& node : batch) taken.emplace_back(node.bound, node.order);
+    const TreeView frozen = view();
+    const int64_t firstOrder = nextOrder_;
+    nextOrder_ += kOrdersPerEntry * int64_t(batch.size());
+    outcomes.clear();
+    outcomes.resize(batch.size());
+    team_.run(int(batch.size()), [&](int i, int thread) {
+      outcomes[i] = workers_[thread]->evaluateEntry(std::move(batch[i]), frozen, firstOrder + kOrdersPerEntry * i);
+    });
+    for (size_t i = 0; i < outcomes.size(); ++i) {
+      // Once an optimum is proven, entries taken beyond it would not have been looked at.
+      if (optimal_ && taken[i].first > optimum_) continue;
+      Node next;
+      if (i + 1 < taken.size()) {
+        next.bound = taken[i + 1].first;
+        next.order = taken[i + 1].second;
       }
-      if (comesLater(child)) {
-        push(std::move(child));
-        continue;
-      }
-      ready = std::move(child);
-    } else {
-      // Cuts pooled since the node was evaluated may leave nothing below it.
-      bool feasible;
-      if (node.closure) {
-        fix_.loadClosure(*node.closure, nullptr);
-        feasible = fix_.propagate(fix_.fixedCount(), node.closure->poolSize);
-      } else {
-        fix_.loadFixings(node.fix.get());
-        feasible = fix_.propagate();
-      }
-      if (!feasible) {
-        ++result_.nodes;
-        continue;
-      }
-      ready = std::move(node);
+      if (!merge(outcomes[i], i + 1 < taken.size() ? &next : nullptr)) break;
     }
-    ++result_.nodes;
-    if (!settleFractional(ready)) continue;
-    push(examine(ready));
-    if (!optimal_ && searches_ && !searchesDone_ && result_.nodes >= nextSearch_) {
-      nextSearch_ = result_.nodes + options_.improveEvery;
-      improveIncumbent();
-    }
+    outcomes.clear(); // entries not merged (the ties are full) die here, on this thread
     reportProgress(false);
   }
   if (searches_ && searches_->running()) mergeSlice(searches_->take()); // its better layout counts at a limit

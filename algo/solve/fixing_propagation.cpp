@@ -1,15 +1,18 @@
 #include "algo/solve/fixing_propagation.h"
 
 #include <string>
+#include <utility>
 
 #include "algo/core/error.h"
 
 namespace ql {
 namespace detail {
 
-FixingPropagation::FixingPropagation(const LayoutProblem& problem, const CutPool& pool, int64_t closureBudgetBytes)
+FixingPropagation::FixingPropagation(const LayoutProblem& problem, const CutPool& pool, int64_t closureBudgetBytes,
+                                     std::shared_ptr<std::atomic<int64_t>> closureBytes)
     : problem_(problem), pool_(pool), closureBudgetBytes_(closureBudgetBytes), state_(problem.candidates.size(), 0),
-      ofPort_(problem.numPorts), freeAt_(problem.numPorts, 0), inAt_(problem.numPorts, 0) {
+      ofPort_(problem.numPorts), closureBytes_(std::move(closureBytes)), freeAt_(problem.numPorts, 0),
+      inAt_(problem.numPorts, 0) {
   for (int id = 0; id < int(problem.candidates.size()); ++id) {
     ofPort_[problem.candidates[id].a].push_back(id);
     ofPort_[problem.candidates[id].b].push_back(id);
@@ -52,12 +55,14 @@ void FixingPropagation::imply(int id, char v) {
 
 std::shared_ptr<const Closure> FixingPropagation::snapshot() {
   const int64_t size = int64_t(sizeof(Closure) + touched_.size() * sizeof(int32_t));
-  if (*closureBytes_ + size > closureBudgetBytes_) return nullptr;
+  const int64_t live = gateBase_ >= 0 ? gateBase_ + gateOwn_ : closureBytes_->load();
+  if (live + size > closureBudgetBytes_) return nullptr;
   auto c = std::make_shared<Closure>();
   c->fixed.reserve(touched_.size());
   for (int id : touched_) c->fixed.push_back(2 * id + (state_[id] == 2));
   c->poolSize = propagatedPool_;
   *closureBytes_ += c->size();
+  gateOwn_ += c->size();
   c->bytes = closureBytes_;
   return c;
 }

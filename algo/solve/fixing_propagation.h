@@ -2,6 +2,7 @@
 // Per candidate a state (free, in, out) with, per port, how many candidates are still free or in; propagation
 // adds what the fixings and the pooled cuts force; a closure keeps the result for a node's children.
 #pragma once
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -26,11 +27,11 @@ struct FixLink {
 // Every fixing of a node after propagation (explicit and implied; 2 id + 1 for out, 2 id for in), found with the
 // first `poolSize` pooled cuts. A child starts from its parent's closure and propagates only its own fixings and
 // the cuts pooled since, instead of its whole chain of fixings through every cut again. The live closures' bytes
-// are counted in *bytes (FixingPropagation keeps them under its budget).
+// are counted in *bytes (FixingPropagation keeps them under its budget); a closure may die on any thread.
 struct Closure {
   std::vector<int32_t> fixed;
   int poolSize = 0;
-  std::shared_ptr<int64_t> bytes;
+  std::shared_ptr<std::atomic<int64_t>> bytes;
   int64_t size() const { return int64_t(sizeof(Closure) + fixed.capacity() * sizeof(int32_t)); }
   ~Closure() {
     if (bytes) *bytes -= size();
@@ -39,8 +40,10 @@ struct Closure {
 
 class FixingPropagation {
 public:
-  // The live closures are kept under `closureBudgetBytes` (snapshot() returns null beyond it).
-  FixingPropagation(const LayoutProblem& problem, const CutPool& pool, int64_t closureBudgetBytes);
+  // The live closures are kept under `closureBudgetBytes` (snapshot() returns null beyond it); `closureBytes`
+  // counts them, and may be shared by the propagations of several threads.
+  FixingPropagation(const LayoutProblem& problem, const CutPool& pool, int64_t closureBudgetBytes,
+                    std::shared_ptr<std::atomic<int64_t>> closureBytes);
 
   // Per candidate: 0 free, 1 in, 2 out (for the node being handled).
   const std::vector<char>& state() const { return state_; }
@@ -52,7 +55,13 @@ public:
   // The candidates at a port.
   const std::vector<int>& ofPort(int port) const { return ofPort_[port]; }
   // Bytes of the live closures.
-  int64_t closureBytes() const { return *closureBytes_; }
+  int64_t closureBytes() const { return closureBytes_->load(); }
+  // From now on snapshot() decides by `liveBytes` (the live closures' bytes when a batch of nodes started) plus
+  // the closures it made since, not by the shared count, which other threads change meanwhile.
+  void startItem(int64_t liveBytes) {
+    gateBase_ = liveBytes;
+    gateOwn_ = 0;
+  }
 
   // Sets the state from a chain of fixings.
   void loadFixings(const FixLink* link);
@@ -83,7 +92,8 @@ private:
   std::vector<std::vector<int>> ofPort_; // port -> candidate ids
   std::vector<int> implied_;             // scratch: queue of propagate()
   int propagatedPool_ = 0;
-  std::shared_ptr<int64_t> closureBytes_ = std::make_shared<int64_t>(0); // bytes of the live closures
+  std::shared_ptr<std::atomic<int64_t>> closureBytes_; // bytes of the live closures
+  int64_t gateBase_ = -1, gateOwn_ = 0;                 // startItem(); gateBase_ < 0: decide by closureBytes_
   std::vector<int> freeAt_, inAt_;       // per port: candidates with state 0 / 1
 };
 

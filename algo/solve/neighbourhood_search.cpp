@@ -100,6 +100,7 @@ NeighbourhoodResult NeighbourhoodSearch::run(const std::vector<int>& incumbent, 
   }
   sub.incumbent = incumbent;
   sub.improveEvery = 0; // no searches inside the search
+  sub.batchNodes = 1;   // one node at a time: a sub-solve is small
   sub.cancel = options_.cancel;
   const size_t given = sub.initialCuts.size();
   SolverResult r = solveBranchAndBound(problem_, oracle, sub);

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <string>
-#include <unordered_map>
 
 #include <lemon/matching.h>
 #include <lemon/smart_graph.h>
@@ -49,10 +48,6 @@ struct MatchingRelaxation::Impl {
   std::vector<char> usableEdge;      // scratch: the edges the fixings leave usable
   Stats stats;
   // Kept states: a ring of snapshots, and the slot of each key.
-  std::vector<WarmFractionalMatching::Snapshot> ring;
-  std::vector<int64_t> ringKey;
-  std::unordered_map<int64_t, int> slotOf;
-  size_t ringNext = 0;
 
   Impl(int n, const std::vector<MatchingEdge>& e) : numNodes(n), edges(e), warm(n, e) {
     int64_t total = 0;
@@ -80,32 +75,38 @@ MatchingRelaxation::MatchingRelaxation(int numNodes, const std::vector<MatchingE
 
 MatchingRelaxation::~MatchingRelaxation() = default;
 
-void MatchingRelaxation::remember(int64_t key) {
-  Impl& d = *impl_;
-  // About 64 MB of snapshots at most (20 bytes per node each), at least 16 and at most 65536 of them; the ring
-  // grows as it is used (a small solve allocates little).
-  const size_t perSnapshot = 20 * size_t(std::max(1, d.numNodes));
-  const size_t capacity = std::max<size_t>(16, std::min<size_t>(65536, (size_t(64) << 20) / perSnapshot));
-  size_t slot;
-  if (d.ring.size() < capacity) {
-    slot = d.ring.size();
-    d.ring.emplace_back();
-    d.ringKey.push_back(-1);
-  } else {
-    slot = d.ringNext;
-    d.ringNext = (d.ringNext + 1) % capacity;
-    d.slotOf.erase(d.ringKey[slot]);
-  }
-  d.warm.save(d.ring[slot]);
-  d.ringKey[slot] = key;
-  d.slotOf[key] = int(slot);
+std::shared_ptr<const WarmState> MatchingRelaxation::state() const {
+  auto out = std::make_shared<WarmState>();
+  impl_->warm.save(*out);
+  return out;
 }
 
-void MatchingRelaxation::startFrom(int64_t key) {
-  Impl& d = *impl_;
-  auto it = d.slotOf.find(key);
-  if (it != d.slotOf.end()) d.warm.load(d.ring[it->second]);
-  else ++d.stats.misses;
+void MatchingRelaxation::startFrom(const WarmState& state) { impl_->warm.load(state); }
+
+WarmStateRing::WarmStateRing(int numNodes) {
+  const size_t perState = 20 * size_t(std::max(1, numNodes));
+  capacity_ = std::max<size_t>(16, std::min<size_t>(65536, (size_t(64) << 20) / perState));
+}
+
+void WarmStateRing::keep(int64_t key, std::shared_ptr<const WarmState> state) {
+  size_t slot;
+  if (ring_.size() < capacity_) {
+    slot = ring_.size();
+    ring_.emplace_back();
+    ringKey_.push_back(-1);
+  } else {
+    slot = next_;
+    next_ = (next_ + 1) % capacity_;
+    slotOf_.erase(ringKey_[slot]);
+  }
+  ring_[slot] = std::move(state);
+  ringKey_[slot] = key;
+  slotOf_[key] = int(slot);
+}
+
+const WarmState* WarmStateRing::find(int64_t key) const {
+  auto it = slotOf_.find(key);
+  return it == slotOf_.end() ? nullptr : ring_[it->second].get();
 }
 
 MatchingRelaxation::Stats MatchingRelaxation::stats() const {

@@ -2,11 +2,15 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include "algo/solve/matching.h"
+#include "algo/solve/matching_warm.h"
 
 namespace ql {
+
+using WarmState = WarmFractionalMatching::Snapshot;
 
 // The same relaxation solved again and again on one graph under changing fixings. Each solve first asks the warm
 // fractional matching (matching_warm.h), started from the state of the last solve or of a remembered one (a
@@ -33,11 +37,11 @@ public:
   MatchingResult solve(const std::vector<char>& fixState, std::vector<int64_t>* reducedCost4,
                        Mode mode = Mode::Warm);
 
-  // Keeps the state of the last solve under `key` (up to about 64 MB of them, the oldest dropped first); startFrom
-  // makes the next solve start from the state kept under `key`, when it is still kept. Only speed depends on it:
-  // the weight and feasibility of a solve do not (which optimal matching comes out may).
-  void remember(int64_t key);
-  void startFrom(int64_t key);
+  // The state of the last solve (the warm matching's), to start later solves from; startFrom makes the next
+  // solve start from `state`. Only speed depends on it: the weight and feasibility of a solve do not (which
+  // optimal matching comes out may). A solve is a function of the state it starts from and its fixings.
+  std::shared_ptr<const WarmState> state() const;
+  void startFrom(const WarmState& state);
 
   // How the solves were answered: by the warm fractional matching (integral, or no perfect matching at all), by
   // its fractional optimum (AllowFractional), or by LEMON's integral matching.
@@ -45,13 +49,29 @@ public:
     int64_t warm = 0, integral = 0;
     int64_t fractional = 0;    // AllowFractional solves answered by the fractional optimum
     int64_t augmentations = 0; // shortest augmenting paths of the warm matching
-    int64_t misses = 0;        // startFrom calls whose state had been dropped
   };
   Stats stats() const;
 
 private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+};
+
+// States of solves kept under keys (a branch-and-bound node's order), up to about 64 MB of them, the oldest
+// dropped first. keep() is for one thread; find() may be called from many while nothing is kept.
+class WarmStateRing {
+public:
+  explicit WarmStateRing(int numNodes);
+  void keep(int64_t key, std::shared_ptr<const WarmState> state);
+  // The state kept under `key`; null when it was never kept or has been dropped.
+  const WarmState* find(int64_t key) const;
+
+private:
+  size_t capacity_;
+  std::vector<std::shared_ptr<const WarmState>> ring_;
+  std::vector<int64_t> ringKey_;
+  std::unordered_map<int64_t, int> slotOf_;
+  size_t next_ = 0;
 };
 
 } // namespace ql

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -386,6 +387,7 @@ TEST(Matching, RelaxationStartedFromKeptStatesAgreesWithTheStatelessMatching) {
     const int m = std::uniform_int_distribution<int>(2 * n, 5 * n)(rng);
     auto edges = randomEdges(rng, n, m, 1000);
     ql::MatchingRelaxation relaxation(n, edges);
+    std::vector<std::shared_ptr<const ql::WarmState>> states;
     for (int round = 0; round < 30; ++round) {
       std::vector<char> fix(m, 0);
       for (auto& f : fix) {
@@ -398,9 +400,9 @@ TEST(Matching, RelaxationStartedFromKeptStatesAgreesWithTheStatelessMatching) {
         if (fix[i] == 2) allowed[i] = 0;
         if (fix[i] == 1) forced.push_back(i);
       }
-      if (round > 0) relaxation.startFrom(std::uniform_int_distribution<int>(0, round - 1)(rng));
+      if (round > 0) relaxation.startFrom(*states[std::uniform_int_distribution<int>(0, round - 1)(rng)]);
       auto r = relaxation.solve(fix, nullptr);
-      relaxation.remember(round);
+      states.push_back(relaxation.state());
       auto expected = ql::minWeightPerfectMatching(n, edges, &allowed, &forced);
       ++solves;
       ASSERT_EQ(r.feasible, expected.feasible) << "graph " << graph << " round " << round;
