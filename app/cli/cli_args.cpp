@@ -1,8 +1,10 @@
 #include "app/cli/cli_args.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <thread>
 
 #include "algo/core/decimal.h"
 
@@ -73,6 +75,31 @@ double timeLimitOption(const ParsedArgs& args) {
 int64_t nodeLimitOption(const ParsedArgs& args) {
   if (!args.has("node-limit")) return -1;
   return parseInteger("node-limit", args.get("node-limit"), 1, 4000000000000000000LL);
+}
+
+int defaultThreads() {
+  const unsigned cores = std::thread::hardware_concurrency(); // 0 when unknown
+  return int(std::clamp<unsigned>(cores, 1, kMaxThreads));
+}
+
+int threadsOption(const ParsedArgs& args, int fallback) {
+  if (!args.has("threads")) return fallback;
+  return int(parseInteger("threads", args.get("threads"), 1, kMaxThreads));
+}
+
+int takeThreadsOption(std::vector<std::string>& args) {
+  std::vector<std::string> rest, threads;
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--threads" || args[i].rfind("--threads=", 0) == 0) {
+      threads.push_back(args[i]);
+      if (args[i] == "--threads" && i + 1 < args.size()) threads.push_back(args[++i]);
+    } else {
+      rest.push_back(args[i]);
+    }
+  }
+  const ParsedArgs parsed = parseArgs(threads, {{"threads", true}});
+  args = std::move(rest);
+  return threadsOption(parsed, defaultThreads());
 }
 
 std::vector<int> parseIdList(const std::string& option, const std::string& text) {

@@ -50,4 +50,15 @@ double timeLimitOption(const ParsedArgs& args);
 // The solver's node limit from --node-limit: -1 (none) when absent.
 int64_t nodeLimitOption(const ParsedArgs& args);
 
+// Threads that evaluate the branch-and-bound's open nodes unless --threads says otherwise: every core, at least 1.
+int defaultThreads();
+// The largest --threads accepted.
+constexpr int kMaxThreads = 1024;
+// The solver's threads from --threads (solve, table, render, view): `fallback` when absent; throws UsageError
+// naming the option unless 1 <= N <= kMaxThreads.
+int threadsOption(const ParsedArgs& args, int fallback);
+// `view` and the plain `quadlayout`, whose options the viewer parses itself: removes `--threads N` (or
+// `--threads=N`) from `args` and returns N, or defaultThreads() when absent; throws UsageError as above.
+int takeThreadsOption(std::vector<std::string>& args);
+
 } // namespace ql

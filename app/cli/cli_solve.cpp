@@ -33,7 +33,8 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 const std::vector<OptionSpec> kSolveOptions = {
     {"alpha", true},      {"max-wid", true},   {"length", true},     {"out", true},        {"solver", true},
     {"time-limit", true}, {"node-limit", true}, {"memory-limit", true}, {"ties", true},      {"force-in", true},
-    {"force-out", true},  {"layout", true},      {"plain-nogood", false}, {"no-timings", false}, {"stages-only", false}, {"help", false}};
+    {"force-out", true},  {"layout", true},      {"threads", true},   {"plain-nogood", false}, {"no-timings", false},
+    {"stages-only", false}, {"help", false}};
 
 // Everything `solve` and `table` share: the parsed options.
 struct SolveSettings {
@@ -45,7 +46,8 @@ struct SolveSettings {
   bool motorcycle = false; // --layout motorcycle: the motorcycle T-layout instead of the optimal layout
 };
 
-SolveSettings readSettings(const ParsedArgs& a) {
+// `defaultThreads`: the solver's threads when --threads is absent.
+SolveSettings readSettings(const ParsedArgs& a, int defaultThreads) {
   SolveSettings s;
   s.request = parseLayoutRequest(a);
   if (a.has("solver")) {
@@ -56,6 +58,7 @@ SolveSettings readSettings(const ParsedArgs& a) {
   }
   s.solver.timeLimitSeconds = timeLimitOption(a);
   s.solver.nodeLimit = nodeLimitOption(a);
+  s.solver.threads = threadsOption(a, defaultThreads);
   if (a.has("memory-limit")) {
     s.solver.memoryLimitMB = parseInteger("memory-limit", a.get("memory-limit"), 0, int64_t(1) << 40);
     if (s.solver.memoryLimitMB == 0) s.solver.memoryLimitMB = -1; // 0: no limit
@@ -74,7 +77,7 @@ SolveSettings readSettings(const ParsedArgs& a) {
   // The motorcycle layout runs no solve and uses no candidate: the options of those would be ignored.
   if (s.motorcycle)
     for (const char* o : {"alpha", "max-wid", "length", "solver", "time-limit", "node-limit", "memory-limit", "ties",
-                          "force-in", "force-out", "plain-nogood", "stages-only"})
+                          "force-in", "force-out", "plain-nogood", "stages-only", "threads"})
       if (a.has(o)) throw UsageError(std::string("option --") + o + " has no meaning with --layout motorcycle (no solve)");
   s.outDir = a.get("out");
   return s;
@@ -118,6 +121,8 @@ void printSolveHelp() {
       "  --memory-limit MB  bnb: stop when the open nodes hold MB megabytes, counted by size, and report\n"
       "                     the incumbent and the gap (default 4096; 0: none)\n"
       "  --ties K           collect up to K equal-optimal layouts, the optimum included (default 16)\n"
+      "  --threads N        bnb: threads that evaluate the open nodes, 1..1024 (default: every core); the\n"
+      "                     result and the report do not depend on N\n"
       "  --force-in I,J     candidate ids that must be in the layout (ids: see candidates.json)\n"
       "  --force-out K,L    candidate ids that must not be in the layout\n"
       "  --layout L         optimal (the certified quad layout, default) or motorcycle (the motorcycle-graph\n"
@@ -134,7 +139,8 @@ void printSolveHelp() {
 void printTableHelp() {
   std::printf(
       "usage: quadlayout table MESH... [--alpha A] [--length L] [--time-limit S (default 60, 0: none)]\n"
-      "                                [--node-limit N] [--solver S] [--max-wid W] [--jobs J] [--no-timings]\n"
+      "                                [--node-limit N] [--solver S] [--max-wid W] [--jobs J] [--threads N]\n"
+      "                                [--no-timings]\n"
       "Solves each mesh and prints a Markdown table with the paper's Table 1 columns (model, N1, N2, M, T)\n"
       "plus irregular vertices, ports, candidates, energy, whether the optimum was proven, and the quality\n"
       "columns: LB (the least patch count of any quad layout), MC (patches of the motorcycle T-layout), N2 / LB,\n"
@@ -142,14 +148,16 @@ void printTableHelp() {
       "ratio of opposite side lengths (docs/quality.md).\n"
       "T is the time in seconds from the loaded mesh to the proven layout (0 with --no-timings).\n"
       "--jobs J solves J meshes at once (default 1); the rows stay in input order, and with --node-limit the table\n"
-      "is the same for every J.\n");
+      "is the same for every J.\n"
+      "--threads N: threads of each mesh's branch-and-bound, 1..1024 (default: the cores divided by J, at least 1);\n"
+      "the table does not depend on N.\n");
 }
 
 int runSolve(const std::vector<std::string>& args) {
   auto tStart = std::chrono::steady_clock::now();
   ParsedArgs a = parseArgs(args, kSolveOptions);
   if (a.positional.size() != 1) throw UsageError("solve takes exactly one MESH");
-  SolveSettings s = readSettings(a);
+  SolveSettings s = readSettings(a, defaultThreads());
   ReportInfo info;
   info.file = a.positional[0];
   info.withTimings = s.timings;
@@ -226,14 +234,14 @@ std::string tableRow(const std::string& file, const SolveSettings& s) {
 
 int runTable(const std::vector<std::string>& args) {
   std::vector<OptionSpec> specs = {{"alpha", true},   {"time-limit", true}, {"node-limit", true}, {"solver", true},
-                                   {"max-wid", true}, {"length", true},     {"jobs", true},       {"no-timings", false},
-                                   {"help", false}};
+                                   {"max-wid", true}, {"length", true},     {"jobs", true},       {"threads", true},
+                                   {"no-timings", false}, {"help", false}};
   ParsedArgs a = parseArgs(args, specs);
   if (a.positional.empty()) throw UsageError("table needs at least one MESH");
-  SolveSettings s = readSettings(a);
+  const int jobs = a.has("jobs") ? int(parseInteger("jobs", a.get("jobs"), 1, 256)) : 1;
+  SolveSettings s = readSettings(a, std::max(1, defaultThreads() / jobs)); // the cores shared by the J solves
   s.solver.maxTies = 1;
   const int files = int(a.positional.size());
-  const int jobs = a.has("jobs") ? int(parseInteger("jobs", a.get("jobs"), 1, 256)) : 1;
   std::printf("| model | irregular | ports | candidates | N1 | N2 | M | T (s) | energy | optimal | LB | MC | N2 / LB "
               "| angle mean | angle worst | ratio mean | ratio worst |\n");
   std::printf("|:---|---:|---:|---:|---:|---:|---:|---:|---:|:---:|---:|---:|---:|---:|---:|---:|---:|\n");

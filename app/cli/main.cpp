@@ -16,7 +16,7 @@ void printHelp() {
       "quadlayout: coarse quad patch layouts of quad meshes (safety turning areas + a binary integer program)\n"
       "\n"
       "usage:\n"
-      "  quadlayout                      open the viewer on the built-in default mesh\n"
+      "  quadlayout [--threads N]        open the viewer on the built-in default mesh\n"
       "  quadlayout view [MESH]          open the viewer on MESH (OBJ, OFF, PLY, OM)\n"
       "  quadlayout solve MESH [...]     compute the optimal layout, print a JSON report\n"
       "  quadlayout table MESH... [...]  a Markdown table like the paper's Table 1\n"
@@ -24,6 +24,7 @@ void printHelp() {
       "  quadlayout help COMMAND         the options of COMMAND (or COMMAND --help)\n"
       "\n"
       "MESH may be the word 'default' for the built-in procedural mesh.\n"
+      "solve, table, render and view take --threads N: the branch-and-bound's threads (default: every core).\n"
       "Exit codes: 0 success, 1 failure while running, 2 bad input or usage.\n");
 }
 
@@ -32,7 +33,9 @@ void printHelp() {
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   try {
-    if (args.empty()) return ql::runViewer({});
+    if (args.empty()) return ql::runViewer({}, ql::defaultThreads());
+    // `quadlayout --threads N` opens the viewer on the default mesh, as `quadlayout` does.
+    if (args[0] == "--threads" || args[0].rfind("--threads=", 0) == 0) args.insert(args.begin(), "view");
     const std::string cmd = args[0];
     std::vector<std::string> rest(args.begin() + 1, args.end());
     bool wantsHelp = false;
@@ -50,7 +53,7 @@ int main(int argc, char** argv) {
       const std::string& sub = rest[0];
       if (sub == "solve") { ql::printSolveHelp(); return 0; }
       if (sub == "table") { ql::printTableHelp(); return 0; }
-      if (sub == "view") return ql::runViewer({"--help"});
+      if (sub == "view") return ql::runViewer({"--help"}, 1);
       if (sub == "render") return ql::runRender({"--help"});
       std::fprintf(stderr, "quadlayout: unknown command '%s' (try quadlayout --help)\n", sub.c_str());
       return 2;
@@ -63,7 +66,11 @@ int main(int argc, char** argv) {
       if (wantsHelp) { ql::printTableHelp(); return 0; }
       return ql::runTable(rest);
     }
-    if (cmd == "view") return ql::runViewer(rest);
+    if (cmd == "view") {
+      if (wantsHelp) return ql::runViewer({"--help"}, 1);
+      const int threads = ql::takeThreadsOption(rest); // the viewer parses its other options itself
+      return ql::runViewer(rest, threads);
+    }
     if (cmd == "check-display") return ql::displayAvailable() ? 0 : 1; // used by run.sh
     if (cmd == "render") return ql::runRender(rest);
     std::fprintf(stderr, "quadlayout: unknown command '%s' (try quadlayout --help)\n", cmd.c_str());

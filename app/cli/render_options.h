@@ -22,7 +22,7 @@ struct RenderOptions {
   int upAxis = 1; // --up: 0 x, 1 y, 2 z
   bool orthographic = false;
   LayoutRequest request; // --alpha, --max-wid, --length
-  SolverOptions solver; // the time limit is solve's default unless --time-limit says otherwise
+  SolverOptions solver; // --time-limit (solve's default when absent), --node-limit, --threads (every core)
   std::string backend = "auto";
   std::string viewFile;     // --view FILE ("" for none)
   std::string saveViewFile; // --save-view FILE ("" for none)

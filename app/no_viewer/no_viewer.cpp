@@ -5,7 +5,7 @@
 
 namespace ql {
 
-int runViewer(const std::vector<std::string>&) {
+int runViewer(const std::vector<std::string>&, int) {
   std::fprintf(stderr, "quadlayout: built without the viewer (QUADLAYOUT_BUILD_VIEWER=OFF)\n");
   return 1;
 }

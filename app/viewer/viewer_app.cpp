@@ -79,6 +79,7 @@ std::function<Mesh()> meshMaker(const std::string& source) {
 ViewerApp::ViewerApp(const ViewerOptions& options) : options_(options) {
   settings_ = loadSettings();
   request_.candidates.length = options.geometricLengths ? LengthMode::Geometric : LengthMode::Edges;
+  solverThreads_ = std::max(1, options.solverThreads);
   style_.wireframe = settings_.wireframe;
   style_.shading = settings_.flatShading ? Shading::Flat : Shading::Smooth;
   style_.background = glm::vec4(1, 1, 1, 1);
@@ -437,6 +438,7 @@ void ViewerApp::requestSolve() {
   r.forceIn = fixings_.in();
   r.forceOut = fixings_.out();
   r.fixingsRevision = fixings_.revision();
+  r.threads = solverThreads_;
   requestedFixingsRevision_ = r.fixingsRevision;
   requestedAlphaMilli_ = r.alphaMilli;
   requestedSolveId_ = worker_->requestSolve(mesh_, r);

@@ -29,6 +29,7 @@ struct ViewerOptions {
   double smokeTimeoutSeconds = 120;
   bool hidden = false;          // --hidden: do not show the window (smoke tests)
   bool geometricLengths = false; // --length geometric: measure L_ext and L_wid on the surface (the UI's checkbox)
+  int solverThreads = 1;        // --threads N: threads of the branch-and-bound (the UI's threads field)
   double quitAfterSeconds = 0;  // --quit-after S: close after S seconds (timing runs)
   bool frameStats = false;      // --frame-stats: print the UI thread's frame times at exit
   std::string captureWindowOut; // --capture-window OUT.png: with --smoke-test, also save the window (UI too),
@@ -144,6 +145,7 @@ private:
   std::string solveStatus_;
   double lastSolveMs_ = 0;
   LayoutRequest request_; // what a load (the length mode) and a solve (alpha in thousandths) ask for
+  int solverThreads_ = 1;  // threads of the next solves (the solution does not depend on them)
   std::unique_ptr<LayoutFile> pendingLayout_; // applied once its mesh is loaded
 
   std::shared_ptr<const StageScene> scene_;

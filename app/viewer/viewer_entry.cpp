@@ -16,6 +16,8 @@ void printViewHelp() {
               "\n"
               "  --view FILE          start with the camera of FILE (as saved by the viewer or render --save-view)\n"
               "  --length L           edges (default) or geometric: how L_ext and L_wid are measured\n"
+              "  --threads N          threads of the branch-and-bound, 1..1024 (default: every core); the layouts do\n"
+              "                       not depend on N (also the panel's threads field)\n"
               "  --smoke-test OUT.png steps through every stage, saves a screenshot through the GUI, and exits\n"
               "  --gui-script DIR     with --smoke-test: then drive dialogs, files, ties, fixings and picking with\n"
               "                       synthetic mouse and keys and check them (DIR/tiny.obj is opened; the GUI test)\n"
@@ -28,8 +30,9 @@ void printViewHelp() {
 
 } // namespace
 
-int runViewer(const std::vector<std::string>& args) {
+int runViewer(const std::vector<std::string>& args, int solverThreads) {
   ViewerOptions o;
+  o.solverThreads = solverThreads;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](const char* name) -> std::string {

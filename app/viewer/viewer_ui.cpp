@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <thread>
 
 #include "algo/core/decimal.h"
 #include "app/scene/render_headless.h"
@@ -162,6 +163,12 @@ void ViewerApp::drawLeftPanel() {
   }
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("L_ext and L_wid measured on the surface (--length geometric) instead of counted in edges");
+  // Threads of the next solves (--threads); the layout does not depend on them, so a change starts no solve.
+  const int maxThreads = 4 * int(std::max(1u, std::thread::hardware_concurrency()));
+  ImGui::SetNextItemWidth(8 * ImGui::GetFontSize());
+  if (ImGui::InputInt("threads", &solverThreads_)) solverThreads_ = std::clamp(solverThreads_, 1, maxThreads);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("threads of the branch-and-bound from the next solve on (--threads); the layout is the same");
   if (solvePending_) {
     const SolveProgress& p = worker_->progress();
     const int64_t inc = p.incumbent.load(), bound = p.bound.load();

@@ -183,6 +183,7 @@ int ViewerWorker::requestSolve(std::shared_ptr<const LoadedMesh> mesh, const Sol
       SolverOptions o;
       o.forceIn = request.forceIn;
       o.forceOut = request.forceOut;
+      o.threads = request.threads;
       o.recordSteps = true;
       o.cancel = &cancel;
       o.progress = [this](const SolverProgress& p) {

@@ -72,6 +72,7 @@ struct SolveRequest {
   int64_t alphaMilli = 1000;
   std::vector<int> forceIn, forceOut;
   int fixingsRevision = 0; // the FixingsModel revision it was made from
+  int threads = 1;         // SolverOptions::threads (the solution does not depend on it)
 };
 
 struct SolveOutcome {

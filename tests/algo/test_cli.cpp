@@ -7,56 +7,16 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 #include "algo/mesh/generators.h"
+#include "cli_run.h"
 #include "polyominoes.h"
 #include "test_helpers.h"
 
 namespace fs = std::filesystem;
+using namespace qltest;
 
 namespace {
-
-struct RunResult {
-  int exitCode = -1;
-  std::string out, err;
-};
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// A fresh temporary folder, removed at the end of the test.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() / ("ql_cli_" + std::to_string(::getpid()) + "_" +
-                                        std::to_string(reinterpret_cast<uintptr_t>(this)));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
-
-RunResult run(const std::string& args, const TempDir& tmp) {
-  RunResult r;
-  const fs::path out = tmp.path / "stdout.txt", err = tmp.path / "stderr.txt";
-  std::string cmd = std::string(QL_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
-  int status = std::system(cmd.c_str());
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = readFile(out);
-  r.err = readFile(err);
-  return r;
-}
-
-int countLines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
 
 // An m x n torus grid: every vertex has valence 4.
 void writeTorusGrid(const fs::path& p, int m, int n) {
@@ -72,25 +32,6 @@ void writeTorusGrid(const fs::path& p, int m, int n) {
   for (int i = 0; i < m; ++i)
     for (int j = 0; j < n; ++j)
       o << "f " << id(i, j) << " " << id(i + 1, j) << " " << id(i + 1, j + 1) << " " << id(i, j + 1) << "\n";
-}
-
-// Writes the meshes side by side as one OBJ (part k moved by 4k along x).
-void writeSideBySide(const fs::path& p, const std::vector<ql::Mesh>& parts) {
-  std::ofstream o(p);
-  o.precision(17);
-  int base = 1;
-  for (size_t k = 0; k < parts.size(); ++k) {
-    for (auto vh : parts[k].vertices()) {
-      const auto q = parts[k].point(vh);
-      o << "v " << q[0] + 4.0 * double(k) << " " << q[1] << " " << q[2] << "\n";
-    }
-    for (auto fh : parts[k].faces()) {
-      o << "f";
-      for (auto vh : parts[k].fv_range(fh)) o << " " << vh.idx() + base;
-      o << "\n";
-    }
-    base += int(parts[k].n_vertices());
-  }
 }
 
 // The energy the report gives the layout.

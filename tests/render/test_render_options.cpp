@@ -26,6 +26,15 @@ TEST(RenderOptions, TimeLimitDefaultsToSolvesSixtySeconds) {
   EXPECT_EQ(parse({"--node-limit", "7"}).solver.nodeLimit, 7);
 }
 
+// --threads sets the solver's threads; without it every core.
+TEST(RenderOptions, ThreadsDefaultToEveryCore) {
+  EXPECT_EQ(parse({}).solver.threads, ql::defaultThreads());
+  EXPECT_GE(ql::defaultThreads(), 1);
+  EXPECT_EQ(parse({"--threads", "3"}).solver.threads, 3);
+  for (const char* bad : {"0", "-2", "many", "1025"})
+    EXPECT_THROW(parse({"--threads", bad}), ql::UsageError) << bad;
+}
+
 TEST(RenderOptions, StageCameraAndSizeAreParsed) {
   const ql::RenderOptions o = parse({"--width", "64", "--height", "48", "--up", "z", "--ortho", "--view", "cam.json"});
   EXPECT_EQ(o.mesh, "default");

@@ -124,6 +124,7 @@ TEST(ViewerWorker, SolveMatchesADirectSolve) {
   ASSERT_TRUE(mesh);
   ql::SolveRequest r;
   r.alphaMilli = 1500;
+  r.threads = 2; // passed on to the solver; the solution does not depend on it
   int id = w.requestSolve(mesh, r);
   w.waitIdle();
   auto out = w.takeSolve();
@@ -132,6 +133,7 @@ TEST(ViewerWorker, SolveMatchesADirectSolve) {
   ASSERT_TRUE(out->solution) << out->error;
   ql::LayoutSolution direct = mesh->pipeline->solve(1500, ql::SolverOptions());
   EXPECT_EQ(out->solution->solver.energy, direct.solver.energy);
+  EXPECT_EQ(out->solution->solver.ties, direct.solver.ties);
   EXPECT_FALSE(out->solution->ties.empty());
   EXPECT_FALSE(out->solution->solver.steps.empty()) << "the viewer records the steps";
   EXPECT_FALSE(w.solving());
