@@ -16,13 +16,16 @@ option(QUADLAYOUT_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(QUADLAYOUT_BUILD_VIEWER "Build engine/ and the viewer parts of the app" ON)
 
 add_compile_options(-Wall -Wextra)
+# QUADLAYOUT_SANITIZED tells tests that time their code that it runs several times slower.
 if(QUADLAYOUT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(QUADLAYOUT_SANITIZED)
 endif()
 if(QUADLAYOUT_TSAN)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
+  add_compile_definitions(QUADLAYOUT_SANITIZED)
 endif()
 
 find_package(OpenMesh REQUIRED)

@@ -16,6 +16,7 @@
 #include "algo/output/layout_writers.h"
 #include "algo/pipeline/pipeline.h"
 #include "algo/solve/boundary_gadget.h"
+#include "mesh_with_hole.h"
 #include "polyominoes.h"
 #include "test_helpers.h"
 
@@ -24,6 +25,7 @@ using qltest::Cell;
 using qltest::gridMesh;
 using qltest::rectangle;
 using qltest::randomPolyomino;
+using qltest::withoutFace;
 
 namespace {
 
@@ -40,21 +42,6 @@ Mesh tubeMesh(int n, int m) {
   for (int j = 0; j < m; ++j)
     for (int k = 0; k < n; ++k)
       mesh.add_face(std::vector<Mesh::VertexHandle>{id(k, j), id(k + 1, j), id(k + 1, j + 1), id(k, j + 1)});
-  return mesh;
-}
-
-// The mesh without face `drop` (same vertices, faces in order).
-Mesh withoutFace(const Mesh& in, int drop) {
-  Mesh mesh;
-  for (auto vh : in.vertices())
-    mesh.add_vertex(in.point(vh));
-  for (auto fh : in.faces()) {
-    if (fh.idx() == drop) continue;
-    std::vector<Mesh::VertexHandle> f;
-    for (auto vh : in.fv_range(fh))
-      f.push_back(Mesh::VertexHandle(vh.idx()));
-    mesh.add_face(f);
-  }
   return mesh;
 }
 
