@@ -29,15 +29,17 @@ ql_ensure_packages() {
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
-# ql_build DIR BUILD_TYPE [extra cmake args...]: configures once, then builds incrementally.
+# ql_build DIR BUILD_TYPE [extra cmake args...]: configures once, then builds incrementally: everything, or only
+# the targets named in QL_BUILD_TARGETS (separated by spaces) when it is set.
 ql_build() {
-  local dir="$1" type="$2"
+  local dir="$1" type="$2" targets=() t
   shift 2
+  for t in ${QL_BUILD_TARGETS:-}; do targets+=(--target "$t"); done
   if [ ! -f "$QL_ROOT/$dir/CMakeCache.txt" ]; then
     ql_say "configuring $type build in $dir/"
     cmake -S "$QL_ROOT" -B "$QL_ROOT/$dir" -DCMAKE_BUILD_TYPE="$type" "$@" >/dev/null
   fi
-  ql_say "building $dir/ ($QL_JOBS jobs)"
-  cmake --build "$QL_ROOT/$dir" -j "$QL_JOBS" -- --no-print-directory | grep -v -E '^\[ *[0-9]+%\] (Building|Linking|Built|Generating)|^-- ' || true
+  ql_say "building $dir/ ($QL_JOBS jobs${QL_BUILD_TARGETS:+: $QL_BUILD_TARGETS})"
+  cmake --build "$QL_ROOT/$dir" -j "$QL_JOBS" ${targets[@]+"${targets[@]}"} -- --no-print-directory | grep -v -E '^\[ *[0-9]+%\] (Building|Linking|Built|Generating)|^-- ' || true
   test "${PIPESTATUS[0]}" -eq 0
 }
