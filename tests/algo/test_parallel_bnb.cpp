@@ -26,15 +26,6 @@ using namespace ql;
 
 namespace {
 
-// A node limit for the larger trees: divided by 4 in sanitizer builds, whose solves are many times slower.
-int64_t scaled(int64_t nodes) {
-#ifdef QUADLAYOUT_SANITIZED
-  return std::max<int64_t>(1, nodes / 4);
-#else
-  return nodes;
-#endif
-}
-
 // A node-limited solve that records its steps and runs the incumbent searches (on their helper thread) every 64
 // nodes, so that the searches' merges are compared too.
 SolverOptions limited(int64_t nodes) {
@@ -145,9 +136,9 @@ TEST(ParallelBnb, ZigzagTiesAreTheSameForEveryThreadCount) {
 // Fixings at the root: the first candidate of the unfixed incumbent forced out, the last one forced in.
 TEST(ParallelBnb, FixingsGiveTheSameResultForEveryThreadCount) {
   LayoutPipeline pl(shared(torus5()));
-  const SolverResult unfixed = pl.solve(1000, limited(scaled(1500))).solver;
+  const SolverResult unfixed = pl.solve(1000, limited(1500)).solver;
   ASSERT_GE(unfixed.best.size(), 2u);
-  SolverOptions o = limited(scaled(1500));
+  SolverOptions o = limited(1500);
   o.forceOut = {unfixed.best.front()};
   o.forceIn = {unfixed.best.back()};
   const SolverResult r = expectSameForThreads(pl, o, kThreadCounts);
@@ -161,7 +152,7 @@ TEST(ParallelBnb, OpenMeshesGiveTheSameResultForEveryThreadCount) {
   for (const Mesh& closed : {makeSubdividedCube(3), torus5()}) {
     LayoutPipeline pl(shared(qltest::withoutFace(closed, 4)));
     ASSERT_EQ(pl.topology().boundaryLoops, 1);
-    expectSameForThreads(pl, limited(scaled(1500)), kThreadCounts);
+    expectSameForThreads(pl, limited(1500), kThreadCounts);
   }
 }
 
@@ -169,7 +160,7 @@ TEST(ParallelBnb, OpenMeshesGiveTheSameResultForEveryThreadCount) {
 TEST(ParallelBnb, SeveralComponentsGiveTheSameResultForEveryThreadCount) {
   LayoutPipeline pl(shared(qltest::disjointUnion({zigzag(4), torus5()})));
   ASSERT_EQ(pl.topology().components, 2);
-  SolverOptions o = limited(scaled(2000));
+  SolverOptions o = limited(2000);
   o.maxTies = 100;
   const SolverResult r = expectSameForThreads(pl, o, kThreadCounts);
   if (r.status == SolverStatus::Optimal) EXPECT_GT(r.ties.size(), 1u) << "the zigzag's ties times the torus' one";
@@ -179,7 +170,7 @@ TEST(ParallelBnb, SeveralComponentsGiveTheSameResultForEveryThreadCount) {
 TEST(ParallelBnb, RealMeshGivesTheSameResultForEveryThreadCount) {
   QL_REAL_MESH_OR_SKIP(mesh, "bunny_qf_1k.obj");
   LayoutPipeline pl(mesh);
-  const SolverResult r = expectSameForThreads(pl, limited(scaled(300)), kThreadCounts);
+  const SolverResult r = expectSameForThreads(pl, limited(300), kThreadCounts);
   EXPECT_EQ(r.status, SolverStatus::LimitReached);
 }
 
@@ -187,7 +178,7 @@ TEST(ParallelBnb, RealMeshGivesTheSameResultForEveryThreadCount) {
 TEST(ParallelBnb, RealOpenMeshGivesTheSameResultForEveryThreadCount) {
   QL_REAL_MESH_OR_SKIP(mesh, "open/inspired_mesh_quads_conjugate_open.obj");
   LayoutPipeline pl(mesh);
-  expectSameForThreads(pl, limited(scaled(300)), kThreadCounts);
+  expectSameForThreads(pl, limited(300), kThreadCounts);
 }
 
 // batchNodes may change the result, threads may not: 1 and 3 threads agree at batchNodes 1 and at batchNodes 8.
@@ -196,7 +187,7 @@ TEST(ParallelBnb, EachBatchSizeGivesOneResultForEveryThreadCount) {
   LayoutPipeline tree(shared(torus5()));
   for (int batch : {1, 8})
     for (const LayoutPipeline* pl : {&ties, &tree}) {
-      SolverOptions o = limited(scaled(1500));
+      SolverOptions o = limited(1500);
       o.batchNodes = batch;
       expectSameForThreads(*pl, o, {1, 3});
     }
@@ -206,7 +197,7 @@ TEST(ParallelBnb, RealMeshEachBatchSizeGivesOneResultForEveryThreadCount) {
   QL_REAL_MESH_OR_SKIP(mesh, "bunny_qf_1k.obj");
   LayoutPipeline pl(mesh);
   for (int batch : {1, 8}) {
-    SolverOptions o = limited(scaled(200));
+    SolverOptions o = limited(200);
     o.batchNodes = batch;
     expectSameForThreads(pl, o, {1, 3});
   }
