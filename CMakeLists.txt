@@ -16,13 +16,16 @@ option(QUADLAYOUT_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(QUADLAYOUT_BUILD_VIEWER "Build engine/ and the viewer parts of the app" ON)
 
 add_compile_options(-Wall -Wextra)
+# QUADLAYOUT_SANITIZED tells tests that time their code that it runs several times slower.
 if(QUADLAYOUT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(QUADLAYOUT_SANITIZED)
 endif()
 if(QUADLAYOUT_TSAN)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
+  add_compile_definitions(QUADLAYOUT_SANITIZED)
 endif()
 
 find_package(OpenMesh REQUIRED)
@@ -89,6 +92,14 @@ if(QUADLAYOUT_BUILD_TESTS)
   target_compile_definitions(test_fuzz PRIVATE QL_BINARY="$<TARGET_FILE:quadlayout>")
   add_dependencies(test_fuzz quadlayout)
   gtest_discover_tests(test_fuzz PROPERTIES LABELS fuzz TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+  # The ThreadSanitizer build's own test (ctest -L tsan): the solver on several threads, small meshes, from the
+  # algo libraries up to the pipeline only, so that test.sh builds little under TSan (QL_BUILD_TARGETS=test_tsan).
+  if(QUADLAYOUT_TSAN)
+    add_executable(test_tsan ${CMAKE_SOURCE_DIR}/tests/algo/test_parallel_bnb.cpp)
+    target_link_libraries(test_tsan PRIVATE quadlayout_pipeline GTest::gtest GTest::gtest_main)
+    target_compile_definitions(test_tsan PRIVATE QL_MESH_DIR="${QUADLAYOUT_MESH_DIR}")
+    gtest_discover_tests(test_tsan PROPERTIES LABELS tsan DISCOVERY_TIMEOUT 60)
+  endif()
   include(cmake/tests_viewer.cmake OPTIONAL)
 endif()
 
