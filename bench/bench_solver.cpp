@@ -1,5 +1,6 @@
 // bench_solver: the branch-and-bound against the paper's GLPK no-good loop on the same meshes, in one run, plus
-// the whole pipeline after loading and a re-solve for a new alpha with the candidates reused.
+// the whole pipeline after loading and a re-solve for a new alpha with the candidates reused; and
+// ("threads/MESH/N") the branch-and-bound's nodes per second on N threads, over a fixed number of nodes.
 // Each solve has a time limit (environment QL_BENCH_TIME_LIMIT, seconds, default 60). Solves shorter than 200 ms
 // are repeated and averaged, for both solvers alike; "pipeline" is the first (cold) solve after the stages.
 #include <benchmark/benchmark.h>
@@ -10,6 +11,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "algo/mesh/generators.h"
@@ -95,6 +97,30 @@ void benchSolver(benchmark::State& state, const Case* c) {
   }
 }
 
+// Nodes per second of one node-limited solve (environment QL_BENCH_NODES, default 60000 nodes) on `threads`
+// threads: the tree is the same for every thread count, so the times compare the same work.
+void benchThreads(benchmark::State& state, const Case* c, int threads) {
+  const char* nodesText = std::getenv("QL_BENCH_NODES");
+  const int64_t nodes = nodesText ? std::atoll(nodesText) : 60000;
+  for (auto _ : state) {
+    ql::LayoutPipeline pl(c->mesh);
+    ql::SolverOptions o;
+    o.nodeLimit = nodes;
+    o.maxTies = 1;
+    o.threads = threads;
+    const auto t0 = std::chrono::steady_clock::now();
+    ql::LayoutSolution sol = pl.solve(1000, o);
+    const double ms = msSince(t0);
+    state.counters["threads"] = threads;
+    state.counters["batch"] = o.batchNodes;
+    state.counters["nodes"] = double(sol.solver.nodes);
+    state.counters["solve_ms"] = ms;
+    state.counters["nodes_per_s"] = ms > 0 ? 1000.0 * double(sol.solver.nodes) / ms : 0;
+    state.counters["optimal"] = sol.solver.status == ql::SolverStatus::Optimal;
+    state.counters["energy"] = double(sol.solver.energy);
+  }
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -119,6 +145,14 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("solver/" + c.name).c_str(), benchSolver, &c)
         ->Unit(benchmark::kMillisecond)
         ->Iterations(1);
+  std::vector<int> threadCounts = {1, 2};
+  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  if (cores > 2) threadCounts.push_back(cores);
+  for (const Case& c : cases)
+    for (int t : threadCounts)
+      benchmark::RegisterBenchmark(("threads/" + c.name + "/" + std::to_string(t)).c_str(), benchThreads, &c, t)
+          ->Unit(benchmark::kMillisecond)
+          ->Iterations(1);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

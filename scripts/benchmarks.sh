@@ -108,7 +108,7 @@ part_stages() {
 
 part_solver() {
   local filter
-  filter="$(bench_filter "$solver_filter")"
+  filter="^solver/.*($(bench_filter "$solver_filter"))"
   echo "### Solver (bench_solver)"
   echo
   echo "\`QL_BENCH_TIME_LIMIT=10 ./build/bench_solver --benchmark_filter='$filter'\`"

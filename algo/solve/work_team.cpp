@@ -1,9 +1,11 @@
 #include "algo/solve/work_team.h"
 
+#include <algorithm>
+
 namespace ql {
 namespace detail {
 namespace {
-constexpr int kSpins = 200000;   // checks of a flag before a thread goes to sleep on it
+constexpr int kSpins = 200000;    // checks of a flag before a thread goes to sleep on it
 constexpr int kQuietSpins = 4096; // the first of them without giving the core away
 
 // Between two checks of a flag: a pause, later a yield of the core.
@@ -16,6 +18,10 @@ void relax(int spin) {
     std::this_thread::yield();
   }
 }
+
+uint32_t generationOf(uint64_t ticket) { return uint32_t(ticket >> 32); }
+int countOf(uint64_t ticket) { return int((ticket >> 16) & 0xffff); }
+int nextOf(uint64_t ticket) { return int(ticket & 0xffff); }
 } // namespace
 
 WorkTeam::WorkTeam(int threads) {
@@ -37,58 +43,71 @@ void WorkTeam::run(int count, const std::function<void(int, int)>& job) {
     for (int i = 0; i < count; ++i) job(i, 0);
     return;
   }
+  std::exception_ptr first;
+  for (int from = 0; from < count; from += kMaxItems) {
+    runBatch(from, std::min(kMaxItems, count - from), job);
+    for (std::exception_ptr& e : errors_)
+      if (e && !first) first = e;
+  }
+  if (first) std::rethrow_exception(first);
+}
+
+void WorkTeam::runBatch(int first, int count, const std::function<void(int, int)>& job) {
+  // No helper runs an item now (all of the last batch finished), and none can take one before the raise below.
   errors_.assign(count, nullptr);
   job_ = &job;
-  count_ = count;
-  next_.store(0);
+  first_ = first;
   finished_.store(0);
+  ++generation_;
   {
     std::lock_guard<std::mutex> lock(mutex_); // a helper between its last check and its sleep sees the raise
-    generation_.fetch_add(1);
+    ticket_.store((uint64_t(generation_) << 32) | (uint64_t(count) << 16), std::memory_order_release);
   }
   if (sleepers_.load() > 0) wake_.notify_all();
   work(0);
-  for (int spin = 0; finished_.load(std::memory_order_acquire) < count_; ++spin) {
+  for (int spin = 0; finished_.load(std::memory_order_acquire) < count; ++spin) {
     if (spin < kSpins) {
       relax(spin);
       continue;
     }
     std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [this] { return finished_.load() >= count_; });
+    done_.wait(lock, [&] { return finished_.load(std::memory_order_acquire) >= count; });
   }
-  for (std::exception_ptr& e : errors_)
-    if (e) std::rethrow_exception(e);
 }
 
 void WorkTeam::help(int thread) {
-  long seen = 0;
+  uint32_t seen = 0;
   for (;;) {
-    for (int spin = 0; generation_.load(std::memory_order_acquire) == seen && !stop_.load(); ++spin) {
+    for (int spin = 0; generationOf(ticket_.load(std::memory_order_acquire)) == seen && !stop_.load(); ++spin) {
       if (spin < kSpins) {
         relax(spin);
         continue;
       }
       std::unique_lock<std::mutex> lock(mutex_);
       ++sleepers_;
-      wake_.wait(lock, [&] { return stop_.load() || generation_.load() != seen; });
+      wake_.wait(lock, [&] { return stop_.load() || generationOf(ticket_.load()) != seen; });
       --sleepers_;
     }
     if (stop_.load()) return;
-    seen = generation_.load(std::memory_order_acquire);
+    seen = generationOf(ticket_.load(std::memory_order_acquire));
     work(thread);
   }
 }
 
 void WorkTeam::work(int thread) {
   for (;;) {
-    const int item = next_.fetch_add(1);
-    if (item >= count_) return;
+    uint64_t ticket = ticket_.load(std::memory_order_acquire);
+    do
+      if (nextOf(ticket) >= countOf(ticket)) return;
+    while (!ticket_.compare_exchange_weak(ticket, ticket + 1, std::memory_order_acq_rel, std::memory_order_acquire));
+    // The item is taken: its batch cannot end (and job_ cannot change) before it finishes.
+    const int item = nextOf(ticket), count = countOf(ticket);
     try {
-      (*job_)(item, thread);
+      (*job_)(first_ + item, thread);
     } catch (...) {
       errors_[item] = std::current_exception();
     }
-    if (finished_.fetch_add(1, std::memory_order_acq_rel) + 1 == count_) {
+    if (finished_.fetch_add(1, std::memory_order_acq_rel) + 1 == count) {
       std::lock_guard<std::mutex> lock(mutex_);
       done_.notify_all();
     }

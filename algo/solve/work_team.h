@@ -3,6 +3,7 @@
 #pragma once
 #include <atomic>
 #include <condition_variable>
+#include <cstdint>
 #include <exception>
 #include <functional>
 #include <mutex>
@@ -27,6 +28,10 @@ public:
   void run(int count, const std::function<void(int item, int thread)>& job);
 
 private:
+  static constexpr int kMaxItems = 0xffff; // items of one batch (run() splits larger counts)
+
+  // One batch of at most kMaxItems items.
+  void runBatch(int first, int count, const std::function<void(int, int)>& job);
   void help(int thread);
   // Takes and runs items of the current batch until none is left.
   void work(int thread);
@@ -34,10 +39,13 @@ private:
   std::vector<std::thread> helpers_;
   std::mutex mutex_;
   std::condition_variable wake_, done_;
-  const std::function<void(int, int)>* job_ = nullptr; // written before generation_ is raised
-  int count_ = 0;
-  std::atomic<int> next_{0}, finished_{0};
-  std::atomic<long> generation_{0};
+  // The batch as one word, so that a thread takes an item and learns its batch in one step: generation (32 bits),
+  // item count (16 bits), next item (16 bits). job_, first_ and errors_ are written before it is raised.
+  std::atomic<uint64_t> ticket_{0};
+  const std::function<void(int, int)>* job_ = nullptr;
+  int first_ = 0;
+  uint32_t generation_ = 0;
+  std::atomic<int> finished_{0};
   std::atomic<int> sleepers_{0}; // helpers waiting on wake_
   std::atomic<bool> stop_{false};
   std::vector<std::exception_ptr> errors_;
