@@ -78,6 +78,7 @@ std::string buildReport(const LayoutPipeline& pl, const LayoutSolution* sol, con
     const SolverResult& r = sol->solver;
     w.beginObject("solver");
     w.value("method", toString(options.method));
+    if (options.method == SolverMethod::BranchAndBound) w.value("batch_nodes", options.batchNodes);
     w.milli("alpha", sol->alphaMilli);
     w.value("relaxations", r.relaxations);
     w.value("nodes", r.nodes);

@@ -54,6 +54,7 @@ struct Node {
   int64_t weight = 0;                    // evaluated node: its matching's energy W (fractional: ceil of its value)
   int64_t base4 = 0;                     // evaluated node: 4 x its relaxation's value (the reduced costs' base)
   bool fractional = false;               // evaluated node: `matching` is the support of a fractional optimum
+  bool knownValid = false;               // evaluated node: the oracle found `matching` a quad layout
   std::shared_ptr<const FixLink> fix;    // evaluated node: its fixings
   std::shared_ptr<const Closure> closure; // evaluated node: fix after propagation (null: none kept)
   std::vector<int> matching;             // evaluated node: its relaxation solution

@@ -135,13 +135,54 @@ EntryOutcome NodeWorker::evaluateEntry(Node entry, const TreeView& view, int64_t
   if (!settleFractional(ready)) return out;
   out.examinedEntry = true;
   Node gen = generator(examine(ready));
-  if (out.valid) {
+  if (out.needsOracle) {
+    // Kept for checkByOracle: the node, the orders left, and its relaxation's reduced costs when they are its own.
+    out.rcFresh = rcOwner_ == ready.order;
+    if (out.rcFresh) out.rc4 = rc4_;
+    out.nextOrder = nextOrder_;
+    out.examined = std::move(ready);
+    return out;
+  }
+  if (out.valid) { // known valid: its node came back to the heap
     out.examined = std::move(ready);
     out.tieGenerator = std::move(gen);
   } else if (gen.gen) {
     out.pushes.push_back(std::move(gen));
   }
   return out;
+}
+
+void NodeWorker::checkByOracle(EntryOutcome& out, const TreeView& view, int64_t firstOrder) {
+  QL_ASSERT(out.needsOracle, "checkByOracle: the entry does not wait for the oracle");
+  out.needsOracle = false;
+  view_ = &view;
+  out_ = &out;
+  nextOrder_ = out.nextOrder;
+  lastOrder_ = firstOrder + kOrdersPerEntry;
+  regenerated_ = nullptr;
+  violatedOrder_ = -1;
+  fix_.startItem(view.liveClosureBytes);
+  // The node's fixings as its evaluation left them (the pool has not changed since), and its reduced costs.
+  Node& node = out.examined;
+  if (node.closure) {
+    fix_.loadClosure(*node.closure, nullptr);
+    fix_.propagate(fix_.fixedCount(), node.closure->poolSize);
+  } else {
+    fix_.loadFixings(node.fix.get());
+    fix_.propagate();
+  }
+  rcOwner_ = -1;
+  if (out.rcFresh) {
+    rc4_ = std::move(out.rc4);
+    rcOwner_ = node.order;
+  }
+  Node gen = generator(examineByOracle(node));
+  if (out.valid) {
+    out.tieGenerator = std::move(gen);
+  } else {
+    if (gen.gen) out.pushes.push_back(std::move(gen));
+    out.examined = Node();
+  }
 }
 
 bool NodeWorker::evaluateRoot(std::shared_ptr<const FixLink> root, int64_t order, Node& node, EntryOutcome& out,
@@ -361,6 +402,13 @@ std::shared_ptr<Branching> NodeWorker::examine(const Node& node) {
   if (options_.recordSteps) step.selection = sel;
   step.fractional = node.fractional;
 
+  // A layout that the oracle has seen before (its node came back to the heap) is not asked about again.
+  if (node.knownValid) {
+    step.valid = true;
+    record(std::move(step));
+    out_->valid = true;
+    return branchOnSelection(node, {});
+  }
   // A pooled cut rejects the matching without asking the oracle.
   const std::vector<int>& violated = violatedCuts(node);
   if (!violated.empty()) {
@@ -372,6 +420,23 @@ std::shared_ptr<Branching> NodeWorker::examine(const Node& node) {
     return branchOnBest(node, cuts, violated);
   }
 
+  // The oracle is asked in a second step (checkByOracle), for one entry of the batch.
+  out_->needsOracle = true;
+  return nullptr;
+}
+
+std::shared_ptr<Branching> NodeWorker::examineByOracle(const Node& node) {
+  const std::vector<int>& sel = node.matching;
+  mark(node);
+  struct Unmark {
+    NodeWorker& b;
+    const Node& n;
+    ~Unmark() { b.unmark(n); }
+  } unmarkLater{*this, node};
+
+  SolverStep step;
+  step.bound = node.weight;
+  if (options_.recordSteps) step.selection = sel;
   QL_ASSERT(!node.fractional, "the oracle asked about a fractional relaxation");
   SelectionCheck check = oracle_(sel);
   ++out_->validityChecks;

@@ -43,9 +43,13 @@ struct EntryOutcome {
   std::vector<SolverStep> steps;    // steps to record, in order
   std::vector<std::pair<int64_t, std::shared_ptr<const WarmState>>> states; // relaxation states to keep, by order
   bool valid = false;               // `examined` was checked and is a quad layout
-  Node examined;                    // valid: the evaluated node (its matching the layout)
+  Node examined;                    // valid or needsOracle: the evaluated node
   Node tieGenerator;                // valid: the generator that goes on collecting ties below it (gen null: none)
   bool examinedEntry = false;       // a node's matching was examined (pool or oracle)
+  bool needsOracle = false;         // no pooled cut rejects `examined`: it waits for checkByOracle
+  bool rcFresh = false;             // needsOracle: rc4 holds its relaxation's reduced costs
+  std::vector<int64_t> rc4;
+  int64_t nextOrder = 0;            // needsOracle: the next of the entry's orders
   int64_t relaxations = 0, validityChecks = 0;
   int64_t oddGapSum = 0, oddGapSamples = 0;
 };
@@ -55,8 +59,12 @@ public:
   NodeWorker(const LayoutProblem& problem, const SelectionOracle& oracle, const SolverOptions& options,
              const CutPool& pool, std::shared_ptr<std::atomic<int64_t>> closureBytes, int64_t closureBudgetBytes);
 
-  // Evaluates one entry popped from the heap, with orders from firstOrder on (kOrdersPerEntry of them).
+  // Evaluates one entry popped from the heap, with orders from firstOrder on (kOrdersPerEntry of them), up to
+  // the oracle: when no pooled cut rejects its node's matching, the outcome is left needing the oracle.
   EntryOutcome evaluateEntry(Node entry, const TreeView& view, int64_t firstOrder);
+  // The oracle's check of an outcome that needs it, and the branching after it (on any worker: it restores the
+  // node's fixings and reduced costs from the outcome).
+  void checkByOracle(EntryOutcome& outcome, const TreeView& view, int64_t firstOrder);
 
   // The root: its fixings propagated and relaxed (the first solve from scratch). False when nothing is feasible:
   // `infeasibleRoot` then tells whether the fixings alone admit no perfect matching.
@@ -104,9 +112,11 @@ private:
   const std::vector<int>& violatedCuts(const Node& node);
   // The node's bound puts it after another open entry or beyond what is still sought.
   bool comesLater(const Node& node) const;
-  // Examines an evaluated node's matching: pool, oracle, then ties or branching. Returns the branching made
-  // (null when none).
+  // Examines an evaluated node's matching against the pool: the branching on a violated cut, or null with
+  // out_->needsOracle set when none is violated.
   std::shared_ptr<Branching> examine(const Node& node);
+  // The oracle's check of the matching, then ties or branching. Returns the branching made (null when none).
+  std::shared_ptr<Branching> examineByOracle(const Node& node);
   // Evaluates the next child of a generator into `child` (false when infeasible); advances gen.next.
   bool nextChild(Node& gen, Node& child);
   // The children of a branching on (S, C) below `node`, with their lower bounds; `poolIndex` names the cut when it

@@ -19,9 +19,11 @@
 //
 // Batches: each step takes the SolverOptions::batchNodes least open entries and evaluates them (bnb_worker.h) on
 // SolverOptions::threads threads against one frozen view of the tree: the cut pool, the incumbent and the least
-// entry left in the heap. Their outcomes are merged in the order they were taken: cuts pooled, entries pushed, a
-// valid selection taken as the optimum only when no open entry comes before it (else it is an incumbent and goes
-// back to the heap). What a batch gives depends on the batch size, never on the threads.
+// entry left in the heap. Only the first entry (in batch order) whose matching no pooled cut rejects is then
+// checked by the oracle; the others that would need it go back to the heap unchanged, to meet its cuts. The
+// outcomes are merged in the order the entries were taken: cuts pooled, entries pushed, a valid selection taken
+// as the optimum only when no open entry comes before it (else it is an incumbent and goes back to the heap).
+// What a batch gives depends on the batch size, never on the threads.
 #include <algorithm>
 #include <cstdint>
 #include <memory>
@@ -190,6 +192,7 @@ void BranchAndBound::mergeValid(EntryOutcome& o, const Node* next) {
         incumbent_ = node.matching;
         incumbentEnergy_ = node.weight;
       }
+      node.knownValid = true;
       push(std::move(node)); // examined again when its turn comes
       return;
     }
@@ -344,6 +347,24 @@ SolverResult BranchAndBound::run() {
     team_.run(int(batch.size()), [&](int i, int thread) {
       outcomes[i] = workers_[thread]->evaluateEntry(std::move(batch[i]), frozen, firstOrder + kOrdersPerEntry * i);
     });
+    // One oracle call per batch: the first entry that needs one gets it; the others go back to the heap as they
+    // are, to be looked at again with its cuts pooled (most of which a later matching of the batch violates too).
+    int asked = -1;
+    for (size_t i = 0; i < outcomes.size(); ++i) {
+      EntryOutcome& o = outcomes[i];
+      if (!o.needsOracle) continue;
+      if (asked < 0) {
+        asked = int(i);
+        continue;
+      }
+      o.needsOracle = false;
+      o.counted = false;
+      o.examinedEntry = false;
+      o.rc4.clear();
+      o.pushes.push_back(std::move(o.examined));
+      o.examined = Node();
+    }
+    if (asked >= 0) workers_[0]->checkByOracle(outcomes[asked], frozen, firstOrder + kOrdersPerEntry * asked);
     for (size_t i = 0; i < outcomes.size(); ++i) {
       // Once an optimum is proven, entries taken beyond it would not have been looked at.
       if (optimal_ && taken[i].first > optimum_) continue;
@@ -357,7 +378,11 @@ SolverResult BranchAndBound::run() {
     outcomes.clear(); // entries not merged (the ties are full) die here, on this thread
     reportProgress(false);
   }
-  if (searches_ && searches_->running()) mergeSlice(searches_->take()); // its better layout counts at a limit
+  if (searches_ && searches_->running()) {
+    // At a limit the running slice's better layout counts; after a proof (or a cancel) nothing it finds can.
+    if (stop == Stop::None || stop == Stop::Cancel) searches_->abandon();
+    else mergeSlice(searches_->take());
+  }
   finish(stop);
   return std::move(result_);
 }

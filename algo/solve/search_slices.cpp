@@ -10,12 +10,19 @@ namespace ql {
 namespace detail {
 namespace {
 constexpr int kCycleChecks = 32; // oracle calls of the cycle-exchange search per slice
+
+SolverOptions withCancel(const SolverOptions& options, const std::atomic<bool>* cancel) {
+  SolverOptions o = options;
+  o.cancel = cancel;
+  o.progress = nullptr;
+  return o;
+}
 } // namespace
 
 IncumbentSearches::IncumbentSearches(const LayoutProblem& problem, const SolverOptions& options,
                                      const SelectionOracle& oracle, const SolveControl& control,
                                      std::vector<int> incumbent)
-    : problem_(problem), options_(options), oracle_(oracle), control_(control), incumbent_(std::move(incumbent)),
+    : problem_(problem), options_(withCancel(options, &abandoned_)), oracle_(oracle), control_(control), incumbent_(std::move(incumbent)),
       pool_(int(problem.candidates.size())), neighbourhoods_(problem, options) {
   std::sort(incumbent_.begin(), incumbent_.end());
   energy_ = selectionEnergy(problem_, incumbent_);
@@ -38,13 +45,24 @@ SliceReport IncumbentSearches::take() {
   return job_.get();
 }
 
+void IncumbentSearches::abandon() {
+  if (!job_.valid()) return;
+  abandoned_ = true;
+  try {
+    job_.get();
+  } catch (...) {
+    // the report is dropped, and with it what the slice threw
+  }
+}
+
 SliceReport IncumbentSearches::slice(std::vector<SelectionCut> newCuts, int64_t nodeBudget, int64_t checkBudget) {
   SliceReport report;
   for (SelectionCut& cut : newCuts) pool_.add(std::move(cut));
   auto keepNewCuts = [&](size_t from) {
     for (size_t k = from; k < pool_.cuts().size(); ++k) report.cuts.push_back(pool_.cuts()[k]);
   };
-  auto stop = [this] { return control_.cancelled() || control_.timeUp(); }; // a slice may take many oracle calls
+  // A slice may take many oracle calls.
+  auto stop = [this] { return abandoned_.load() || control_.cancelled() || control_.timeUp(); };
   if (cycles_) {
     int64_t checks = 0;
     const size_t before = pool_.cuts().size();

@@ -6,6 +6,7 @@
 // never on how far the tree got meanwhile, so a solve with a node limit stays deterministic. The searches keep
 // their own incumbent (only they improve it) and their own copy of every pooled cut.
 #pragma once
+#include <atomic>
 #include <cstdint>
 #include <future>
 #include <memory>
@@ -48,12 +49,16 @@ public:
   bool running() const { return job_.valid(); }
   // Waits for the running slice and returns its report (rethrows what it threw).
   SliceReport take();
+  // Stops the running slice as soon as it can and drops its report: the tree has proved its optimum (or was
+  // cancelled) and needs nothing more, so no count of the result depends on how far the slice got.
+  void abandon();
 
 private:
   SliceReport slice(std::vector<SelectionCut> newCuts, int64_t nodeBudget, int64_t checkBudget);
 
   const LayoutProblem& problem_;
-  const SolverOptions& options_;
+  std::atomic<bool> abandoned_{false};
+  SolverOptions options_; // the solve's, with `cancel` set to abandoned_ for the searches' own sub-solves
   const SelectionOracle& oracle_;
   const SolveControl& control_;
   std::vector<int> incumbent_;

@@ -54,7 +54,7 @@ struct SolverOptions {
                                    // incumbent (the cycle-exchange search, then the neighbourhood search:
                                    // cycle_search.h, neighbourhood_search.h); 0: never
   int threads = 1;                 // bnb: threads that evaluate the open nodes (>= 1); the result does not depend on it
-  int batchNodes = 8;              // bnb: open nodes taken and evaluated together per step, against one snapshot of
+  int batchNodes = 16;             // bnb: open nodes taken and evaluated together per step, against one snapshot of
                                    // the cut pool and the incumbent (>= 1; 1: one node at a time); the result
                                    // depends on it, not on `threads`
   const std::atomic<bool>* cancel = nullptr;          // set to stop the solve (checked between steps)

@@ -87,6 +87,11 @@ int threadsOption(const ParsedArgs& args, int fallback) {
   return int(parseInteger("threads", args.get("threads"), 1, kMaxThreads));
 }
 
+int batchNodesOption(const ParsedArgs& args) {
+  if (!args.has("batch-nodes")) return SolverOptions().batchNodes;
+  return int(parseInteger("batch-nodes", args.get("batch-nodes"), 1, 4096));
+}
+
 int takeThreadsOption(std::vector<std::string>& args) {
   std::vector<std::string> rest, threads;
   for (size_t i = 0; i < args.size(); ++i) {

@@ -57,6 +57,9 @@ constexpr int kMaxThreads = 1024;
 // The solver's threads from --threads (solve, table, render, view): `fallback` when absent; throws UsageError
 // naming the option unless 1 <= N <= kMaxThreads.
 int threadsOption(const ParsedArgs& args, int fallback);
+
+// --batch-nodes B: the open nodes the branch-and-bound evaluates together, 1..4096 (default SolverOptions's).
+int batchNodesOption(const ParsedArgs& args);
 // `view` and the plain `quadlayout`, whose options the viewer parses itself: removes `--threads N` (or
 // `--threads=N`) from `args` and returns N, or defaultThreads() when absent; throws UsageError as above.
 int takeThreadsOption(std::vector<std::string>& args);

@@ -33,7 +33,7 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 const std::vector<OptionSpec> kSolveOptions = {
     {"alpha", true},      {"max-wid", true},   {"length", true},     {"out", true},        {"solver", true},
     {"time-limit", true}, {"node-limit", true}, {"memory-limit", true}, {"ties", true},      {"force-in", true},
-    {"force-out", true},  {"layout", true},      {"threads", true},   {"plain-nogood", false}, {"no-timings", false},
+    {"force-out", true},  {"layout", true},      {"threads", true},   {"batch-nodes", true}, {"plain-nogood", false}, {"no-timings", false},
     {"stages-only", false}, {"help", false}};
 
 // Everything `solve` and `table` share: the parsed options.
@@ -59,6 +59,7 @@ SolveSettings readSettings(const ParsedArgs& a, int defaultThreads) {
   s.solver.timeLimitSeconds = timeLimitOption(a);
   s.solver.nodeLimit = nodeLimitOption(a);
   s.solver.threads = threadsOption(a, defaultThreads);
+  s.solver.batchNodes = batchNodesOption(a);
   if (a.has("memory-limit")) {
     s.solver.memoryLimitMB = parseInteger("memory-limit", a.get("memory-limit"), 0, int64_t(1) << 40);
     if (s.solver.memoryLimitMB == 0) s.solver.memoryLimitMB = -1; // 0: no limit
@@ -77,7 +78,7 @@ SolveSettings readSettings(const ParsedArgs& a, int defaultThreads) {
   // The motorcycle layout runs no solve and uses no candidate: the options of those would be ignored.
   if (s.motorcycle)
     for (const char* o : {"alpha", "max-wid", "length", "solver", "time-limit", "node-limit", "memory-limit", "ties",
-                          "force-in", "force-out", "plain-nogood", "stages-only", "threads"})
+                          "force-in", "force-out", "plain-nogood", "stages-only", "threads", "batch-nodes"})
       if (a.has(o)) throw UsageError(std::string("option --") + o + " has no meaning with --layout motorcycle (no solve)");
   s.outDir = a.get("out");
   return s;
@@ -123,6 +124,8 @@ void printSolveHelp() {
       "  --ties K           collect up to K equal-optimal layouts, the optimum included (default 16)\n"
       "  --threads N        bnb: threads that evaluate the open nodes, 1..1024 (default: every core); the\n"
       "                     result and the report do not depend on N\n"
+      "  --batch-nodes B    bnb: open nodes taken and evaluated together per step, 1..4096 (default 16); the\n"
+      "                     search depends on B (1: one node at a time), never on --threads\n"
       "  --force-in I,J     candidate ids that must be in the layout (ids: see candidates.json)\n"
       "  --force-out K,L    candidate ids that must not be in the layout\n"
       "  --layout L         optimal (the certified quad layout, default) or motorcycle (the motorcycle-graph\n"
@@ -140,7 +143,7 @@ void printTableHelp() {
   std::printf(
       "usage: quadlayout table MESH... [--alpha A] [--length L] [--time-limit S (default 60, 0: none)]\n"
       "                                [--node-limit N] [--solver S] [--max-wid W] [--jobs J] [--threads N]\n"
-      "                                [--no-timings]\n"
+      "                                [--batch-nodes B] [--no-timings]\n"
       "Solves each mesh and prints a Markdown table with the paper's Table 1 columns (model, N1, N2, M, T)\n"
       "plus irregular vertices, ports, candidates, energy, whether the optimum was proven, and the quality\n"
       "columns: LB (the least patch count of any quad layout), MC (patches of the motorcycle T-layout), N2 / LB,\n"
@@ -150,7 +153,7 @@ void printTableHelp() {
       "--jobs J solves J meshes at once (default 1); the rows stay in input order, and with --node-limit the table\n"
       "is the same for every J.\n"
       "--threads N: threads of each mesh's branch-and-bound, 1..1024 (default: the cores divided by J, at least 1);\n"
-      "the table does not depend on N.\n");
+      "the table does not depend on N. --batch-nodes B as for solve.\n");
 }
 
 int runSolve(const std::vector<std::string>& args) {
@@ -234,7 +237,7 @@ std::string tableRow(const std::string& file, const SolveSettings& s) {
 
 int runTable(const std::vector<std::string>& args) {
   std::vector<OptionSpec> specs = {{"alpha", true},   {"time-limit", true}, {"node-limit", true}, {"solver", true},
-                                   {"max-wid", true}, {"length", true},     {"jobs", true},       {"threads", true},
+                                   {"max-wid", true}, {"length", true},     {"jobs", true},       {"threads", true},       {"batch-nodes", true},
                                    {"no-timings", false}, {"help", false}};
   ParsedArgs a = parseArgs(args, specs);
   if (a.positional.empty()) throw UsageError("table needs at least one MESH");

@@ -16,7 +16,7 @@ const std::vector<OptionSpec> kRenderOptions = {
     {"view", true},   {"save-view", true}, {"transparent", false}, {"port", true},       {"step", true},
     {"tie", true},    {"candidate", true}, {"supersample", true},  {"flat", false},      {"no-wireframe", false},
     {"up", true},     {"backend", true},   {"time-limit", true},   {"node-limit", true}, {"max-wid", true},
-    {"length", true}, {"threads", true},   {"ortho", false},       {"help", false}};
+    {"length", true}, {"threads", true}, {"batch-nodes", true},   {"ortho", false},       {"help", false}};
 
 bool folderOf(const std::string& path, std::string* folder) {
   size_t slash = path.find_last_of('/');
@@ -56,6 +56,7 @@ void printRenderHelp() {
               "  --node-limit N        stop the solver after N nodes\n"
               "  --threads N           threads of the branch-and-bound, 1..1024 (default: every core); the\n"
               "                        picture does not depend on N\n"
+              "  --batch-nodes B       open nodes the branch-and-bound evaluates together (default 16)\n"
               "  --backend B           offscreen backend: osmesa or auto (default auto)\n"
               "Exit codes: 0 written, 1 the solver or the renderer failed, 2 bad arguments or input.\n");
 }
@@ -96,6 +97,7 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args) {
   o.solver.timeLimitSeconds = timeLimitOption(a);
   o.solver.nodeLimit = nodeLimitOption(a);
   o.solver.threads = threadsOption(a, defaultThreads());
+  o.solver.batchNodes = batchNodesOption(a);
   if (a.has("backend")) {
     o.backend = a.get("backend");
     if (o.backend != "osmesa" && o.backend != "auto")

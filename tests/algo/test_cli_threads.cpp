@@ -106,3 +106,29 @@ TEST(CliThreads, TablesAreTheSameForEveryThreadCount) {
     EXPECT_EQ(r.out, one.out) << extra;
   }
 }
+
+// --batch-nodes: bad values are one-line usage errors; the report records the batch size; a batch size gives one
+// report for every thread count, and batches of one node are a search of their own.
+TEST(CliThreads, BatchNodesIsRecordedAndGivesOneReportPerBatchSize) {
+  TempDir tmp;
+  for (const char* bad : {"0", "-3", "x", "4097"}) {
+    const std::string args = std::string("solve default --batch-nodes ") + bad;
+    RunResult r = run(args, tmp);
+    EXPECT_EQ(r.exitCode, 2) << args;
+    EXPECT_EQ(countLines(r.err), 1) << args << ": " << r.err;
+    EXPECT_NE(r.err.find("--batch-nodes"), std::string::npos) << args << ": " << r.err;
+  }
+  RunResult motorcycle = run("solve default --layout motorcycle --batch-nodes 4", tmp);
+  EXPECT_EQ(motorcycle.exitCode, 2);
+  const std::string common = "solve " + writeZigzag(tmp).string() + " --node-limit 2000 --no-timings";
+  RunResult byDefault = run(common, tmp);
+  ASSERT_EQ(byDefault.exitCode, 0) << byDefault.err;
+  EXPECT_NE(byDefault.out.find("\"batch_nodes\": 16"), std::string::npos) << byDefault.out;
+  for (const char* batch : {"1", "5"}) {
+    RunResult one = run(common + " --batch-nodes " + batch + " --threads 1", tmp);
+    RunResult three = run(common + " --batch-nodes " + batch + " --threads 3", tmp);
+    ASSERT_EQ(one.exitCode, 0) << one.err;
+    EXPECT_NE(one.out.find(std::string("\"batch_nodes\": ") + batch), std::string::npos) << one.out;
+    EXPECT_EQ(one.out, three.out) << "batch " << batch;
+  }
+}
