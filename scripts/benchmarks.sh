@@ -4,7 +4,7 @@
 # take tens of minutes, so run them on an otherwise idle machine.
 #
 # usage: scripts/benchmarks.sh [--build DIR] [--meshes DIR] [--only REGEX] [PART...]
-#   PART: stages, solver, closed, open, components, lengths (default: all of them, in that order)
+#   PART: stages, solver, threads, closed, open, components, lengths (default: all of them, in that order)
 #   --build DIR   a Release build folder with quadlayout, bench_stages and bench_solver (default build/)
 #   --meshes DIR  the real meshes (default ../shared/meshes, relative to the project root)
 #   --only REGEX  for a quick check: only the meshes whose names match REGEX (an extended regex; for the two
@@ -22,11 +22,11 @@ while [ $# -gt 0 ]; do
   --meshes) meshes="$2"; shift 2 ;;
   --only) only="$2"; shift 2 ;;
   -h | --help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-  stages | solver | closed | open | components | lengths) parts+=("$1"); shift ;;
+  stages | solver | threads | closed | open | components | lengths) parts+=("$1"); shift ;;
   *) echo "benchmarks.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
   esac
 done
-[ ${#parts[@]} -gt 0 ] || parts=(stages solver closed open components lengths)
+[ ${#parts[@]} -gt 0 ] || parts=(stages solver threads closed open components lengths)
 [ -d "$meshes" ] || { echo "benchmarks.sh: no meshes folder '$meshes'" >&2; exit 2; }
 meshes="$(cd "$meshes" && pwd)"
 for exe in quadlayout bench_stages bench_solver; do
@@ -38,6 +38,7 @@ trap 'rm -rf "$work"' EXIT
 
 # The recorded mesh sets (a name pattern for the benchmark programs, file lists for quadlayout).
 stages_filter='20k|cube|igea_qf_200k|fandisk_quad|bunny_quad'
+threads_filter='bunny_qf_1k|model6_quadwild|spot_catmullclark_L2'
 solver_filter='default_blob|torus|botijo|bumpycube|cup_qf_1k|duck_miq_8|fandisk_qf_1k|fandisk_quad|igea_qf_1k|igea_qf_20k|igea_qf_5k|joint_qf_2k|maxplanck_qf_1k|fandisk_bommes|joint_quadwild_5k'
 
 # Prints the files among the arguments whose names match --only (all of them without --only).
@@ -89,6 +90,10 @@ csv_table() {
       printf "| %s | %d | %s | %s | %s | %s | %s | %.1f | %.1f |\n", name($1), $col["N2"], lim(b, $col["bnb_ms"]),
              lim(g, $col["glpk_ms"]), ratio(b && g, $col["glpk_over_bnb"]), ratio(b && g, $col["glpk_over_bnb_solve"]),
              (same > 0 ? "yes" : (same == 0 ? "no" : "-")), $col["pipeline_ms"], $col["resolve_alpha2_ms"]
+    }
+    kind == "threads" {
+      s = unq($1); sub(/\/iterations:1$/, "", s); t = s; sub(/^.*\//, "", t); sub(/\/[0-9]+$/, "", s)
+      printf "| %s | %d | %d | %.0f | %.0f |\n", name(s), t, $col["nodes"], $col["solve_ms"], $col["nodes_per_s"]
     }'
 }
 
@@ -139,6 +144,20 @@ solve_rows() {
                v["solver.gap"], v["layout.energy"], wall
       }'
   done
+}
+
+part_threads() {
+  local filter
+  filter="^threads/.*($(bench_filter "$threads_filter"))"
+  echo "### Threads (bench_solver)"
+  echo
+  echo "\`QL_BENCH_NODES=60000 ./build/bench_solver --benchmark_filter='$filter'\`"
+  echo
+  echo "| mesh | threads | nodes | solve (ms) | nodes / s |"
+  echo "|:---|---:|---:|---:|---:|"
+  QL_BENCH_NODES=60000 "$build/bench_solver" --benchmark_filter="$filter" --benchmark_format=csv 2>/dev/null |
+    csv_table threads
+  echo
 }
 
 part_closed() {
