@@ -390,12 +390,7 @@ bool NodeWorker::settleFractional(Node& node) {
 
 std::shared_ptr<Branching> NodeWorker::examine(const Node& node) {
   const std::vector<int>& sel = node.matching;
-  mark(node);
-  struct Unmark {
-    NodeWorker& b;
-    const Node& n;
-    ~Unmark() { b.unmark(n); }
-  } unmarkLater{*this, node};
+  const MarkScope marked(*this, node);
 
   SolverStep step;
   step.bound = node.weight;
@@ -427,12 +422,7 @@ std::shared_ptr<Branching> NodeWorker::examine(const Node& node) {
 
 std::shared_ptr<Branching> NodeWorker::examineByOracle(const Node& node) {
   const std::vector<int>& sel = node.matching;
-  mark(node);
-  struct Unmark {
-    NodeWorker& b;
-    const Node& n;
-    ~Unmark() { b.unmark(n); }
-  } unmarkLater{*this, node};
+  const MarkScope marked(*this, node);
 
   SolverStep step;
   step.bound = node.weight;

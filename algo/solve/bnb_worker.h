@@ -97,6 +97,15 @@ private:
   int64_t takeOrder();
   void mark(const Node& node);
   void unmark(const Node& node);
+  // Marks a node's matching for the scope's life.
+  struct MarkScope {
+    NodeWorker& worker;
+    const Node& node;
+    MarkScope(NodeWorker& w, const Node& n) : worker(w), node(n) { worker.mark(node); }
+    ~MarkScope() { worker.unmark(node); }
+    MarkScope(const MarkScope&) = delete;
+    MarkScope& operator=(const MarkScope&) = delete;
+  };
   // Minimum-weight perfect matching under fix_ (its reduced costs in rc4_); with `mode` AllowFractional it
   // may be the fractional optimum instead (relaxation.h).
   MatchingResult relax(MatchingRelaxation::Mode mode);

@@ -125,6 +125,11 @@ private:
   }
   // The tree as the workers see it while a batch is evaluated.
   TreeView view() const;
+  // Evaluates the entries taken from the heap (in heap order) and merges their outcomes.
+  void runBatch(std::vector<Node>& batch);
+  // One oracle call per batch: the first entry (in batch order) that needs one gets it; the others go back to
+  // the heap, to meet its cuts (neighbouring matchings of a batch share most defects).
+  void askOracleOnce(std::vector<EntryOutcome>& outcomes, const TreeView& frozen, int64_t firstOrder);
   // Merges the outcome of one batch entry; `next` is the batch's next entry as it was taken (null: none). False
   // when the search is over (the ties are full).
   bool merge(EntryOutcome& outcome, const Node* next);
@@ -312,7 +317,6 @@ SolverResult BranchAndBound::run() {
 
   Stop stop = Stop::None;
   std::vector<Node> batch;
-  std::vector<EntryOutcome> outcomes;
   while (!heap_.empty() && !tiesFull_) {
     if (beyondSought(heap_.front())) break;
     if (control_.cancelled()) {
@@ -337,45 +341,7 @@ SolverResult BranchAndBound::run() {
     do
       batch.push_back(pop());
     while (int64_t(batch.size()) < std::min<int64_t>(batch_, room) && !heap_.empty() && !beyondSought(heap_.front()));
-    std::vector<std::pair<int64_t, int64_t>> taken; // (bound, order) of each entry as it was taken
-    for (const Node& node : batch) taken.emplace_back(node.bound, node.order);
-    const TreeView frozen = view();
-    const int64_t firstOrder = nextOrder_;
-    nextOrder_ += kOrdersPerEntry * int64_t(batch.size());
-    outcomes.clear();
-    outcomes.resize(batch.size());
-    team_.run(int(batch.size()), [&](int i, int thread) {
-      outcomes[i] = workers_[thread]->evaluateEntry(std::move(batch[i]), frozen, firstOrder + kOrdersPerEntry * i);
-    });
-    // One oracle call per batch: the first entry that needs one gets it; the others go back to the heap as they
-    // are, to be looked at again with its cuts pooled (most of which a later matching of the batch violates too).
-    int asked = -1;
-    for (size_t i = 0; i < outcomes.size(); ++i) {
-      EntryOutcome& o = outcomes[i];
-      if (!o.needsOracle) continue;
-      if (asked < 0) {
-        asked = int(i);
-        continue;
-      }
-      o.needsOracle = false;
-      o.counted = false;
-      o.examinedEntry = false;
-      o.rc4.clear();
-      o.pushes.push_back(std::move(o.examined));
-      o.examined = Node();
-    }
-    if (asked >= 0) workers_[0]->checkByOracle(outcomes[asked], frozen, firstOrder + kOrdersPerEntry * asked);
-    for (size_t i = 0; i < outcomes.size(); ++i) {
-      // Once an optimum is proven, entries taken beyond it would not have been looked at.
-      if (optimal_ && taken[i].first > optimum_) continue;
-      Node next;
-      if (i + 1 < taken.size()) {
-        next.bound = taken[i + 1].first;
-        next.order = taken[i + 1].second;
-      }
-      if (!merge(outcomes[i], i + 1 < taken.size() ? &next : nullptr)) break;
-    }
-    outcomes.clear(); // entries not merged (the ties are full) die here, on this thread
+    runBatch(batch);
     reportProgress(false);
   }
   if (searches_ && searches_->running()) {
@@ -385,6 +351,50 @@ SolverResult BranchAndBound::run() {
   }
   finish(stop);
   return std::move(result_);
+}
+
+void BranchAndBound::runBatch(std::vector<Node>& batch) {
+  std::vector<std::pair<int64_t, int64_t>> taken; // (bound, order) of each entry as it was taken
+  for (const Node& node : batch) taken.emplace_back(node.bound, node.order);
+  const TreeView frozen = view();
+  const int64_t firstOrder = nextOrder_;
+  nextOrder_ += kOrdersPerEntry * int64_t(batch.size());
+  std::vector<EntryOutcome> outcomes(batch.size());
+  team_.run(int(batch.size()), [&](int i, int thread) {
+    outcomes[i] = workers_[thread]->evaluateEntry(std::move(batch[i]), frozen, firstOrder + kOrdersPerEntry * i);
+  });
+  askOracleOnce(outcomes, frozen, firstOrder);
+  for (size_t i = 0; i < outcomes.size(); ++i) {
+    // Once an optimum is proven, entries taken beyond it would not have been looked at.
+    if (optimal_ && taken[i].first > optimum_) continue;
+    Node next;
+    if (i + 1 < taken.size()) {
+      next.bound = taken[i + 1].first;
+      next.order = taken[i + 1].second;
+    }
+    if (!merge(outcomes[i], i + 1 < taken.size() ? &next : nullptr)) break;
+  }
+  // Entries not merged (the ties are full) die here, on this thread.
+}
+
+void BranchAndBound::askOracleOnce(std::vector<EntryOutcome>& outcomes, const TreeView& frozen, int64_t firstOrder) {
+  int asked = -1;
+  for (size_t i = 0; i < outcomes.size(); ++i) {
+    EntryOutcome& o = outcomes[i];
+    if (!o.needsOracle) continue;
+    if (asked < 0) {
+      asked = int(i);
+      continue;
+    }
+    // Back to the heap as it was, not counted: it is looked at again with the asked entry's cuts pooled.
+    o.needsOracle = false;
+    o.counted = false;
+    o.examinedEntry = false;
+    o.rc4.clear();
+    o.pushes.push_back(std::move(o.examined));
+    o.examined = Node();
+  }
+  if (asked >= 0) workers_[0]->checkByOracle(outcomes[asked], frozen, firstOrder + kOrdersPerEntry * asked);
 }
 
 void BranchAndBound::finish(Stop stop) {
