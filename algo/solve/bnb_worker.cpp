@@ -35,6 +35,15 @@ NodeWorker::NodeWorker(const LayoutProblem& problem, const SelectionOracle& orac
       fix_(problem, pool, closureBudgetBytes, std::move(closureBytes)), member_(n_, 0), altOf_(n_, kInf),
       portMark_(problem.numPorts, -1) {}
 
+int64_t NodeWorker::scratchBytes(const LayoutProblem& problem) {
+  // Per candidate: its state, mark, reduced cost, alt, both ports' lists, the warm matching's two arcs and LEMON's
+  // edge with its maps; per port: counts, marks, the warm matching's arrays and LEMON's node.
+  const int64_t perCandidate = 1 + 1 + 8 + 8 + 2 * 4 + 2 * (4 + 4 + 8) + 64;
+  const int64_t perPort = 4 * 3 + 8 + 24 + 10 * 8 + 64;
+  return int64_t(sizeof(NodeWorker)) + perCandidate * int64_t(problem.candidates.size()) +
+         perPort * int64_t(problem.numPorts);
+}
+
 int64_t NodeWorker::takeOrder() {
   QL_ASSERT(nextOrder_ < lastOrder_, "an entry made more heap entries than it has orders for");
   return nextOrder_++;

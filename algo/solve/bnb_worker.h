@@ -66,6 +66,9 @@ public:
   // node's fixings and reduced costs from the outcome).
   void checkByOracle(EntryOutcome& outcome, const TreeView& view, int64_t firstOrder);
 
+  // The bytes of one worker's scratch (relaxation, fixings, marks), counted from the problem's sizes.
+  static int64_t scratchBytes(const LayoutProblem& problem);
+
   // The root: its fixings propagated and relaxed (the first solve from scratch). False when nothing is feasible:
   // `infeasibleRoot` then tells whether the fixings alone admit no perfect matching.
   bool evaluateRoot(std::shared_ptr<const FixLink> root, int64_t order, Node& node, EntryOutcome& out,

@@ -115,9 +115,13 @@ private:
                        (b->S ? b->S->capacity() * sizeof(int) : 0) + (b->C ? b->C->capacity() * sizeof(int) : 0));
     return bytes;
   }
-  // True when the open entries and the kept fixings pass the memory limit.
+  // True when the open entries, the kept fixings and relaxation states and the workers' scratch pass the memory
+  // limit. The scratch is counted for a worker per batch entry (the team has no more), so that a memory stop
+  // does not depend on the threads.
   bool overMemory() const {
-    return options_.memoryLimitMB >= 0 && openBytes_ + closureBytes_->load() > (options_.memoryLimitMB << 20);
+    const int64_t scratch = batch_ * NodeWorker::scratchBytes(problem_);
+    return options_.memoryLimitMB >= 0 &&
+           openBytes_ + closureBytes_->load() + states_.bytes() + scratch > (options_.memoryLimitMB << 20);
   }
   // The least open entry's bound is beyond what is still sought: nothing open can be better.
   bool beyondSought(const Node& top) const {

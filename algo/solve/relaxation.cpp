@@ -88,6 +88,14 @@ WarmStateRing::WarmStateRing(int numNodes) {
   capacity_ = std::max<size_t>(16, std::min<size_t>(65536, (size_t(64) << 20) / perState));
 }
 
+namespace {
+int64_t stateBytes(const WarmState* s) {
+  if (!s) return 0;
+  return int64_t(sizeof(WarmState) + s->matchLeft.capacity() * sizeof(int) +
+                 (s->potLeft.capacity() + s->potRight.capacity()) * sizeof(int64_t));
+}
+} // namespace
+
 void WarmStateRing::keep(int64_t key, std::shared_ptr<const WarmState> state) {
   size_t slot;
   if (ring_.size() < capacity_) {
@@ -99,6 +107,7 @@ void WarmStateRing::keep(int64_t key, std::shared_ptr<const WarmState> state) {
     next_ = (next_ + 1) % capacity_;
     slotOf_.erase(ringKey_[slot]);
   }
+  bytes_ += stateBytes(state.get()) - stateBytes(ring_[slot].get());
   ring_[slot] = std::move(state);
   ringKey_[slot] = key;
   slotOf_[key] = int(slot);

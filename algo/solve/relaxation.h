@@ -65,6 +65,8 @@ public:
   void keep(int64_t key, std::shared_ptr<const WarmState> state);
   // The state kept under `key`; null when it was never kept or has been dropped.
   const WarmState* find(int64_t key) const;
+  // Bytes of the kept states, counted from their sizes.
+  int64_t bytes() const { return bytes_; }
 
 private:
   size_t capacity_;
@@ -72,6 +74,7 @@ private:
   std::vector<int64_t> ringKey_;
   std::unordered_map<int64_t, int> slotOf_;
   size_t next_ = 0;
+  int64_t bytes_ = 0;
 };
 
 } // namespace ql

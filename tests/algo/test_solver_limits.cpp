@@ -234,6 +234,10 @@ TEST(Solver, MemoryLimitStopsTheTreeAtTheSameNodeEveryTime) {
   // Counted from sizes, not measured: the same node every time.
   auto again = solve(p, never, o, SolverMethod::BranchAndBound);
   EXPECT_EQ(again.nodes, res.nodes);
+  // ... and on any number of threads (their scratch is counted per batch entry, not per thread).
+  o.threads = 3;
+  EXPECT_EQ(solve(p, never, o, SolverMethod::BranchAndBound).nodes, res.nodes);
+  o.threads = 1;
   // Twice the memory holds more nodes.
   o.memoryLimitMB = 2;
   EXPECT_GT(solve(p, never, o, SolverMethod::BranchAndBound).nodes, res.nodes);

@@ -1,7 +1,9 @@
 // The thread team of the branch-and-bound's batches, and the ring of kept relaxation states.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -64,11 +66,16 @@ TEST(WarmStateRing, DropsTheOldestBeyondItsCapacity) {
   // One state of 1 << 20 nodes is 20 MB: the ring keeps at least 16 whatever their size.
   const int nodes = 1 << 20;
   ql::WarmStateRing ring(nodes);
+  int64_t one = 0;
   for (int64_t key = 0; key < 20; ++key) {
     auto state = std::make_shared<ql::WarmState>();
     state->matchLeft.assign(1, int(key));
+    state->potLeft.assign(3, 0);
     ring.keep(key * 7, std::move(state));
+    if (key == 0) one = ring.bytes();
+    EXPECT_EQ(ring.bytes(), one * std::min<int64_t>(key + 1, 16)) << "the bytes of the kept states, key " << key;
   }
+  EXPECT_GT(one, int64_t(sizeof(int) + 3 * sizeof(int64_t)));
   for (int64_t key = 0; key < 4; ++key) EXPECT_EQ(ring.find(key * 7), nullptr) << "key " << key * 7;
   for (int64_t key = 4; key < 20; ++key) {
     const ql::WarmState* s = ring.find(key * 7);
