@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "algo/solve/relaxation.h"
@@ -33,6 +35,16 @@ TEST(WorkTeam, RunsEveryItemOnceOnItsThreads) {
       }
     }
   }
+}
+
+TEST(WorkTeam, HelpersTakeItemsOfLongBatches) {
+  ql::detail::WorkTeam team(2);
+  std::atomic<int> onHelper{0};
+  team.run(16, [&](int, int thread) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    if (thread == 1) ++onHelper;
+  });
+  EXPECT_GT(onHelper.load(), 0) << "16 items of 2 ms each all ran on the calling thread";
 }
 
 TEST(WorkTeam, RethrowsTheLowestItemsException) {
