@@ -65,11 +65,19 @@ struct Node {
   int next = 0;                          // generator: index into gen->queue of the next child to yield
 };
 
+// Where an entry stands in the heap: by bound, then by creation order.
+struct HeapKey {
+  int64_t bound = 0, order = 0;
+};
+inline HeapKey keyOf(const Node& node) { return {node.bound, node.order}; }
+// True when x comes after y.
+inline bool comesAfter(const HeapKey& x, const HeapKey& y) {
+  return x.bound != y.bound ? x.bound > y.bound : x.order > y.order;
+}
+
 // Heap comparator: true when x comes after y (min-heap on (bound, order)).
 struct ComesAfter {
-  bool operator()(const Node& x, const Node& y) const {
-    return x.bound != y.bound ? x.bound > y.bound : x.order > y.order;
-  }
+  bool operator()(const Node& x, const Node& y) const { return comesAfter(keyOf(x), keyOf(y)); }
 };
 
 } // namespace detail

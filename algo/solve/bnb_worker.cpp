@@ -80,8 +80,7 @@ const std::vector<int>& NodeWorker::violatedCuts(const Node& node) {
 
 bool NodeWorker::comesLater(const Node& node) const {
   const TreeView& v = *view_;
-  const bool afterFront = v.hasFront && (node.bound != v.frontBound ? node.bound > v.frontBound
-                                                                    : node.order > v.frontOrder);
+  const bool afterFront = v.hasFront && comesAfter(keyOf(node), v.front);
   return afterFront || (regenerated_ && ComesAfter()(node, *regenerated_)) || (v.optimal && node.bound > v.optimum) ||
          (!v.optimal && v.haveIncumbent && node.bound > v.incumbentEnergy);
 }
@@ -95,17 +94,38 @@ void NodeWorker::record(SolverStep step) {
   if (options_.recordSteps) out_->steps.push_back(std::move(step));
 }
 
-EntryOutcome NodeWorker::evaluateEntry(Node entry, const TreeView& view, int64_t firstOrder) {
-  EntryOutcome out;
-  out.pushes.reserve(3); // regenerated_ points into it
+void NodeWorker::startEntry(EntryOutcome& out, const TreeView& view, int64_t nextOrder, int64_t firstOrder) {
   view_ = &view;
   out_ = &out;
-  nextOrder_ = firstOrder;
+  nextOrder_ = nextOrder;
   lastOrder_ = firstOrder + kOrdersPerEntry;
   regenerated_ = nullptr;
   violatedOrder_ = -1; // the pool may have grown since this worker last saw the node
   rcOwner_ = -1;
   fix_.startItem(view.liveClosureBytes);
+}
+
+bool NodeWorker::loadFixingsOf(const Node& node) {
+  if (node.closure) {
+    fix_.loadClosure(*node.closure, nullptr);
+    return fix_.propagate(fix_.fixedCount(), node.closure->poolSize);
+  }
+  fix_.loadFixings(node.fix.get());
+  return fix_.propagate();
+}
+
+SolverStep NodeWorker::stepOf(const Node& node) const {
+  SolverStep step;
+  step.bound = node.weight;
+  if (options_.recordSteps) step.selection = node.matching;
+  step.fractional = node.fractional;
+  return step;
+}
+
+EntryOutcome NodeWorker::evaluateEntry(Node entry, const TreeView& view, int64_t firstOrder) {
+  EntryOutcome out;
+  out.pushes.reserve(3); // regenerated_ points into it
+  startEntry(out, view, firstOrder, firstOrder);
   Node ready; // an evaluated node to examine now
   if (entry.gen) {
     // Yield the generator's next child and evaluate it; the generator goes back with its next child first.
@@ -126,15 +146,7 @@ EntryOutcome NodeWorker::evaluateEntry(Node entry, const TreeView& view, int64_t
     ready = std::move(child);
   } else {
     // Cuts pooled since the node was evaluated may leave nothing below it.
-    bool feasible;
-    if (entry.closure) {
-      fix_.loadClosure(*entry.closure, nullptr);
-      feasible = fix_.propagate(fix_.fixedCount(), entry.closure->poolSize);
-    } else {
-      fix_.loadFixings(entry.fix.get());
-      feasible = fix_.propagate();
-    }
-    if (!feasible) {
+    if (!loadFixingsOf(entry)) {
       out.counted = true;
       return out;
     }
@@ -164,23 +176,10 @@ EntryOutcome NodeWorker::evaluateEntry(Node entry, const TreeView& view, int64_t
 void NodeWorker::checkByOracle(EntryOutcome& out, const TreeView& view, int64_t firstOrder) {
   QL_ASSERT(out.needsOracle, "checkByOracle: the entry does not wait for the oracle");
   out.needsOracle = false;
-  view_ = &view;
-  out_ = &out;
-  nextOrder_ = out.nextOrder;
-  lastOrder_ = firstOrder + kOrdersPerEntry;
-  regenerated_ = nullptr;
-  violatedOrder_ = -1;
-  fix_.startItem(view.liveClosureBytes);
+  startEntry(out, view, out.nextOrder, firstOrder);
   // The node's fixings as its evaluation left them (the pool has not changed since), and its reduced costs.
   Node& node = out.examined;
-  if (node.closure) {
-    fix_.loadClosure(*node.closure, nullptr);
-    fix_.propagate(fix_.fixedCount(), node.closure->poolSize);
-  } else {
-    fix_.loadFixings(node.fix.get());
-    fix_.propagate();
-  }
-  rcOwner_ = -1;
+  loadFixingsOf(node);
   if (out.rcFresh) {
     rc4_ = std::move(out.rc4);
     rcOwner_ = node.order;
@@ -398,13 +397,8 @@ bool NodeWorker::settleFractional(Node& node) {
 }
 
 std::shared_ptr<Branching> NodeWorker::examine(const Node& node) {
-  const std::vector<int>& sel = node.matching;
   const MarkScope marked(*this, node);
-
-  SolverStep step;
-  step.bound = node.weight;
-  if (options_.recordSteps) step.selection = sel;
-  step.fractional = node.fractional;
+  SolverStep step = stepOf(node);
 
   // A layout that the oracle has seen before (its node came back to the heap) is not asked about again.
   if (node.knownValid) {
@@ -430,14 +424,10 @@ std::shared_ptr<Branching> NodeWorker::examine(const Node& node) {
 }
 
 std::shared_ptr<Branching> NodeWorker::examineByOracle(const Node& node) {
-  const std::vector<int>& sel = node.matching;
   const MarkScope marked(*this, node);
-
-  SolverStep step;
-  step.bound = node.weight;
-  if (options_.recordSteps) step.selection = sel;
+  SolverStep step = stepOf(node);
   QL_ASSERT(!node.fractional, "the oracle asked about a fractional relaxation");
-  SelectionCheck check = oracle_(sel);
+  SelectionCheck check = oracle_(node.matching);
   ++out_->validityChecks;
   step.valid = check.valid;
   step.cuts = check.cuts;

@@ -26,7 +26,7 @@ struct TreeView {
   const WarmStateRing* states = nullptr; // the kept relaxation states of evaluated nodes, by order
   const WarmState* rootState = nullptr;  // the start when a parent's state has been dropped
   bool hasFront = false;                 // the heap holds entries beyond the batch ...
-  int64_t frontBound = 0, frontOrder = 0; // ... and this is the least of them
+  HeapKey front;                         // ... and this is the least of them
   bool optimal = false;                  // an optimum is proven ...
   int64_t optimum = 0;                   // ... of this energy
   bool haveIncumbent = false;            // a valid selection is known ...
@@ -97,6 +97,13 @@ private:
   int64_t nextOrder_ = 0, lastOrder_ = 0; // orders left to this entry: [nextOrder_, lastOrder_)
   const Node* regenerated_ = nullptr;     // the entry's generator, back in the heap with its next child
 
+  // Sets up the evaluation of one entry: its outcome, the view, its orders [nextOrder, firstOrder + kOrdersPerEntry).
+  void startEntry(EntryOutcome& out, const TreeView& view, int64_t nextOrder, int64_t firstOrder);
+  // Loads a node's fixings (its closure, or its chain of fixings) and propagates the cuts pooled since; false when
+  // nothing is left below it.
+  bool loadFixingsOf(const Node& node);
+  // A step about a node's matching, to be completed by what examines it.
+  SolverStep stepOf(const Node& node) const;
   int64_t takeOrder();
   void mark(const Node& node);
   void unmark(const Node& node);

@@ -136,9 +136,9 @@ private:
   void askOracleOnce(std::vector<EntryOutcome>& outcomes, const TreeView& frozen, int64_t firstOrder);
   // Merges the outcome of one batch entry; `next` is the batch's next entry as it was taken (null: none). False
   // when the search is over (the ties are full).
-  bool merge(EntryOutcome& outcome, const Node* next);
+  bool merge(EntryOutcome& outcome, const HeapKey* next);
   // A valid selection found by the tree: the optimum (or a tie) when nothing open comes before it.
-  void mergeValid(EntryOutcome& outcome, const Node* next);
+  void mergeValid(EntryOutcome& outcome, const HeapKey* next);
   // Takes the running slice's report of the searches (merge) and starts the next slice (search_slices.h).
   void improveIncumbent();
   // The report of a slice: its cuts pooled, its better layouts the incumbent (recorded as steps).
@@ -152,10 +152,7 @@ TreeView BranchAndBound::view() const {
   v.states = &states_;
   v.rootState = rootState_.get();
   v.hasFront = !heap_.empty();
-  if (v.hasFront) {
-    v.frontBound = heap_.front().bound;
-    v.frontOrder = heap_.front().order;
-  }
+  if (v.hasFront) v.front = keyOf(heap_.front());
   v.optimal = optimal_;
   v.optimum = optimum_;
   v.haveIncumbent = haveIncumbent_;
@@ -166,7 +163,7 @@ TreeView BranchAndBound::view() const {
   return v;
 }
 
-bool BranchAndBound::merge(EntryOutcome& o, const Node* next) {
+bool BranchAndBound::merge(EntryOutcome& o, const HeapKey* next) {
   for (auto& [key, state] : o.states) states_.keep(key, std::move(state));
   for (SelectionCut& cut : o.cuts) pool_.add(std::move(cut));
   for (SolverStep& step : o.steps) recordStep(options_, result_, std::move(step));
@@ -187,14 +184,15 @@ bool BranchAndBound::merge(EntryOutcome& o, const Node* next) {
   return true;
 }
 
-void BranchAndBound::mergeValid(EntryOutcome& o, const Node* next) {
+void BranchAndBound::mergeValid(EntryOutcome& o, const HeapKey* next) {
   Node& node = o.examined;
   if (optimal_) {
     if (node.weight > optimum_) return; // found in the batch that proved a cheaper optimum: no tie
   } else {
     // Best first, a valid selection is optimal when no open entry comes before it: none in the heap, none of the
     // batch's entries still to merge (they were taken in heap order: `next` is the least of them).
-    const bool first = (heap_.empty() || !ComesAfter()(node, heap_.front())) && (!next || !ComesAfter()(node, *next));
+    const HeapKey key = keyOf(node);
+    const bool first = (heap_.empty() || !comesAfter(key, keyOf(heap_.front()))) && (!next || !comesAfter(key, *next));
     if (!first) {
       if (!haveIncumbent_ || node.weight < incumbentEnergy_) {
         haveIncumbent_ = true;
@@ -358,8 +356,8 @@ SolverResult BranchAndBound::run() {
 }
 
 void BranchAndBound::runBatch(std::vector<Node>& batch) {
-  std::vector<std::pair<int64_t, int64_t>> taken; // (bound, order) of each entry as it was taken
-  for (const Node& node : batch) taken.emplace_back(node.bound, node.order);
+  std::vector<HeapKey> taken; // each entry's key as it was taken
+  for (const Node& node : batch) taken.push_back(keyOf(node));
   const TreeView frozen = view();
   const int64_t firstOrder = nextOrder_;
   nextOrder_ += kOrdersPerEntry * int64_t(batch.size());
@@ -370,13 +368,8 @@ void BranchAndBound::runBatch(std::vector<Node>& batch) {
   askOracleOnce(outcomes, frozen, firstOrder);
   for (size_t i = 0; i < outcomes.size(); ++i) {
     // Once an optimum is proven, entries taken beyond it would not have been looked at.
-    if (optimal_ && taken[i].first > optimum_) continue;
-    Node next;
-    if (i + 1 < taken.size()) {
-      next.bound = taken[i + 1].first;
-      next.order = taken[i + 1].second;
-    }
-    if (!merge(outcomes[i], i + 1 < taken.size() ? &next : nullptr)) break;
+    if (optimal_ && taken[i].bound > optimum_) continue;
+    if (!merge(outcomes[i], i + 1 < taken.size() ? &taken[i + 1] : nullptr)) break;
   }
   // Entries not merged (the ties are full) die here, on this thread.
 }

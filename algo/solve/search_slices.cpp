@@ -10,19 +10,12 @@ namespace ql {
 namespace detail {
 namespace {
 constexpr int kCycleChecks = 32; // oracle calls of the cycle-exchange search per slice
-
-SolverOptions withCancel(const SolverOptions& options, const std::atomic<bool>* cancel) {
-  SolverOptions o = options;
-  o.cancel = cancel;
-  o.progress = nullptr;
-  return o;
-}
 } // namespace
 
 IncumbentSearches::IncumbentSearches(const LayoutProblem& problem, const SolverOptions& options,
                                      const SelectionOracle& oracle, const SolveControl& control,
                                      std::vector<int> incumbent)
-    : problem_(problem), options_(withCancel(options, &abandoned_)), oracle_(oracle), control_(control), incumbent_(std::move(incumbent)),
+    : problem_(problem), options_(options), oracle_(oracle), control_(control), incumbent_(std::move(incumbent)),
       pool_(int(problem.candidates.size())), neighbourhoods_(problem, options) {
   std::sort(incumbent_.begin(), incumbent_.end());
   energy_ = selectionEnergy(problem_, incumbent_);

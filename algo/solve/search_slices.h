@@ -49,16 +49,16 @@ public:
   bool running() const { return job_.valid(); }
   // Waits for the running slice and returns its report (rethrows what it threw).
   SliceReport take();
-  // Stops the running slice as soon as it can and drops its report: the tree has proved its optimum (or was
-  // cancelled) and needs nothing more, so no count of the result depends on how far the slice got.
+  // Stops the running slice before its next cycle check or neighbourhood and drops its report: the tree has
+  // proved its optimum (or was cancelled) and needs nothing more, so no count of the result depends on how far the
+  // slice got.
   void abandon();
 
 private:
   SliceReport slice(std::vector<SelectionCut> newCuts, int64_t nodeBudget, int64_t checkBudget);
 
   const LayoutProblem& problem_;
-  std::atomic<bool> abandoned_{false};
-  SolverOptions options_; // the solve's, with `cancel` set to abandoned_ for the searches' own sub-solves
+  const SolverOptions& options_;
   const SelectionOracle& oracle_;
   const SolveControl& control_;
   std::vector<int> incumbent_;
@@ -66,6 +66,7 @@ private:
   CutPool pool_;
   std::unique_ptr<CycleExchangeSearch> cycles_; // null once exhausted
   NeighbourhoodSearch neighbourhoods_;
+  std::atomic<bool> abandoned_{false}; // abandon(): the slice stops before its next cycle check or neighbourhood
   std::future<SliceReport> job_;
 };
 

@@ -428,3 +428,31 @@ TEST(Solver, WriteLpOfARandomProblemHasTheMatchingOptimum) {
 }
 
 } // namespace
+
+TEST(Solver, BatchesAskTheOracleOneMatchingAtATime) {
+  // Every matching is invalid and refuted only by a no-good of its own, so most entries of a batch would need the
+  // oracle: only the first of them is asked, the others wait for the next batch, whatever the threads.
+  auto p = completeGraph(10);
+  std::atomic<int> inFlight{0}, most{0};
+  auto noGood = [&](const Selection& s) {
+    const int now = ++inFlight;
+    int seen = most.load();
+    while (now > seen && !most.compare_exchange_weak(seen, now)) {
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+    --inFlight;
+    SelectionCheck c{false, {}};
+    c.cuts.push_back(SelectionCut{s, {}});
+    return c;
+  };
+  SolverOptions o;
+  o.nodeLimit = 400;
+  o.improveEvery = 0;
+  o.batchNodes = 8;
+  o.threads = 4;
+  auto res = solve(p, noGood, o, SolverMethod::BranchAndBound);
+  EXPECT_EQ(res.status, SolverStatus::LimitReached) << res.failure;
+  EXPECT_GT(res.validityChecks, 20);
+  EXPECT_EQ(most.load(), 1) << "the oracle was asked about two matchings of one batch at once";
+  EXPECT_LE(res.validityChecks, res.nodes);
+}
