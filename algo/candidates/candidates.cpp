@@ -221,41 +221,95 @@ LengthMode parseLengthMode(const std::string& text) {
   throw InputError("--length '" + text + "' is not one of edges, geometric");
 }
 
+const char* toString(CandidateFamily f) { return f == CandidateFamily::Extended ? "extended" : "paper"; }
+
+CandidateFamily parseCandidateFamily(const std::string& text) {
+  if (text == "paper") return CandidateFamily::Paper;
+  if (text == "extended") return CandidateFamily::Extended;
+  throw InputError("--candidates '" + text + "' is not one of paper, extended");
+}
+
+bool overlapsItself(const QuadTopology& topo, const Candidate& c) {
+  // Edge pieces by undirected edge; face pieces by face and unordered end points (a chord crosses its face from
+  // boundary to boundary, so two collinear chords of one face that share a piece are the same chord).
+  std::vector<int> edges;
+  struct Chord {
+    int face;
+    FacePoint lo, hi;
+  };
+  std::vector<Chord> chords;
+  auto pointLess = [](const FacePoint& x, const FacePoint& y) { return x.u < y.u || (x.u == y.u && x.v < y.v); };
+  for (const PolylinePiece& p : candidatePieces(topo, c)) {
+    if (p.isEdge()) {
+      edges.push_back(p.halfedge / 2);
+      continue;
+    }
+    const bool swap = pointLess(p.b, p.a);
+    chords.push_back({p.face, swap ? p.b : p.a, swap ? p.a : p.b});
+  }
+  std::sort(edges.begin(), edges.end());
+  if (std::adjacent_find(edges.begin(), edges.end()) != edges.end()) return true;
+  std::sort(chords.begin(), chords.end(), [&](const Chord& x, const Chord& y) {
+    if (x.face != y.face) return x.face < y.face;
+    if (pointLess(x.lo, y.lo) || pointLess(y.lo, x.lo)) return pointLess(x.lo, y.lo);
+    return pointLess(x.hi, y.hi);
+  });
+  auto same = [](const FacePoint& x, const FacePoint& y) { return x.u == y.u && x.v == y.v; };
+  for (size_t i = 1; i < chords.size(); ++i)
+    if (chords[i].face == chords[i - 1].face && same(chords[i].lo, chords[i - 1].lo) &&
+        same(chords[i].hi, chords[i - 1].hi))
+      return true;
+  return false;
+}
+
 CandidateSet findCandidates(const QuadTopology& topo, const CandidateOptions& options) {
   struct Keyed {
     int a, b, side, X, Y, sweepPort, otherPort, halfedge1;
     StaSide sweepSide;
+    bool immersedOnly; // found by the immersed sweep and not by the injective one
     auto key() const { return std::make_tuple(a, b, side, X, Y); }
   };
   std::vector<Keyed> all;
   all.reserve(topo.ports.size() * 8);
   CandidateSet set;
   const int P = int(topo.ports.size());
+  const bool extended = options.family == CandidateFamily::Extended;
+  std::vector<SweepRule> rules{SweepRule::Injective};
+  if (extended) rules.push_back(SweepRule::Immersed);
   for (int p = 0; p < P; ++p) {
     for (StaSide s : {StaSide::Left, StaSide::Right}) {
-      for (const StaFind& f : sweepPort(topo, p, s, options.maxWid)) {
-        if (f.port1 == f.port0) {
-          ++set.stats.droppedSelfPort;
-          continue;
+      for (SweepRule rule : rules) {
+        bool spent = false;
+        const std::vector<StaFind> finds = sweepPort(topo, p, s, options.maxWid, rule, &spent);
+        if (spent) ++set.stats.budgetStops;
+        for (const StaFind& f : finds) {
+          if (f.port1 == f.port0) {
+            if (rule == SweepRule::Injective) ++set.stats.droppedSelfPort;
+            continue;
+          }
+          Keyed k;
+          // A candidate to the boundary is keyed by its one port (b = -1): found once per side, or twice for Y = 0.
+          k.a = f.port1 < 0 ? f.port0 : std::min(f.port0, f.port1);
+          k.b = f.port1 < 0 ? -1 : std::max(f.port0, f.port1);
+          k.side = f.Y == 0 ? 0 : int(f.side);
+          k.X = f.X;
+          k.Y = f.Y;
+          k.sweepPort = f.port0;
+          k.otherPort = f.port1;
+          k.halfedge1 = f.halfedge1;
+          k.sweepSide = f.side;
+          k.immersedOnly = rule == SweepRule::Immersed;
+          all.push_back(k);
         }
-        Keyed k;
-        // A candidate to the boundary is keyed by its one port (b = -1): found once per side, or twice for Y = 0.
-        k.a = f.port1 < 0 ? f.port0 : std::min(f.port0, f.port1);
-        k.b = f.port1 < 0 ? -1 : std::max(f.port0, f.port1);
-        k.side = f.Y == 0 ? 0 : int(f.side);
-        k.X = f.X;
-        k.Y = f.Y;
-        k.sweepPort = f.port0;
-        k.otherPort = f.port1;
-        k.halfedge1 = f.halfedge1;
-        k.sweepSide = f.side;
-        all.push_back(k);
       }
     }
   }
+  // Within one key the injective finds come first, so a kept candidate is immersed only when no find of its key is
+  // injective. (Both rules find the same chart for one key: the immersed rule narrows less, and a chart is fixed by
+  // its port, side and corner.)
   std::sort(all.begin(), all.end(), [](const Keyed& l, const Keyed& r) {
-    return std::make_tuple(l.a, l.b, l.side, l.X, l.Y, l.sweepPort, int(l.sweepSide)) <
-           std::make_tuple(r.a, r.b, r.side, r.X, r.Y, r.sweepPort, int(r.sweepSide));
+    return std::make_tuple(l.a, l.b, l.side, l.X, l.Y, l.immersedOnly, l.sweepPort, int(l.sweepSide)) <
+           std::make_tuple(r.a, r.b, r.side, r.X, r.Y, r.immersedOnly, r.sweepPort, int(r.sweepSide));
   });
   set.ofPort.assign(P, {});
   for (size_t i = 0; i < all.size(); ++i) {
@@ -272,6 +326,11 @@ CandidateSet findCandidates(const QuadTopology& topo, const CandidateOptions& op
     c.side = k.Y == 0 ? StaSide::None : k.sweepSide;
     c.X = k.X;
     c.Y = k.Y;
+    if (k.immersedOnly && overlapsItself(topo, c)) {
+      ++set.stats.droppedSelfOverlap;
+      continue;
+    }
+    if (k.immersedOnly) ++set.stats.immersed;
     set.ofPort[c.port0].push_back(c.id);
     if (c.port1 >= 0) set.ofPort[c.port1].push_back(c.id);
     else ++set.stats.toBoundary;

@@ -54,9 +54,18 @@ struct Candidate {
   std::vector<PolylinePiece> explicitPieces;
 };
 
+// Which separatrices are candidates: the paper's STAs, whose rectangles are injective (ALGORITHM.md 4), or those
+// together with the STAs of immersed rectangles, which may overlap themselves (beyond the paper:
+// docs/extended_candidates.md).
+enum class CandidateFamily : int8_t { Paper = 0, Extended = 1 };
+const char* toString(CandidateFamily f); // "paper", "extended"
+// Parses "paper" or "extended" (the value of --candidates); throws InputError naming --candidates otherwise.
+CandidateFamily parseCandidateFamily(const std::string& text);
+
 struct CandidateOptions {
-  int maxWid = -1;           // largest L_wid swept (-1: unlimited)
+  int maxWid = -1;           // largest L_wid swept, by both rules (-1: unlimited)
   LengthMode length = LengthMode::Edges; // Geometric: the pipeline measures the lengths (candidate_lengths.h)
+  CandidateFamily family = CandidateFamily::Paper;
 };
 
 struct CandidateStats {
@@ -67,6 +76,10 @@ struct CandidateStats {
   int staRight = 0;      // right STAs with Y >= 1
   int droppedSelfPort = 0; // STAs dropped because e1 == e0 (a chart wrapping round onto its own port)
   int toBoundary = 0;      // candidates that end on the mesh boundary (open meshes)
+  // --candidates extended only:
+  int immersed = 0;           // candidates that only the immersed sweep found (their rectangle overlaps itself)
+  int droppedSelfOverlap = 0; // immersed STAs dropped because their polyline shares a piece with itself
+  int budgetStops = 0;        // immersed sweeps (port and side) that their budget ended
 };
 
 // Which candidates' polylines meet each mesh face, as CSR arrays (int32 to keep it small).
@@ -96,10 +109,22 @@ struct StaFind {
   int X = 0, Y = 0;
 };
 
-// Runs the STA sweep of port `port` on side `side` (Left or Right) and returns what it finds, in sweep order.
-std::vector<StaFind> sweepPort(const QuadTopology& topo, int port, StaSide side, int maxWid = -1);
+// How a sweep narrows its rectangle: Injective (the paper, ALGORITHM.md 4) stops a row at an irregular vertex and
+// at a vertex the rectangle already holds; Immersed stops it only at an irregular (or boundary) vertex, ends the
+// column walk when column 1 comes back to its start, and ends the sweep once it has met more chart vertices above
+// row 0 than the mesh has vertices (docs/extended_candidates.md).
+enum class SweepRule : int8_t { Injective = 0, Immersed = 1 };
 
-// Sweeps every port on both sides, keeps one candidate per STA, computes energies and the face index.
+// Runs the STA sweep of port `port` on side `side` (Left or Right) and returns what it finds, in sweep order.
+// `budgetSpent` (optional): set to whether the immersed rule's budget ended the sweep.
+std::vector<StaFind> sweepPort(const QuadTopology& topo, int port, StaSide side, int maxWid = -1,
+                               SweepRule rule = SweepRule::Injective, bool* budgetSpent = nullptr);
+
+// Whether c's polyline runs twice along one mesh edge or one chord of a face (a collinear overlap with itself).
+bool overlapsItself(const QuadTopology& topo, const Candidate& c);
+
+// Sweeps every port on both sides (with --candidates extended also by the immersed rule), keeps one candidate per
+// STA, and builds the face index.
 CandidateSet findCandidates(const QuadTopology& topo, const CandidateOptions& options = {});
 
 // Clears `out` and fills it with the pieces of c's polyline, in order from vertex0 to vertex1: its explicitPieces

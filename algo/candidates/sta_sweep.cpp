@@ -48,11 +48,23 @@ bool blocks(const QuadTopology& t, int v) { return t.blockingVertex[v] != 0; }
 
 } // namespace
 
-std::vector<StaFind> sweepPort(const QuadTopology& topo, int port, StaSide side, int maxWid) {
+std::vector<StaFind> sweepPort(const QuadTopology& topo, int port, StaSide side, int maxWid, SweepRule rule,
+                               bool* budgetSpent) {
+  if (budgetSpent) *budgetSpent = false;
   QL_ASSERT(side == StaSide::Left || side == StaSide::Right, "sweep side must be left or right");
   QL_ASSERT(port >= 0 && port < int(topo.ports.size()), "port index out of range");
   std::vector<StaFind> finds;
+  const bool immersed = rule == SweepRule::Immersed;
+  // The immersed rule's budget: the chart vertices it meets above row 0 (a rectangle that covers the surface more
+  // than once is cut at the mesh's vertex count, and a column walk round a cylinder ends).
+  long budget = topo.numVertices;
   marks.begin(topo.numVertices);
+  // The injective rule narrows a row at a vertex met before (at the least earlier column); the immersed rule never.
+  auto narrowAtRepeat = [&](long& ext, int v, int i) {
+    if (immersed) return;
+    const int before = marks.visit(v, i);
+    if (before >= 0) ext = std::min<long>(ext, std::max(before, i) - 1);
+  };
   const bool left = side == StaSide::Left;
   const int e0 = topo.ports[port];
   // e1 leaves the blocking vertex v1 back along the walk: a port when v1 is irregular; when v1 is a regular boundary
@@ -80,8 +92,7 @@ std::vector<StaFind> sweepPort(const QuadTopology& topo, int port, StaSide side,
   for (;;) {
     int v = topo.to[h];
     if (blocks(topo, v)) break;
-    int before = marks.visit(v, i);
-    if (before >= 0) ext = std::min<long>(ext, std::max(before, i) - 1);
+    narrowAtRepeat(ext, v, i);
     int hn = topo.straight(h);
     if (i == 1) hx1 = hn;
     h = hn;
@@ -91,6 +102,7 @@ std::vector<StaFind> sweepPort(const QuadTopology& topo, int port, StaSide side,
   const int c0 = i;
   emit(h ^ 1, c0, 0);
   ext = std::min<long>(ext, c0 - 1);
+  const int hxStart = hx1; // x-direction at (1, 0); -1 when row 0 ends at (1, 0)
 
   for (int j = 1;; ++j) {
     if (ext < 1 || (maxWid >= 0 && j > maxWid)) break;
@@ -99,23 +111,35 @@ std::vector<StaFind> sweepPort(const QuadTopology& topo, int port, StaSide side,
     if (topo.face[left ? hx1 : (hx1 ^ 1)] < 0) break; // no face on this side (boundary)
     int v = topo.to[up];
     if (blocks(topo, v)) break;
-    int before = marks.visit(v, 1);
-    if (before >= 0) ext = std::min<long>(ext, std::max(before, 1) - 1);
+    if (immersed && --budget < 0) {
+      if (budgetSpent) *budgetSpent = true;
+      break;
+    }
+    narrowAtRepeat(ext, v, 1);
     if (ext < 1) break;
     hx1 = left ? topo.upLeft(hx1) : topo.upRight(hx1);
+    // Column 1 back at (1, 0) with the same x-direction: every later row repeats an earlier one (immersed rule;
+    // the injective rule has stopped before, at the repeated vertex).
+    if (hx1 == hxStart) break;
     h = hx1; // arriving at column 2
+    bool spent = false;
     for (i = 2; i <= ext + 1; ++i) {
       int w = topo.to[h];
+      if (immersed && --budget < 0) {
+        spent = true;
+        if (budgetSpent) *budgetSpent = true;
+        break;
+      }
       if (blocks(topo, w)) {
         emit(h ^ 1, i, j);
         ext = i - 1;
         break;
       }
-      int b = marks.visit(w, i);
-      if (b >= 0) ext = std::min<long>(ext, std::max(b, i) - 1);
+      narrowAtRepeat(ext, w, i);
       if (i >= ext + 1) break;
       h = topo.straight(h);
     }
+    if (spent) break;
   }
   return finds;
 }

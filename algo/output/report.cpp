@@ -72,6 +72,12 @@ std::string buildReport(const LayoutPipeline& pl, const LayoutSolution* sol, con
   w.value("sta_right", cs.staRight);
   w.value("to_boundary", cs.toBoundary);
   w.value("overlap_pairs", int(pl.overlapPairs().size()));
+  if (pl.family() == CandidateFamily::Extended) { // absent for the paper's family
+    w.value("family", toString(pl.family()));
+    w.value("immersed", cs.immersed);
+    w.value("dropped_self_overlap", cs.droppedSelfOverlap);
+    w.value("budget_stops", cs.budgetStops);
+  }
   w.endObject();
 
   if (sol) {

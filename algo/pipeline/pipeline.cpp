@@ -21,7 +21,7 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 } // namespace
 
 LayoutPipeline::LayoutPipeline(std::shared_ptr<const Mesh> mesh, const CandidateOptions& options)
-    : mesh_(std::move(mesh)), lengthMode_(options.length) {
+    : mesh_(std::move(mesh)), lengthMode_(options.length), family_(options.family) {
   QL_ASSERT(mesh_ != nullptr, "pipeline without a mesh");
   auto t0 = std::chrono::steady_clock::now();
   topo_ = buildQuadTopology(*mesh_);

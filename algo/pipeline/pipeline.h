@@ -18,7 +18,7 @@ namespace ql {
 // What the command line and the viewer ask of the method: how the candidates are found and measured (fixed when a
 // pipeline is built) and the weight alpha of the energy En = L_ext + alpha L_wid (given to each solve).
 struct LayoutRequest {
-  CandidateOptions candidates; // largest L_wid swept, length mode
+  CandidateOptions candidates; // largest L_wid swept, length mode, candidate family
   int64_t alphaMilli = 1000;   // alpha in thousandths (>= 1000)
 };
 
@@ -49,6 +49,8 @@ public:
   const StageTimings& timings() const { return timings_; }
   // How the candidates' lengths were measured (CandidateOptions::length).
   LengthMode lengthMode() const { return lengthMode_; }
+  // Which candidate family was swept (CandidateOptions::family).
+  CandidateFamily family() const { return family_; }
   // The candidate ids of the initial separatrices (the base complex selection, a valid incumbent).
   const std::vector<int>& initialSelection() const { return initialSelection_; }
   // Whether the base complex is a quad layout: always on a closed mesh; on an open mesh not when, e.g., a boundary
@@ -81,6 +83,7 @@ private:
 
   std::shared_ptr<const Mesh> mesh_;
   LengthMode lengthMode_ = LengthMode::Edges;
+  CandidateFamily family_ = CandidateFamily::Paper;
   QuadTopology topo_;
   InitialLayout initial_;
   CandidateSet candidates_;

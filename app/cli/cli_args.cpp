@@ -125,6 +125,7 @@ LayoutRequest parseLayoutRequest(const ParsedArgs& a) {
   if (a.has("alpha")) r.alphaMilli = parseAlphaMilli(a.get("alpha"));
   if (a.has("max-wid")) r.candidates.maxWid = int(parseInteger("max-wid", a.get("max-wid"), 0, 1000000000));
   if (a.has("length")) r.candidates.length = parseLengthMode(a.get("length"));
+  if (a.has("candidates")) r.candidates.family = parseCandidateFamily(a.get("candidates"));
   return r;
 }
 

@@ -543,6 +543,8 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
                   st.count, st.wid0, st.staLeft, st.staRight, milliTextFixed(lo == INT64_MAX ? 0 : lo).c_str(),
                   milliTextFixed(hi == INT64_MIN ? 0 : hi).c_str());
     b.scene.caption = buf;
+    if (pipe.family() == CandidateFamily::Extended)
+      b.scene.caption += "; " + std::to_string(st.immersed) + " of them from immersed rectangles";
     break;
   }
   case Stage::Steps: {

@@ -16,6 +16,7 @@ void printViewHelp() {
               "\n"
               "  --view FILE          start with the camera of FILE (as saved by the viewer or render --save-view)\n"
               "  --length L           edges (default) or geometric: how L_ext and L_wid are measured\n"
+              "  --candidates C       paper (default) or extended: also the STAs of immersed rectangles\n"
               "  --threads N          threads of the branch-and-bound, 1..1024 (default: every core); the layouts do\n"
               "                       not depend on N (also the panel's threads field)\n"
               "  --smoke-test OUT.png steps through every stage, saves a screenshot through the GUI, and exits\n"
@@ -67,6 +68,8 @@ int runViewer(const std::vector<std::string>& args, int solverThreads) {
       o.hidden = true;
     } else if (a == "--length") {
       o.geometricLengths = parseLengthMode(value("--length")) == LengthMode::Geometric; // InputError: exit 2
+    } else if (a == "--candidates") {
+      o.extendedCandidates = parseCandidateFamily(value("--candidates")) == CandidateFamily::Extended;
     } else if (!a.empty() && a[0] == '-') {
       std::fprintf(stderr, "quadlayout view: unknown option '%s' (try quadlayout view --help)\n", a.c_str());
       return 2;

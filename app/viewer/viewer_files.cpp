@@ -52,6 +52,7 @@ void ViewerApp::saveLayoutFile(const std::string& path) {
   f.mesh = mesh_->source;
   f.alphaMilli = request_.alphaMilli;
   f.length = mesh_->pipeline->lengthMode();
+  f.family = mesh_->pipeline->family();
   f.fixingsText = fixings_.toText();
   if (solution_) f.selection = solution_->solver.best;
   try {
@@ -67,6 +68,7 @@ void ViewerApp::loadLayoutFile(const std::string& path) {
     LayoutFile f = LayoutFile::fromText(readWholeFile(path));
     pendingLayout_ = std::make_unique<LayoutFile>(f);
     request_.candidates.length = f.length; // candidate ids are the same in both modes
+    request_.candidates.family = f.family; // the fixings' and selection's ids are those of this family
     openMesh(f.mesh); // the fixings and alpha are applied when the mesh arrives
   } catch (const std::exception& e) {
     showError(messageNamingPath(path, e.what()));

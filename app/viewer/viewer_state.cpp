@@ -199,6 +199,7 @@ std::string LayoutFile::toText() const {
   o << "mesh " << mesh << '\n';
   o << "alpha " << milliTextFixed(alphaMilli) << '\n';
   o << "length " << toString(length) << '\n';
+  if (family != CandidateFamily::Paper) o << "candidates " << toString(family) << '\n';
   o << fixingsText;
   if (!fixingsText.empty() && fixingsText.back() != '\n') o << '\n';
   o << "selection";
@@ -243,6 +244,14 @@ LayoutFile LayoutFile::fromText(const std::string& text) {
         f.length = parseLengthMode(m);
       } catch (const InputError&) {
         throw bad("length '" + m + "' is not one of edges, geometric");
+      }
+    } else if (key == "candidates") {
+      std::string m;
+      ls >> m;
+      try {
+        f.family = parseCandidateFamily(m);
+      } catch (const InputError&) {
+        throw bad("candidates '" + m + "' is not one of paper, extended");
       }
     } else if (key == "in" || key == "out") {
       fixings << line << '\n';

@@ -88,6 +88,7 @@ private:
 //   mesh PATH            (or "default")
 //   alpha 1.5
 //   length geometric     (optional; edges when absent)
+//   candidates extended  (optional; paper when absent)
 //   in 3 17
 //   out 5
 //   selection 0 4 9 ...
@@ -95,6 +96,7 @@ struct LayoutFile {
   std::string mesh;
   int64_t alphaMilli = 1000;
   LengthMode length = LengthMode::Edges; // how the candidates' lengths were measured (--length)
+  CandidateFamily family = CandidateFamily::Paper; // which candidates were swept (--candidates); the ids depend on it
   std::string fixingsText;    // the "in" and "out" lines (FixingsModel::toText)
   std::vector<int> selection; // candidate ids of the layout when it was saved (informative)
 

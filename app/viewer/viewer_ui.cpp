@@ -163,6 +163,13 @@ void ViewerApp::drawLeftPanel() {
   }
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("L_ext and L_wid measured on the surface (--length geometric) instead of counted in edges");
+  bool extended = request_.candidates.family == CandidateFamily::Extended;
+  if (ImGui::Checkbox("immersed STAs", &extended)) {
+    request_.candidates.family = extended ? CandidateFamily::Extended : CandidateFamily::Paper;
+    if (mesh_) openMesh(mesh_->source); // other candidates: the mesh is reloaded
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("also the STAs of rectangles that overlap themselves (--candidates extended); the ids change");
   // Threads of the next solves (--threads); the layout does not depend on them, so a change starts no solve.
   const int maxThreads = 4 * int(std::max(1u, std::thread::hardware_concurrency()));
   ImGui::SetNextItemWidth(8 * ImGui::GetFontSize());
@@ -227,6 +234,8 @@ void ViewerApp::drawRightPanel() {
     ImGui::Text("%d irregular vertices, %d ports", int(t.irregularVertices.size()), int(t.ports.size()));
     ImGui::Text("N1 = %d, %d candidates", mesh_->pipeline->initial().numPatches,
                 int(mesh_->pipeline->candidates().candidates.size()));
+    if (mesh_->pipeline->family() == CandidateFamily::Extended)
+      ImGui::Text("%d of them from immersed rectangles", mesh_->pipeline->candidates().stats.immersed);
     if (solution_ && solution_->best()) ImGui::Text("N2 = %d", int(solution_->best()->patches.size()));
     ImGui::Text("valence:");
     for (int v : {2, 3, 5, 6, 7}) {

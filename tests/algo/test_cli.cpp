@@ -423,3 +423,38 @@ TEST(Cli, MotorcycleLayoutOfAMeshWithoutIrregularVertex) {
   EXPECT_EQ(obj.find("\nf "), std::string::npos) << "no face without nodes";
   EXPECT_EQ(countLines(readFile(out / "patches.txt")), 12 * 8);
 }
+
+// --candidates: a bad family is one line and exit 2 everywhere; the paper's report has no family field (it stays
+// today's), the extended one names it with its counts; it has no meaning for the motorcycle layout.
+TEST(Cli, CandidateFamilyIsParsedAndReported) {
+  TempDir tmp;
+  std::vector<std::string> bad = {"solve default --candidates all", "table default --candidates all"};
+  if (run("render --help", tmp).exitCode == 0) {
+    bad.push_back("render default --stage candidates --out x.png --candidates all");
+    bad.push_back("view default --candidates all");
+  }
+  for (const std::string& args : bad) {
+    RunResult r = run(args, tmp);
+    EXPECT_EQ(r.exitCode, 2) << args;
+    EXPECT_EQ(countLines(r.err), 1) << args << ": " << r.err;
+    EXPECT_NE(r.err.find("--candidates"), std::string::npos) << r.err;
+  }
+  RunResult paper = run("solve default --no-timings", tmp);
+  RunResult paperNamed = run("solve default --no-timings --candidates paper", tmp);
+  RunResult ext = run("solve default --no-timings --candidates extended", tmp);
+  ASSERT_EQ(paper.exitCode, 0) << paper.err;
+  ASSERT_EQ(ext.exitCode, 0) << ext.err;
+  EXPECT_EQ(paper.out, paperNamed.out);
+  EXPECT_EQ(paper.out.find("\"family\""), std::string::npos);
+  EXPECT_NE(ext.out.find("\"family\": \"extended\""), std::string::npos) << ext.out;
+  EXPECT_NE(ext.out.find("\"immersed\": "), std::string::npos);
+  EXPECT_NE(ext.out.find("\"valid\": true"), std::string::npos) << ext.out;
+  EXPECT_LE(layoutEnergy(ext.out), layoutEnergy(paper.out));
+  RunResult again = run("solve default --no-timings --candidates extended", tmp);
+  EXPECT_EQ(again.out, ext.out) << "not byte-identical between runs";
+  RunResult moto = run("solve default --layout motorcycle --candidates extended", tmp);
+  EXPECT_EQ(moto.exitCode, 2);
+  EXPECT_NE(moto.err.find("--candidates"), std::string::npos) << moto.err;
+  RunResult table = run("table default --candidates extended --time-limit 20", tmp);
+  EXPECT_EQ(table.exitCode, 0) << table.err;
+}

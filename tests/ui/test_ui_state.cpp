@@ -141,6 +141,17 @@ TEST(LayoutFile, RoundTripsMeshAlphaFixingsAndSelection) {
   EXPECT_EQ(g.selection, f.selection);
 }
 
+TEST(LayoutFile, RecordsTheCandidateFamily) {
+  ql::LayoutFile f;
+  f.mesh = "a.obj";
+  EXPECT_EQ(f.toText().find("candidates"), std::string::npos) << "the paper's family writes no line";
+  f.family = ql::CandidateFamily::Extended;
+  EXPECT_NE(f.toText().find("candidates extended\n"), std::string::npos);
+  EXPECT_EQ(ql::LayoutFile::fromText(f.toText()).family, ql::CandidateFamily::Extended);
+  EXPECT_EQ(ql::LayoutFile::fromText("quadlayout-layout 1\nmesh a\n").family, ql::CandidateFamily::Paper);
+  EXPECT_THROW(ql::LayoutFile::fromText("quadlayout-layout 1\nmesh a\ncandidates all\n"), ql::InputError);
+}
+
 TEST(LayoutFile, RejectsOtherFiles) {
   EXPECT_THROW(ql::LayoutFile::fromText("v 1 2 3\n"), ql::InputError);
   EXPECT_THROW(ql::LayoutFile::fromText(""), ql::InputError);
