@@ -1,6 +1,8 @@
 // bench_solver: the branch-and-bound against the paper's GLPK no-good loop on the same meshes, in one run, plus
 // the whole pipeline after loading and a re-solve for a new alpha with the candidates reused; and
-// ("threads/MESH/N") the branch-and-bound's nodes per second on N threads, over a fixed number of nodes.
+// ("threads/MESH/N") the branch-and-bound's nodes per second on N threads, over a fixed number of nodes; and
+// ("candidates/MESH/FAMILY") one solve with the paper's or the extended candidates: the stages, the layout at the
+// time limit and when its incumbent was found.
 // Each solve has a time limit (environment QL_BENCH_TIME_LIMIT, seconds, default 60). Solves shorter than 200 ms
 // are repeated and averaged, for both solvers alike; "pipeline" is the first (cold) solve after the stages.
 #include <benchmark/benchmark.h>
@@ -121,6 +123,41 @@ void benchThreads(benchmark::State& state, const Case* c, int threads) {
   }
 }
 
+// One solve with the candidate family `family` on every core, within the time limit: the stages' time, N2 and the
+// time at which the last incumbent improvement arrived (the layout a user sees from then on).
+void benchFamily(benchmark::State& state, const Case* c, ql::CandidateFamily family) {
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    ql::CandidateOptions co;
+    co.family = family;
+    ql::LayoutPipeline pl(c->mesh, co);
+    const double stagesMs = msSince(t0);
+    ql::SolverOptions o;
+    o.timeLimitSeconds = timeLimit();
+    o.maxTies = 1;
+    o.threads = int(std::max(1u, std::thread::hardware_concurrency()));
+    int64_t lastIncumbent = -1;
+    double lastImprovementMs = 0;
+    const auto solveStart = std::chrono::steady_clock::now();
+    o.progress = [&](const ql::SolverProgress& p) {
+      if (p.hasIncumbent && p.incumbent != lastIncumbent) {
+        lastIncumbent = p.incumbent;
+        lastImprovementMs = msSince(solveStart);
+      }
+    };
+    ql::LayoutSolution sol = pl.solve(1000, o);
+    state.counters["faces"] = double(c->mesh->n_faces());
+    state.counters["candidates"] = double(pl.candidates().candidates.size());
+    state.counters["immersed"] = double(pl.candidates().stats.immersed);
+    state.counters["stages_ms"] = stagesMs;
+    state.counters["solve_ms"] = sol.solveMs;
+    state.counters["last_improvement_ms"] = lastImprovementMs;
+    state.counters["optimal"] = sol.solver.status == ql::SolverStatus::Optimal;
+    state.counters["N2"] = sol.best() ? double(sol.best()->patches.size()) : 0;
+    state.counters["energy"] = double(sol.solver.energy) / 1000.0;
+  }
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -151,6 +188,11 @@ int main(int argc, char** argv) {
   for (const Case& c : cases)
     for (int t : threadCounts)
       benchmark::RegisterBenchmark(("threads/" + c.name + "/" + std::to_string(t)).c_str(), benchThreads, &c, t)
+          ->Unit(benchmark::kMillisecond)
+          ->Iterations(1);
+  for (const Case& c : cases)
+    for (ql::CandidateFamily f : {ql::CandidateFamily::Paper, ql::CandidateFamily::Extended})
+      benchmark::RegisterBenchmark(("candidates/" + c.name + "/" + ql::toString(f)).c_str(), benchFamily, &c, f)
           ->Unit(benchmark::kMillisecond)
           ->Iterations(1);
   benchmark::RunSpecifiedBenchmarks();

@@ -1,5 +1,6 @@
 // bench_stages: milliseconds per stage (topology, initial separatrices, STA sweep) on the real meshes and on a
-// generated cube of about one million quads, with the peak heap of the stages relative to the mesh itself.
+// generated cube of about one million quads, with the peak heap of the stages relative to the mesh itself;
+// "stages/MESH" sweeps the paper's candidates, "extended/MESH" the extended family (--candidates extended).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -38,7 +39,9 @@ void addCase(const std::string& name, const std::function<ql::Mesh()>& make) {
   cases().push_back(c);
 }
 
-void benchStages(benchmark::State& state, const MeshCase* c) {
+void benchStages(benchmark::State& state, const MeshCase* c, ql::CandidateFamily family) {
+  ql::CandidateOptions options;
+  options.family = family;
   double topo = 0, initial = 0, sta = 0;
   long long peakExtra = 0;
   size_t candidates = 0;
@@ -50,7 +53,7 @@ void benchStages(benchmark::State& state, const MeshCase* c) {
     auto t1 = std::chrono::steady_clock::now();
     ql::InitialLayout in = ql::traceInitialSeparatrices(t);
     auto t2 = std::chrono::steady_clock::now();
-    ql::CandidateSet cs = ql::findCandidates(t);
+    ql::CandidateSet cs = ql::findCandidates(t, options);
     auto t3 = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(in.numPatches);
     candidates = cs.candidates.size();
@@ -89,7 +92,11 @@ int main(int argc, char** argv) {
   }
   addCase("generated_cube_408 (998784 quads)", [] { return ql::makeSubdividedCube(408); });
   for (const MeshCase& c : cases())
-    benchmark::RegisterBenchmark(("stages/" + c.name).c_str(), benchStages, &c)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("stages/" + c.name).c_str(), benchStages, &c, ql::CandidateFamily::Paper)
+        ->Unit(benchmark::kMillisecond);
+  for (const MeshCase& c : cases())
+    benchmark::RegisterBenchmark(("extended/" + c.name).c_str(), benchStages, &c, ql::CandidateFamily::Extended)
+        ->Unit(benchmark::kMillisecond);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

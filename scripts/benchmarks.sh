@@ -4,7 +4,8 @@
 # take tens of minutes, so run them on an otherwise idle machine.
 #
 # usage: scripts/benchmarks.sh [--build DIR] [--meshes DIR] [--only REGEX] [PART...]
-#   PART: stages, solver, threads, closed, open, components, lengths (default: all of them, in that order)
+#   PART: stages, solver, threads, closed, extended, open, components, lengths (default: all of them, in that
+#         order)
 #   --build DIR   a Release build folder with quadlayout, bench_stages and bench_solver (default build/)
 #   --meshes DIR  the real meshes (default ../shared/meshes, relative to the project root)
 #   --only REGEX  for a quick check: only the meshes whose names match REGEX (an extended regex; for the two
@@ -21,12 +22,12 @@ while [ $# -gt 0 ]; do
   --build) build="$(cd "$2" && pwd)"; shift 2 ;;
   --meshes) meshes="$2"; shift 2 ;;
   --only) only="$2"; shift 2 ;;
-  -h | --help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-  stages | solver | threads | closed | open | components | lengths) parts+=("$1"); shift ;;
+  -h | --help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+  stages | solver | threads | closed | extended | open | components | lengths) parts+=("$1"); shift ;;
   *) echo "benchmarks.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
   esac
 done
-[ ${#parts[@]} -gt 0 ] || parts=(stages solver threads closed open components lengths)
+[ ${#parts[@]} -gt 0 ] || parts=(stages solver threads closed extended open components lengths)
 [ -d "$meshes" ] || { echo "benchmarks.sh: no meshes folder '$meshes'" >&2; exit 2; }
 meshes="$(cd "$meshes" && pwd)"
 for exe in quadlayout bench_stages bench_solver; do
@@ -39,6 +40,7 @@ trap 'rm -rf "$work"' EXIT
 # The recorded mesh sets (a name pattern for the benchmark programs, file lists for quadlayout).
 stages_filter='20k|cube|igea_qf_200k|fandisk_quad|bunny_quad'
 threads_filter='bunny_qf_1k|model6_quadwild|spot_catmullclark_L2'
+families_filter='_20k|_22k'
 solver_filter='default_blob|torus|botijo|bumpycube|cup_qf_1k|duck_miq_8|fandisk_qf_1k|fandisk_quad|igea_qf_1k|igea_qf_20k|igea_qf_5k|joint_qf_2k|maxplanck_qf_1k|fandisk_bommes|joint_quadwild_5k'
 
 # Prints the files among the arguments whose names match --only (all of them without --only).
@@ -91,6 +93,12 @@ csv_table() {
              lim(g, $col["glpk_ms"]), ratio(b && g, $col["glpk_over_bnb"]), ratio(b && g, $col["glpk_over_bnb_solve"]),
              (same > 0 ? "yes" : (same == 0 ? "no" : "-")), $col["pipeline_ms"], $col["resolve_alpha2_ms"]
     }
+    kind == "candidates" {
+      s = unq($1); sub(/\/iterations:1$/, "", s); f = s; sub(/^.*\//, "", f); sub(/\/[a-z]+$/, "", s)
+      printf "| %s | %s | %d | %d | %.0f | %.0f | %.0f | %s | %d |\n", name(s), f, $col["candidates"], $col["immersed"],
+             $col["stages_ms"], $col["last_improvement_ms"], $col["solve_ms"], ($col["optimal"] + 0 > 0 ? "yes" : "no"),
+             $col["N2"]
+    }
     kind == "threads" {
       s = unq($1); sub(/\/iterations:1$/, "", s); t = s; sub(/^.*\//, "", t); sub(/\/[0-9]+$/, "", s)
       printf "| %s | %d | %d | %.0f | %.0f |\n", name(s), t, $col["nodes"], $col["solve_ms"], $col["nodes_per_s"]
@@ -99,7 +107,7 @@ csv_table() {
 
 part_stages() {
   local filter
-  filter="$(bench_filter "$stages_filter")"
+  filter="^stages/.*($(bench_filter "$stages_filter"))"
   echo "### Stages (bench_stages)"
   echo
   echo "\`./build/bench_stages --benchmark_filter='$filter' --benchmark_min_time=0.1\`"
@@ -175,6 +183,40 @@ part_closed() {
   echo "| mesh | irregular | candidates | N1 | N2 | status | nodes | gap | energy | wall (s) |"
   echo "|:---|---:|---:|---:|---:|:---|---:|---:|---:|---:|"
   solve_rows "${files[@]}"
+  echo
+}
+
+part_extended() {
+  local filter
+  filter="^extended/.*($(bench_filter "$stages_filter"))"
+  echo "### Extended candidates: stages (bench_stages)"
+  echo
+  echo "\`./build/bench_stages --benchmark_filter='$filter' --benchmark_min_time=0.1\`"
+  echo
+  echo "| mesh | quads | topology | initial | STA sweep | total | candidates | mesh MB | peak / mesh |"
+  echo "|:---|---:|---:|---:|---:|---:|---:|---:|---:|"
+  "$build/bench_stages" --benchmark_filter="$filter" --benchmark_min_time=0.1 --benchmark_format=csv 2>/dev/null |
+    csv_table stages
+  echo
+  filter="^candidates/.*($(bench_filter "$families_filter"))"
+  echo "### Extended candidates: solves at 20k quads (bench_solver)"
+  echo
+  echo "\`QL_BENCH_TIME_LIMIT=10 ./build/bench_solver --benchmark_filter='$filter'\` (every core; last"
+  echo "improvement: when the solve found the layout it ends with)"
+  echo
+  echo "| mesh | family | candidates | immersed | stages (ms) | last improvement (ms) | solve (ms) | optimal | N2 |"
+  echo "|:---|:---|---:|---:|---:|---:|---:|:---:|---:|"
+  QL_BENCH_TIME_LIMIT=10 "$build/bench_solver" --benchmark_filter="$filter" --benchmark_format=csv 2>/dev/null |
+    csv_table candidates
+  echo
+  mapfile -t files < <(selected "$meshes"/*.obj)
+  [ ${#files[@]} -gt 0 ] || return 0
+  echo "### Extended candidates: every closed mesh with a 10 s limit"
+  echo
+  echo "\`./build/quadlayout table F... --candidates extended --time-limit 10\` over the closed meshes of"
+  echo "\`../shared/meshes\`:"
+  echo
+  "$ql" table "${files[@]}" --candidates extended --time-limit 10
   echo
 }
 

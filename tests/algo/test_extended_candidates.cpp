@@ -41,7 +41,8 @@ CandidateSet candidatesOf(const QuadTopology& t, CandidateFamily family) {
 
 // The corners (X, Y) of the definition of docs/extended_candidates.md on a closed mesh, walked row by row without
 // the sweep: v1 at (X, Y) irregular, every vertex with 1 <= i <= X-1 and 0 <= j <= Y regular, X >= 2 for Y >= 1,
-// and Y below the period of column 1 (the first row whose x-direction at column 1 is that of row 0). A corner is
+// Y below the period of column 1 (the first row whose x-direction at column 1 is that of row 0), and Y <= X
+// (the corners with Y > X still narrow the rows after them). A corner is
 // one when no earlier row has an irregular vertex left of X and row Y's first irregular vertex is at X. The
 // budget: the rows, each walked from column 1 up to its first irregular vertex or the least such column of the
 // rows before, meet at most V vertices; the row that would meet one more and all later rows add nothing.
@@ -79,7 +80,7 @@ std::set<SetKey> definitionKeys(const QuadTopology& t) {
         if (met > t.numVertices) break;
         if (!t.irregular(t.to[g])) continue; // no irregular vertex up to column `least` in this row
         const int p1 = t.portOfHalfedge[g ^ 1];
-        if (p1 != p) out.insert(keyOf(p, p1, side, i, j));
+        if (p1 != p && j <= i) out.insert(keyOf(p, p1, side, i, j));
         least = i;
       }
     }
