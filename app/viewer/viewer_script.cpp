@@ -11,6 +11,7 @@
 
 #include "app/scene/render_palette.h"
 #include "app/viewer/viewer_app.h"
+#include "util/file_util.h"
 
 namespace ql {
 
@@ -409,6 +410,28 @@ void ViewerApp::scriptStep() {
     }
     check(checked >= 6 && bad == 0, "stage counts keep a gap after their titles (" + std::to_string(checked) +
                                         " rows, " + std::to_string(bad) + " crowded)");
+    scriptValue_ = int(mesh_->pipeline->candidates().candidates.size());
+    check(mesh_->pipeline->family() == CandidateFamily::Paper, "the paper's candidates by default");
+    check(clickItem("immersed STAs"), "the immersed STAs box is drawn");
+    next(29);
+    break;
+  }
+  case 29: { // the box reloads the mesh with the extended family; a saved layout file records it
+    if (!solved || mesh_->pipeline->family() != CandidateFamily::Extended) {
+      if (scriptFrames_ > 600) check(false, "the immersed STAs box reloads the mesh"), finish();
+      break;
+    }
+    check(int(mesh_->pipeline->candidates().candidates.size()) >= scriptValue_,
+          "the extended family keeps the paper's candidates (" + std::to_string(scriptValue_) + " -> " +
+              std::to_string(mesh_->pipeline->candidates().candidates.size()) + ")");
+    const std::string path = options_.guiScriptDir + "/extended.qlayout";
+    saveLayoutFile(path);
+    std::string text;
+    try {
+      text = readWholeFile(path);
+    } catch (const std::exception&) {
+    }
+    check(text.find("candidates extended\n") != std::string::npos, "the layout file records the family");
     finish();
     break;
   }

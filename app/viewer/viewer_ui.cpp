@@ -168,6 +168,7 @@ void ViewerApp::drawLeftPanel() {
     request_.candidates.family = extended ? CandidateFamily::Extended : CandidateFamily::Paper;
     if (mesh_) openMesh(mesh_->source); // other candidates: the mesh is reloaded
   }
+  probe_.record("immersed STAs");
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("also the STAs of rectangles that overlap themselves (--candidates extended); the ids change");
   // Threads of the next solves (--threads); the layout does not depend on them, so a change starts no solve.

@@ -458,3 +458,38 @@ TEST(Cli, CandidateFamilyIsParsedAndReported) {
   RunResult table = run("table default --candidates extended --time-limit 20", tmp);
   EXPECT_EQ(table.exitCode, 0) << table.err;
 }
+
+// The extended family through the rest of the command line: GLPK's reference loop finds the branch-and-bound's
+// energy, fixings and ties work, several components are solved one by one, and render draws its candidates.
+TEST(Cli, ExtendedCandidatesWorkWithEveryMode) {
+  TempDir tmp;
+  RunResult bnb = run("solve default --no-timings --candidates extended", tmp);
+  RunResult glpk = run("solve default --no-timings --candidates extended --solver glpk-nogood", tmp);
+  ASSERT_EQ(bnb.exitCode, 0) << bnb.err;
+  ASSERT_EQ(glpk.exitCode, 0) << glpk.err;
+  EXPECT_NE(glpk.out.find("\"optimal\": true"), std::string::npos) << glpk.out;
+  EXPECT_EQ(layoutEnergy(glpk.out), layoutEnergy(bnb.out));
+  RunResult tied = run("solve default --no-timings --candidates extended --ties 4 --force-out 0", tmp);
+  EXPECT_EQ(tied.exitCode, 0) << tied.err;
+  EXPECT_NE(tied.out.find("\"valid\": true"), std::string::npos) << tied.out;
+  RunResult badFix = run("solve default --candidates extended --force-in 100000", tmp);
+  EXPECT_EQ(badFix.exitCode, 2);
+  EXPECT_NE(badFix.err.find("candidate 100000 does not exist"), std::string::npos) << badFix.err;
+
+  ql::TorusOptions twoPairs;
+  twoPairs.defectPairs = 2;
+  twoPairs.ringSegments = 16;
+  twoPairs.tubeSegments = 10;
+  writeSideBySide(tmp.path / "two.obj", {ql::makeSubdividedCube(3), ql::makeTorusWithDefects(twoPairs)});
+  RunResult two = run("solve " + (tmp.path / "two.obj").string() + " --no-timings --candidates extended", tmp);
+  ASSERT_EQ(two.exitCode, 0) << two.err;
+  EXPECT_NE(two.out.find("\"components\": 2"), std::string::npos) << two.out;
+  EXPECT_NE(two.out.find("\"valid\": true"), std::string::npos) << two.out;
+
+  if (run("render --help", tmp).exitCode != 0) return; // built without the renderer
+  const fs::path png = tmp.path / "candidates.png";
+  RunResult shot = run("render default --stage candidates --candidates extended --width 200 --height 150 --out " +
+                           png.string(), tmp);
+  EXPECT_EQ(shot.exitCode, 0) << shot.err;
+  EXPECT_TRUE(fs::exists(png));
+}
