@@ -299,8 +299,6 @@ CandidateSet findCandidates(const QuadTopology& topo, const CandidateOptions& op
           k.halfedge1 = f.halfedge1;
           k.sweepSide = f.side;
           k.immersedOnly = rule == SweepRule::Immersed;
-          // Immersed STAs wider than long are left out (docs/extended_candidates.md, condition 9).
-          if (k.immersedOnly && f.Y > f.X) continue;
           all.push_back(k);
         }
       }

@@ -110,9 +110,10 @@ struct StaFind {
 };
 
 // How a sweep narrows its rectangle: Injective (the paper, ALGORITHM.md 4) stops a row at an irregular vertex and
-// at a vertex the rectangle already holds; Immersed stops it only at an irregular (or boundary) vertex, ends the
-// column walk when column 1 comes back to its start, and ends the sweep once it has met more chart vertices above
-// row 0 than the mesh has vertices (docs/extended_candidates.md).
+// at a vertex the rectangle already holds; Immersed stops it only at an irregular (or boundary) vertex, keeps only
+// the STAs with Y <= X, ends the column walk when column 1 comes back to its start or no later row can hold such
+// an STA, and ends the sweep once it has met more chart vertices above row 0 than the mesh has vertices
+// (docs/extended_candidates.md).
 enum class SweepRule : int8_t { Injective = 0, Immersed = 1 };
 
 // Runs the STA sweep of port `port` on side `side` (Left or Right) and returns what it finds, in sweep order.

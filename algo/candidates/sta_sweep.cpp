@@ -106,6 +106,8 @@ std::vector<StaFind> sweepPort(const QuadTopology& topo, int port, StaSide side,
 
   for (int j = 1;; ++j) {
     if (ext < 1 || (maxWid >= 0 && j > maxWid)) break;
+    // The immersed rule keeps only Y <= X, and X <= ext + 1 from here on: no later row can add an STA.
+    if (immersed && j > ext + 1) break;
     // Up column 1 from (1, j-1) to (1, j).
     int up = left ? topo.left(hx1) : topo.right(hx1);
     if (topo.face[left ? hx1 : (hx1 ^ 1)] < 0) break; // no face on this side (boundary)
@@ -131,7 +133,7 @@ std::vector<StaFind> sweepPort(const QuadTopology& topo, int port, StaSide side,
         break;
       }
       if (blocks(topo, w)) {
-        emit(h ^ 1, i, j);
+        if (!immersed || j <= i) emit(h ^ 1, i, j); // immersed STAs wider than long are left out
         ext = i - 1;
         break;
       }
