@@ -105,10 +105,11 @@ csv_table() {
     }'
 }
 
-part_stages() {
+# The table of bench_stages' family $1 (stages: the paper's candidates, extended: --candidates extended), titled $2.
+stages_table() {
   local filter
-  filter="^stages/.*($(bench_filter "$stages_filter"))"
-  echo "### Stages (bench_stages)"
+  filter="^$1/.*($(bench_filter "$stages_filter"))"
+  echo "### $2 (bench_stages)"
   echo
   echo "\`./build/bench_stages --benchmark_filter='$filter' --benchmark_min_time=0.1\`"
   echo
@@ -118,6 +119,8 @@ part_stages() {
     csv_table stages
   echo
 }
+
+part_stages() { stages_table stages "Stages"; }
 
 part_solver() {
   local filter
@@ -188,16 +191,7 @@ part_closed() {
 
 part_extended() {
   local filter
-  filter="^extended/.*($(bench_filter "$stages_filter"))"
-  echo "### Extended candidates: stages (bench_stages)"
-  echo
-  echo "\`./build/bench_stages --benchmark_filter='$filter' --benchmark_min_time=0.1\`"
-  echo
-  echo "| mesh | quads | topology | initial | STA sweep | total | candidates | mesh MB | peak / mesh |"
-  echo "|:---|---:|---:|---:|---:|---:|---:|---:|---:|"
-  "$build/bench_stages" --benchmark_filter="$filter" --benchmark_min_time=0.1 --benchmark_format=csv 2>/dev/null |
-    csv_table stages
-  echo
+  stages_table extended "Extended candidates: stages"
   filter="^candidates/.*($(bench_filter "$families_filter"))"
   echo "### Extended candidates: solves at 20k quads (bench_solver)"
   echo

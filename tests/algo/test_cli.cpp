@@ -34,6 +34,15 @@ void writeTorusGrid(const fs::path& p, int m, int n) {
       o << "f " << id(i, j) << " " << id(i + 1, j) << " " << id(i + 1, j + 1) << " " << id(i, j + 1) << "\n";
 }
 
+// A mesh of two components: a subdivided cube and a small torus with two defect pairs, side by side.
+void writeCubeAndTorus(const fs::path& p) {
+  ql::TorusOptions twoPairs;
+  twoPairs.defectPairs = 2;
+  twoPairs.ringSegments = 16;
+  twoPairs.tubeSegments = 10;
+  writeSideBySide(p, {ql::makeSubdividedCube(3), ql::makeTorusWithDefects(twoPairs)});
+}
+
 // The energy the report gives the layout.
 double layoutEnergy(const std::string& report) {
   size_t pos = report.find("\"layout\"");
@@ -329,11 +338,7 @@ TEST(Cli, StagesOnlyReportsTheStagesWithoutSolving) {
 // Several components: laid out one by one, reported, exported; one without an irregular vertex has no layout.
 TEST(Cli, SeveralComponentsAreLaidOutOrNamedWhenTheyCannotBe) {
   TempDir tmp;
-  ql::TorusOptions twoPairs;
-  twoPairs.defectPairs = 2;
-  twoPairs.ringSegments = 16;
-  twoPairs.tubeSegments = 10;
-  writeSideBySide(tmp.path / "two.obj", {ql::makeSubdividedCube(3), ql::makeTorusWithDefects(twoPairs)});
+  writeCubeAndTorus(tmp.path / "two.obj");
   const fs::path out = tmp.path / "run";
   RunResult r = run("solve " + (tmp.path / "two.obj").string() + " --no-timings --out " + out.string(), tmp);
   ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -476,11 +481,7 @@ TEST(Cli, ExtendedCandidatesWorkWithEveryMode) {
   EXPECT_EQ(badFix.exitCode, 2);
   EXPECT_NE(badFix.err.find("candidate 100000 does not exist"), std::string::npos) << badFix.err;
 
-  ql::TorusOptions twoPairs;
-  twoPairs.defectPairs = 2;
-  twoPairs.ringSegments = 16;
-  twoPairs.tubeSegments = 10;
-  writeSideBySide(tmp.path / "two.obj", {ql::makeSubdividedCube(3), ql::makeTorusWithDefects(twoPairs)});
+  writeCubeAndTorus(tmp.path / "two.obj");
   RunResult two = run("solve " + (tmp.path / "two.obj").string() + " --no-timings --candidates extended", tmp);
   ASSERT_EQ(two.exitCode, 0) << two.err;
   EXPECT_NE(two.out.find("\"components\": 2"), std::string::npos) << two.out;
