@@ -73,8 +73,13 @@ TEST(Cli, HelpListsEveryCommandAndOption) {
   r = run("solve --help", tmp);
   EXPECT_EQ(r.exitCode, 0);
   for (const char* opt : {"--alpha", "--max-wid", "--length", "--out", "--solver", "--time-limit", "--node-limit",
-                          "--memory-limit", "--ties", "--force-in", "--force-out", "--layout"})
+                          "--memory-limit", "--ties", "--force-in", "--force-out", "--layout", "--candidates"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
+  for (const char* command : {"table", "render", "view"}) {
+    r = run(std::string(command) + " --help", tmp);
+    if (r.exitCode != 0) continue; // render and view: built without the viewer
+    EXPECT_NE(r.out.find("--candidates"), std::string::npos) << command;
+  }
 }
 
 TEST(Cli, UsageErrorsExitTwoWithOneLine) {
