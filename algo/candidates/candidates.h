@@ -77,7 +77,7 @@ struct CandidateStats {
   int droppedSelfPort = 0; // STAs dropped because e1 == e0 (a chart wrapping round onto its own port)
   int toBoundary = 0;      // candidates that end on the mesh boundary (open meshes)
   // --candidates extended only:
-  int immersed = 0;           // candidates that only the immersed sweep found (their rectangle overlaps itself)
+  int immersed = 0;           // candidates that only the immersed rule found (not the paper's injective one)
   int droppedSelfOverlap = 0; // immersed STAs dropped because their polyline shares a piece with itself
   int budgetStops = 0;        // immersed sweeps (port and side) that their budget ended
 };

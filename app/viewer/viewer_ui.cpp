@@ -170,7 +170,8 @@ void ViewerApp::drawLeftPanel() {
   }
   probe_.record("immersed STAs");
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("also the STAs of rectangles that overlap themselves (--candidates extended); the ids change");
+    ImGui::SetTooltip("also the STAs of rectangles that overlap themselves (--candidates extended); reloads the "
+                      "mesh, so the fixings are cleared");
   // Threads of the next solves (--threads); the layout does not depend on them, so a change starts no solve.
   const int maxThreads = 4 * int(std::max(1u, std::thread::hardware_concurrency()));
   ImGui::SetNextItemWidth(8 * ImGui::GetFontSize());
