@@ -330,7 +330,8 @@ CandidateSet findCandidates(const QuadTopology& topo, const CandidateOptions& op
       ++set.stats.droppedSelfOverlap;
       continue;
     }
-    if (k.immersedOnly) ++set.stats.immersed;
+    c.immersed = k.immersedOnly;
+    if (c.immersed) ++set.stats.immersed;
     set.ofPort[c.port0].push_back(c.id);
     if (c.port1 >= 0) set.ofPort[c.port1].push_back(c.id);
     else ++set.stats.toBoundary;

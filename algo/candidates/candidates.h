@@ -49,6 +49,8 @@ struct Candidate {
   // x and along y), in thousandths of the mesh's mean edge length, rounded to integers once; -1: the edge counts X
   // and Y are the lengths.
   int64_t extMilli = -1, widMilli = -1;
+  // --candidates extended: found by the immersed rule only, not by the paper's injective sweep.
+  bool immersed = false;
   // For tests and hand-made candidates only: when non-empty, these pieces are the candidate's polyline instead of
   // the geodesic generated from its chart. findCandidates leaves it empty.
   std::vector<PolylinePiece> explicitPieces;

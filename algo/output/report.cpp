@@ -108,6 +108,11 @@ std::string buildReport(const LayoutPipeline& pl, const LayoutSolution* sol, con
     w.value("lower_bound", layoutLowerBound(t));
     w.value("motorcycle_patches", traceMotorcycles(t).numPatches());
     writeShape(w, best ? layoutShape(*best) : ShapeStats());
+    if (pl.family() == CandidateFamily::Extended) { // absent for the paper's family
+      int immersed = 0;
+      for (int id : r.best) immersed += pl.candidates().candidates[size_t(id)].immersed ? 1 : 0;
+      w.value("immersed_separatrices", immersed);
+    }
     w.endObject();
   } else if (t.irregularVertices.empty()) {
     w.value("status", "nothing to lay out: the mesh has no irregular vertex");
@@ -177,7 +182,8 @@ std::string buildCandidatesJson(const LayoutPipeline& pl, int64_t alphaMilli) {
                        ", \"port1\": " + std::to_string(c.port1) + ", \"vertex0\": " + std::to_string(c.vertex0) +
                        ", \"vertex1\": " + std::to_string(c.vertex1) + ", \"side\": \"" + sideName(c.side) +
                        "\", \"X\": " + std::to_string(c.X) + ", \"Y\": " + std::to_string(c.Y) +
-                       ", \"energy\": " + JsonWriter::milliText(candidateEnergy(c, alphaMilli)) + "}";
+                       ", \"energy\": " + JsonWriter::milliText(candidateEnergy(c, alphaMilli)) +
+                       (c.immersed ? ", \"immersed\": true}" : "}"); // --candidates extended only
     w.raw("", line);
   }
   w.endArray();

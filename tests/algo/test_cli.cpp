@@ -462,6 +462,22 @@ TEST(Cli, CandidateFamilyIsParsedAndReported) {
   EXPECT_LE(layoutEnergy(ext.out), layoutEnergy(paper.out));
   RunResult again = run("solve default --no-timings --candidates extended", tmp);
   EXPECT_EQ(again.out, ext.out) << "not byte-identical between runs";
+  EXPECT_NE(ext.out.find("\"immersed_separatrices\": "), std::string::npos) << ext.out;
+  EXPECT_EQ(paper.out.find("immersed"), std::string::npos);
+  // candidates.json marks the immersed candidates, as many as the report counts; the paper's marks none.
+  RunResult files = run("solve default --no-timings --candidates extended --out " + (tmp.path / "ext").string(), tmp);
+  RunResult paperFiles = run("solve default --no-timings --out " + (tmp.path / "paper").string(), tmp);
+  ASSERT_EQ(files.exitCode, 0) << files.err;
+  ASSERT_EQ(paperFiles.exitCode, 0) << paperFiles.err;
+  const std::string json = readFile(tmp.path / "ext" / "candidates.json");
+  int marked = 0;
+  for (size_t pos = json.find("\"immersed\": true"); pos != std::string::npos; pos = json.find("\"immersed\": true", pos + 1))
+    ++marked;
+  const size_t at = ext.out.find("\"immersed\": ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_EQ(marked, std::stoi(ext.out.substr(at + 12)));
+  EXPECT_GT(marked, 0);
+  EXPECT_EQ(readFile(tmp.path / "paper" / "candidates.json").find("immersed"), std::string::npos);
   RunResult moto = run("solve default --layout motorcycle --candidates extended", tmp);
   EXPECT_EQ(moto.exitCode, 2);
   EXPECT_NE(moto.err.find("--candidates"), std::string::npos) << moto.err;

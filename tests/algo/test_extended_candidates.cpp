@@ -166,6 +166,7 @@ TEST(ExtendedCandidates, AreTheCornersOfTheDefinitionAndKeepThePapersCandidates)
       for (int v : rectangleVertices(t, c, &repeats)) ASSERT_FALSE(t.irregular(v)) << "candidate " << c.id;
       EXPECT_TRUE(t.irregular(c.vertex1));
       EXPECT_FALSE(overlapsItself(t, c)) << "candidate " << c.id;
+      EXPECT_EQ(c.immersed, !paperKeys.count(keyOf(c.port0, c.port1, c.side, c.X, c.Y))) << "candidate " << c.id;
       if (!paperKeys.count(keyOf(c.port0, c.port1, c.side, c.X, c.Y))) {
         ++immersedSeen;
         foldedSeen += repeats ? 1 : 0;
