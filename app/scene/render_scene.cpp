@@ -490,12 +490,12 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
     LineLayer& geo = b.lines(style.geodesicWidth);
     std::vector<int> otherPorts;
     std::vector<uint32_t> otherColors;
-    int nLeft = 0, nRight = 0, nZero = 0;
+    int nLeft = 0, nRight = 0, nZero = 0, nImmersed = 0;
     for (int id : ids) {
       if (view.candidate >= 0 && id != view.candidate) continue;
       const Candidate& c = cands[size_t(id)];
       bool left = c.side == StaSide::Left, right = c.side == StaSide::Right;
-      nLeft += left, nRight += right, nZero += c.Y == 0;
+      nLeft += left, nRight += right, nZero += c.Y == 0, nImmersed += c.immersed;
       for (int f : staRectangleFaces(topo, c))
         ++(left ? leftCount : rightCount)[size_t(f)];
       glm::vec4 lc = left ? leftLine : right ? rightLine : style.separatrixColor;
@@ -516,6 +516,8 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
     std::snprintf(buf, sizeof buf, "port %d: %d left STAs, %d right STAs, %d initial (%d candidates)", view.port, nLeft,
                   nRight, nZero, int(ids.size()));
     b.scene.caption = buf;
+    if (pipe.family() == CandidateFamily::Extended)
+      b.scene.caption += "; " + std::to_string(nImmersed) + " of the STAs from immersed rectangles";
     break;
   }
   case Stage::Candidates: {
