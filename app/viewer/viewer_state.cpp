@@ -224,6 +224,16 @@ LayoutFile LayoutFile::fromText(const std::string& text) {
     auto bad = [&](const std::string& what) {
       return InputError("layout file line " + std::to_string(lineNo) + ": " + what);
     };
+    // The word after `key`, parsed by `parse` (which throws InputError); the error names the line and the choices.
+    auto parseWord = [&](std::istringstream& words, auto parse, const char* choices) {
+      std::string m;
+      words >> m;
+      try {
+        return parse(m);
+      } catch (const InputError&) {
+        throw bad(key + " '" + m + "' is not one of " + choices);
+      }
+    };
     if (key == "quadlayout-layout") {
       int version = 0;
       if (!(ls >> version) || version != 1) throw bad("unsupported version");
@@ -238,21 +248,9 @@ LayoutFile LayoutFile::fromText(const std::string& text) {
       ls >> a;
       f.alphaMilli = parseAlphaMilli(a);
     } else if (key == "length") {
-      std::string m;
-      ls >> m;
-      try {
-        f.length = parseLengthMode(m);
-      } catch (const InputError&) {
-        throw bad("length '" + m + "' is not one of edges, geometric");
-      }
+      f.length = parseWord(ls, parseLengthMode, "edges, geometric");
     } else if (key == "candidates") {
-      std::string m;
-      ls >> m;
-      try {
-        f.family = parseCandidateFamily(m);
-      } catch (const InputError&) {
-        throw bad("candidates '" + m + "' is not one of paper, extended");
-      }
+      f.family = parseWord(ls, parseCandidateFamily, "paper, extended");
     } else if (key == "in" || key == "out") {
       fixings << line << '\n';
     } else if (key == "selection") {

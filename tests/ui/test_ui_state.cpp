@@ -150,6 +150,16 @@ TEST(LayoutFile, RecordsTheCandidateFamily) {
   EXPECT_EQ(ql::LayoutFile::fromText(f.toText()).family, ql::CandidateFamily::Extended);
   EXPECT_EQ(ql::LayoutFile::fromText("quadlayout-layout 1\nmesh a\n").family, ql::CandidateFamily::Paper);
   EXPECT_THROW(ql::LayoutFile::fromText("quadlayout-layout 1\nmesh a\ncandidates all\n"), ql::InputError);
+  for (const auto& [text, message] :
+       {std::pair<std::string, std::string>{"candidates all", "line 3: candidates 'all' is not one of paper, extended"},
+        {"length metres", "line 3: length 'metres' is not one of edges, geometric"}}) {
+    try {
+      ql::LayoutFile::fromText("quadlayout-layout 1\nmesh a\n" + text + "\n");
+      ADD_FAILURE() << text << ": no error";
+    } catch (const ql::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(LayoutFile, RejectsOtherFiles) {
