@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -514,4 +515,30 @@ TEST(Cli, ExtendedCandidatesWorkWithEveryMode) {
                            png.string(), tmp);
   EXPECT_EQ(shot.exitCode, 0) << shot.err;
   EXPECT_TRUE(fs::exists(png));
+}
+
+// layout.immersed_separatrices counts the layout's separatrices that candidates.json marks immersed, recounted here
+// from the files: the candidate of every arc of layout.json, and the marked ids.
+TEST(Cli, ImmersedSeparatricesAreCountedFromTheLayoutsCandidates) {
+  QL_SKIP_WITHOUT_MESHES();
+  TempDir tmp;
+  const fs::path out = tmp.path / "run";
+  RunResult r = run("solve " + qltest::meshDir() + "/igea_qf_1k.obj --no-timings --candidates extended --node-limit "
+                    "30000 --out " + out.string(), tmp);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::set<int> marked, used;
+  std::istringstream candidates(readFile(out / "candidates.json"));
+  for (std::string line; std::getline(candidates, line);)
+    if (line.find("\"immersed\": true") != std::string::npos)
+      marked.insert(std::stoi(line.substr(line.find("\"id\": ") + 6)));
+  const std::string layout = readFile(out / "layout.json");
+  for (size_t pos = layout.find("\"candidate\": "); pos != std::string::npos;
+       pos = layout.find("\"candidate\": ", pos + 1))
+    used.insert(std::stoi(layout.substr(pos + 13)));
+  int expected = 0;
+  for (int id : used) expected += marked.count(id) ? 1 : 0;
+  const size_t at = r.out.find("\"immersed_separatrices\": ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  EXPECT_EQ(std::stoi(r.out.substr(at + 25)), expected);
+  EXPECT_GT(expected, 0) << "no immersed separatrix in the layout: the count is not exercised";
 }
