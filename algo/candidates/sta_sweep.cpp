@@ -50,7 +50,6 @@ bool blocks(const QuadTopology& t, int v) { return t.blockingVertex[v] != 0; }
 
 std::vector<StaFind> sweepPort(const QuadTopology& topo, int port, StaSide side, int maxWid, SweepRule rule,
                                bool* budgetSpent) {
-  if (budgetSpent) *budgetSpent = false;
   QL_ASSERT(side == StaSide::Left || side == StaSide::Right, "sweep side must be left or right");
   QL_ASSERT(port >= 0 && port < int(topo.ports.size()), "port index out of range");
   std::vector<StaFind> finds;
@@ -113,10 +112,7 @@ std::vector<StaFind> sweepPort(const QuadTopology& topo, int port, StaSide side,
     if (topo.face[left ? hx1 : (hx1 ^ 1)] < 0) break; // no face on this side (boundary)
     int v = topo.to[up];
     if (blocks(topo, v)) break;
-    if (immersed && --budget < 0) {
-      if (budgetSpent) *budgetSpent = true;
-      break;
-    }
+    if (immersed && --budget < 0) break;
     narrowAtRepeat(ext, v, 1);
     if (ext < 1) break;
     hx1 = left ? topo.upLeft(hx1) : topo.upRight(hx1);
@@ -124,14 +120,9 @@ std::vector<StaFind> sweepPort(const QuadTopology& topo, int port, StaSide side,
     // the injective rule has stopped before, at the repeated vertex).
     if (hx1 == hxStart) break;
     h = hx1; // arriving at column 2
-    bool spent = false;
     for (i = 2; i <= ext + 1; ++i) {
       int w = topo.to[h];
-      if (immersed && --budget < 0) {
-        spent = true;
-        if (budgetSpent) *budgetSpent = true;
-        break;
-      }
+      if (immersed && --budget < 0) break;
       if (blocks(topo, w)) {
         if (!immersed || j <= i) emit(h ^ 1, i, j); // immersed STAs wider than long are left out
         ext = i - 1;
@@ -141,8 +132,9 @@ std::vector<StaFind> sweepPort(const QuadTopology& topo, int port, StaSide side,
       if (i >= ext + 1) break;
       h = topo.straight(h);
     }
-    if (spent) break;
+    if (budget < 0) break;
   }
+  if (budgetSpent) *budgetSpent = budget < 0; // only the immersed rule spends it
   return finds;
 }
 
