@@ -41,6 +41,19 @@ struct Branching {
   }
 };
 
+// The children that a branching on (S, C) would give below a node, before it is made: the members not yet
+// fixed, each child's lower bound and breaking cost, and how many children would not rise above the node's bound.
+struct ChildPlan {
+  std::vector<int> freeS, freeC;
+  std::vector<std::pair<int64_t, int>> queue; // (lower bound, child index), ascending
+  std::vector<int64_t> costs4;                // each child's breaking cost (x 4), ascending
+  int flat = 0;                               // children whose lower bound is the node's own
+};
+
+// True when branching as x is preferred to branching as y, for the same node: fewer flat children, then fewer
+// members not yet fixed, then dearer breaking costs (compared from the least up, a longer list winning a tie).
+bool branchesBetter(const ChildPlan& x, const ChildPlan& y);
+
 // A pooled cut counted in a node's bound, with 4 x its least breaking cost.
 struct BoundCut {
   int cut = -1;

@@ -298,21 +298,16 @@ bool NodeWorker::evaluate(MatchingResult r, std::shared_ptr<const FixLink> fix, 
   return breakable;
 }
 
-std::shared_ptr<Branching> NodeWorker::plan(const Node& node, const std::vector<int>& S, const std::vector<int>& C,
-                                                int poolIndex) {
-  auto b = std::make_shared<Branching>();
-  b->parent = node.fix;
-  b->parentOrder = node.order;
-  // The node's own closure when it is still what fix_ holds (nothing implied or pooled since); else a new one.
-  const bool current = node.closure && node.closure->poolSize == fix_.propagatedPool() &&
-                       node.closure->fixed.size() == fix_.fixedCount();
-  b->parentClosure = current ? node.closure : fix_.snapshot();
-  auto freeS = std::make_shared<std::vector<int>>();
-  auto freeC = std::make_shared<std::vector<int>>();
+void NodeWorker::planChildren(const Node& node, const std::vector<int>& S, const std::vector<int>& C, int poolIndex,
+                              ChildPlan& out) const {
+  out.freeS.clear();
+  out.freeC.clear();
+  out.queue.clear();
+  out.costs4.clear();
   for (int s : S)
-    if (fix_[s] != 1) freeS->push_back(s);
+    if (fix_[s] != 1) out.freeS.push_back(s);
   for (int c : C)
-    if (fix_[c] != 2) freeC->push_back(c);
+    if (fix_[c] != 2) out.freeC.push_back(c);
   // Lower bounds of the children: the node's own bound, or better W + the child's breaking cost + the costs of
   // the node's other bound cuts (when this cut is one of them, the others lie apart from it).
   int64_t others4 = 0;
@@ -320,38 +315,54 @@ std::shared_ptr<Branching> NodeWorker::plan(const Node& node, const std::vector<
     if (bc.cut == poolIndex) others4 = node.boundCuts4 - bc.cost4;
   const bool fresh = rcOwner_ == node.order;
   auto lowerBound = [&](int64_t cost4) { return std::max(node.bound, quarterUp(node.base4 + others4 + cost4)); };
-  for (int t = 0; t < int(freeS->size()); ++t) {
-    const int64_t alt = altOf_[(*freeS)[t]];
+  for (int t = 0; t < int(out.freeS.size()); ++t) {
+    const int64_t alt = altOf_[out.freeS[t]];
     if (alt >= kInf) continue; // the member's ends cannot be covered otherwise: no matching
-    b->queue.emplace_back(lowerBound(alt), t);
+    out.queue.emplace_back(lowerBound(alt), t);
+    out.costs4.push_back(alt);
   }
-  for (int j = 0; j < int(freeC->size()); ++j) {
-    const int64_t rc = fresh ? rc4_[(*freeC)[j]] : 0;
+  for (int j = 0; j < int(out.freeC.size()); ++j) {
+    const int64_t rc = fresh ? rc4_[out.freeC[j]] : 0;
     if (rc < 0) continue; // unusable under the fixings
-    b->queue.emplace_back(lowerBound(rc), int(freeS->size()) + j);
+    out.queue.emplace_back(lowerBound(rc), int(out.freeS.size()) + j);
+    out.costs4.push_back(rc);
   }
-  std::sort(b->queue.begin(), b->queue.end());
-  b->S = std::move(freeS);
-  b->C = std::move(freeC);
+  std::sort(out.queue.begin(), out.queue.end());
+  std::sort(out.costs4.begin(), out.costs4.end());
+  out.flat = 0;
+  for (const auto& [bound, child] : out.queue) out.flat += bound <= node.bound;
+}
+
+bool branchesBetter(const ChildPlan& x, const ChildPlan& y) {
+  if (x.flat != y.flat) return x.flat < y.flat;
+  const size_t xMembers = x.freeS.size() + x.freeC.size(), yMembers = y.freeS.size() + y.freeC.size();
+  if (xMembers != yMembers) return xMembers < yMembers;
+  return x.costs4 > y.costs4;
+}
+
+std::shared_ptr<Branching> NodeWorker::plan(const Node& node, ChildPlan& children) {
+  auto b = std::make_shared<Branching>();
+  b->parent = node.fix;
+  b->parentOrder = node.order;
+  // The node's own closure when it is still what fix_ holds (nothing implied or pooled since); else a new one.
+  const bool current = node.closure && node.closure->poolSize == fix_.propagatedPool() &&
+                       node.closure->fixed.size() == fix_.fixedCount();
+  b->parentClosure = current ? node.closure : fix_.snapshot();
+  b->queue = std::move(children.queue);
+  b->S = std::make_shared<const std::vector<int>>(std::move(children.freeS));
+  b->C = std::make_shared<const std::vector<int>>(std::move(children.freeC));
   return b;
 }
 
 std::shared_ptr<Branching> NodeWorker::branchOnBest(const Node& node,
                                                         const std::vector<const SelectionCut*>& cuts,
                                                         const std::vector<int>& poolIndex) {
-  // The fewest children (members not yet fixed), the first on ties.
-  size_t best = 0;
-  int bestCost = 0;
+  ChildPlan best, trial;
   for (size_t i = 0; i < cuts.size(); ++i) {
-    int cost = 0;
-    for (int s : cuts[i]->S) cost += fix_[s] != 1;
-    for (int c : cuts[i]->C) cost += fix_[c] != 2;
-    if (i == 0 || cost < bestCost) {
-      best = i;
-      bestCost = cost;
-    }
+    planChildren(node, cuts[i]->S, cuts[i]->C, poolIndex[i], i == 0 ? best : trial);
+    if (i > 0 && branchesBetter(trial, best)) std::swap(best, trial);
   }
-  return plan(node, cuts[best]->S, cuts[best]->C, poolIndex[best]);
+  return plan(node, best);
 }
 
 std::shared_ptr<Branching> NodeWorker::branchOnSelection(const Node& node,
@@ -366,7 +377,9 @@ std::shared_ptr<Branching> NodeWorker::branchOnSelection(const Node& node,
       }
   for (int s : node.matching)
     if (!taken[s]) ordered.push_back(s);
-  return plan(node, ordered, {}, -1);
+  ChildPlan children;
+  planChildren(node, ordered, {}, -1, children);
+  return plan(node, children);
 }
 
 bool NodeWorker::settleFractional(Node& node) {

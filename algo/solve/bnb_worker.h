@@ -138,13 +138,14 @@ private:
   std::shared_ptr<Branching> examineByOracle(const Node& node);
   // Evaluates the next child of a generator into `child` (false when infeasible); advances gen.next.
   bool nextChild(Node& gen, Node& child);
-  // The children of a branching on (S, C) below `node`, with their lower bounds; `poolIndex` names the cut when it
-  // is pooled (-1 otherwise).
-  std::shared_ptr<Branching> plan(const Node& node, const std::vector<int>& S, const std::vector<int>& C,
-                                  int poolIndex);
+  // Plans the children of a branching on (S, C); `poolIndex` names the cut when it is pooled (-1 otherwise).
+  void planChildren(const Node& node, const std::vector<int>& S, const std::vector<int>& C, int poolIndex,
+                    ChildPlan& out) const;
+  // The branching of a planned set of children (taken from `children`).
+  std::shared_ptr<Branching> plan(const Node& node, ChildPlan& children);
   // A generator heap entry for a planned branching (gen null when it has no children).
   Node generator(std::shared_ptr<Branching> b);
-  // Branches on the violated cut with the fewest children (the first on ties).
+  // Branches on the violated cut that branchesBetter prefers (the first on ties).
   std::shared_ptr<Branching> branchOnBest(const Node& node, const std::vector<const SelectionCut*>& cuts,
                                           const std::vector<int>& poolIndex);
   // Lawler-Murty on the whole selection, with the members named by `cuts` first.
