@@ -222,10 +222,11 @@ void BranchAndBound::improveIncumbent() {
   unsent_.clear();
   for (size_t k = sentCuts_; k < pool_.cuts().size(); ++k) fresh.push_back(pool_.cuts()[k]);
   sentCuts_ = pool_.cuts().size();
-  // Neighbourhoods: their sub-solves' nodes up to improveEvery / 2 per slice (half as many as the tree's), and
-  // oracle calls up to kNeighbourhoodChecks plus those of the tree since the last slice (an oracle call traces a
-  // whole arrangement, and the tree mostly rejects its matchings by pooled cuts).
-  const int64_t budget = std::max<int64_t>(1, options_.improveEvery / 2);
+  // Neighbourhoods: their sub-solves' nodes up to twice the tree's between two slices (when the slice needs
+  // longer, the tree waits for it at the next one: the searches' cuts save the tree more nodes than the wait
+  // costs), and oracle calls up to kNeighbourhoodChecks plus those of the tree since the last slice (an oracle
+  // call traces a whole arrangement, and the tree mostly rejects its matchings by pooled cuts).
+  const int64_t budget = 2 * options_.improveEvery;
   const int64_t checks = kNeighbourhoodChecks + (treeChecks_ - treeChecksAtSlice_);
   treeChecksAtSlice_ = treeChecks_;
   searches_->start(std::move(fresh), budget, checks);
@@ -294,7 +295,9 @@ SolverResult BranchAndBound::run() {
     incumbentEnergy_ = selectionEnergy(problem_, incumbent_);
     if (options_.improveEvery > 0) {
       searches_ = std::make_unique<IncumbentSearches>(problem_, options_, oracle_, control_, incumbent_);
-      nextSearch_ = options_.improveEvery; // not at once: most easy problems are solved before
+      // Not at once: most easy problems are solved before, and on meshes whose oracle call takes a large part
+      // of a second a slice that starts early makes the tree wait for its checks.
+      nextSearch_ = std::max<int64_t>(0, options_.improveFirstAt);
     }
   }
 

@@ -50,9 +50,10 @@ struct SolverOptions {
   std::vector<SelectionCut> initialCuts; // cuts known before solving (overlap pairs)
   bool useDefectCuts = true;       // glpk mode: add the oracle's cuts (true) or only Eqn. 4 no-goods (false)
   std::vector<int> incumbent;      // a valid selection known up front (the base complex), may be empty
-  int64_t improveEvery = 1024;     // bnb: popped nodes between two slices of the searches that improve the
+  int64_t improveEvery = 256;      // bnb: popped nodes between two slices of the searches that improve the
                                    // incumbent (the cycle-exchange search, then the neighbourhood search:
                                    // cycle_search.h, neighbourhood_search.h); 0: never
+  int64_t improveFirstAt = 1024;   // bnb: popped nodes before the first slice of those searches
   int threads = 1;                 // bnb: threads that evaluate the open nodes (>= 1); the result does not depend on it
   int batchNodes = 16;             // bnb: open nodes taken and evaluated together per step, against one snapshot of
                                    // the cut pool and the incumbent (>= 1; 1: one node at a time); the result

@@ -194,6 +194,7 @@ TEST(CycleSearch, BranchAndBoundWithTheSearchAfterEveryNodeMatchesBruteForce) {
     o.maxTies = 1000;
     o.incumbent = start;
     o.improveEvery = 1;
+    o.improveFirstAt = 1;
     auto res = ql::solveLayout(p, [&](const Selection& s) { return rule.check(s); }, o);
     ASSERT_EQ(res.status, SolverStatus::Optimal) << "trial " << trial << ": " << res.failure;
     EXPECT_EQ(res.energy, best) << "trial " << trial;
@@ -227,6 +228,7 @@ TEST(CycleSearch, ImprovesTheIncumbentWhenTheSearchStopsAtANodeLimit) {
   o.incumbent = start;
   o.nodeLimit = 4;
   o.improveEvery = 1;
+  o.improveFirstAt = 1;
   o.recordSteps = true;
   auto res = ql::solveLayout(p, oracle, o);
   ASSERT_EQ(res.status, SolverStatus::LimitReached) << res.failure;
@@ -272,6 +274,7 @@ TEST(CycleSearch, CancelStopsWithin50MillisecondsDuringASlice) {
   SolverOptions o;
   o.incumbent = start;
   o.improveEvery = 1;
+  o.improveFirstAt = 1;
   ql::SolverResult res;
   bool endedEarly = false;
   // Cancel once the search is running (its calls follow the root's one), not after a fixed time only.

@@ -235,6 +235,7 @@ TEST(LayoutExport, SolvedLayoutsOfRealMeshesAreClosedQuadMeshes) {
     SolverOptions so;
     so.nodeLimit = 300;
     so.improveEvery = 256;
+    so.improveFirstAt = 256;
     so.maxTies = 1;
     LayoutSolution sol = pl.solve(1000, so);
     ASSERT_NE(sol.best(), nullptr) << path;

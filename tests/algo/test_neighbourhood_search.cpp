@@ -215,6 +215,7 @@ TEST(NeighbourhoodSearch, BranchAndBoundWithBothSearchesMatchesBruteForce) {
     SolverOptions o;
     o.incumbent = start;
     o.improveEvery = 1;
+    o.improveFirstAt = 1;
     o.maxTies = 1000;
     o.recordSteps = true;
     auto res = ql::solveLayout(p, [&](const Selection& s) { return rule.check(s); }, o);

@@ -34,6 +34,7 @@ SolverOptions limited(int64_t nodes) {
   o.timeLimitSeconds = -1;
   o.recordSteps = true;
   o.improveEvery = 64;
+  o.improveFirstAt = 64;
   return o;
 }
 
