@@ -229,6 +229,12 @@ CandidateFamily parseCandidateFamily(const std::string& text) {
   throw InputError("--candidates '" + text + "' is not one of paper, extended");
 }
 
+int countImmersed(const CandidateSet& set, const std::vector<int>& ids) {
+  int n = 0;
+  for (int id : ids) n += set.candidates[size_t(id)].immersed ? 1 : 0;
+  return n;
+}
+
 bool overlapsItself(const QuadTopology& topo, const Candidate& c) {
   // Edge pieces by undirected edge; face pieces by face and unordered end points (a chord crosses its face from
   // boundary to boundary, so two collinear chords of one face that share a piece are the same chord).

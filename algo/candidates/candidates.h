@@ -126,6 +126,9 @@ std::vector<StaFind> sweepPort(const QuadTopology& topo, int port, StaSide side,
 // Whether c's polyline runs twice along one mesh edge or one chord of a face (a collinear overlap with itself).
 bool overlapsItself(const QuadTopology& topo, const Candidate& c);
 
+// How many of the candidates `ids` (a selection) only the immersed rule found (--candidates extended).
+int countImmersed(const CandidateSet& set, const std::vector<int>& ids);
+
 // Sweeps every port on both sides (with --candidates extended also by the immersed rule), keeps one candidate per
 // STA, and builds the face index.
 CandidateSet findCandidates(const QuadTopology& topo, const CandidateOptions& options = {});

@@ -108,11 +108,8 @@ std::string buildReport(const LayoutPipeline& pl, const LayoutSolution* sol, con
     w.value("lower_bound", layoutLowerBound(t));
     w.value("motorcycle_patches", traceMotorcycles(t).numPatches());
     writeShape(w, best ? layoutShape(*best) : ShapeStats());
-    if (pl.family() == CandidateFamily::Extended) { // absent for the paper's family
-      int immersed = 0;
-      for (int id : r.best) immersed += pl.candidates().candidates[size_t(id)].immersed ? 1 : 0;
-      w.value("immersed_separatrices", immersed);
-    }
+    if (pl.family() == CandidateFamily::Extended) // absent for the paper's family
+      w.value("immersed_separatrices", countImmersed(pl.candidates(), r.best));
     w.endObject();
   } else if (t.irregularVertices.empty()) {
     w.value("status", "nothing to lay out: the mesh has no irregular vertex");

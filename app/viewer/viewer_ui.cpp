@@ -240,11 +240,9 @@ void ViewerApp::drawRightPanel() {
       ImGui::Text("%d of them from immersed rectangles", mesh_->pipeline->candidates().stats.immersed);
     if (solution_ && solution_->best()) {
       ImGui::Text("N2 = %d", int(solution_->best()->patches.size()));
-      if (mesh_->pipeline->family() == CandidateFamily::Extended) {
-        int immersed = 0;
-        for (int id : solution_->solver.best) immersed += mesh_->pipeline->candidates().candidates[size_t(id)].immersed;
-        ImGui::Text("%d of its separatrices from immersed rectangles", immersed);
-      }
+      if (mesh_->pipeline->family() == CandidateFamily::Extended)
+        ImGui::Text("%d of its separatrices from immersed rectangles",
+                    countImmersed(mesh_->pipeline->candidates(), solution_->solver.best));
     }
     ImGui::Text("valence:");
     for (int v : {2, 3, 5, 6, 7}) {

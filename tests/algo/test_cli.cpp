@@ -279,13 +279,9 @@ TEST(Cli, GeometricLengthsAreReportedAndChangeTheEnergies) {
   EXPECT_NE(edges.out.find("\"length\": \"edges\""), std::string::npos);
   EXPECT_NE(geometric.out.find("\"length\": \"geometric\""), std::string::npos);
   EXPECT_NE(geometric.out.find("\"valid\": true"), std::string::npos) << geometric.out;
-  auto energy = [](const std::string& out) {
-    const size_t pos = out.find("\"energy\": ", out.find("\"layout\""));
-    return pos == std::string::npos ? -1.0 : std::stod(out.substr(pos + 10));
-  };
-  EXPECT_GT(energy(edges.out), 0);
-  EXPECT_GT(energy(geometric.out), 0);
-  EXPECT_NE(energy(edges.out), energy(geometric.out));
+  EXPECT_GT(layoutEnergy(edges.out), 0);
+  EXPECT_GT(layoutEnergy(geometric.out), 0);
+  EXPECT_NE(layoutEnergy(edges.out), layoutEnergy(geometric.out));
 }
 
 TEST(Cli, TableHasThePaperColumnsAndOneRowPerMesh) {

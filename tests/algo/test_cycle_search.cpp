@@ -250,6 +250,13 @@ TEST(CycleSearch, ImprovesTheIncumbentWhenTheSearchStopsAtANodeLimit) {
   auto plain = ql::solveLayout(p, oracle, o);
   ASSERT_EQ(plain.status, SolverStatus::LimitReached);
   EXPECT_EQ(plain.energy, energyOf(p, start)) << "without the search the incumbent stays";
+  // The first slice waits for improveFirstAt nodes, whatever improveEvery says: beyond the node limit, none runs.
+  o.improveEvery = 1;
+  o.improveFirstAt = 5;
+  auto late = ql::solveLayout(p, oracle, o);
+  ASSERT_EQ(late.status, SolverStatus::LimitReached);
+  EXPECT_EQ(late.improvements, 0);
+  EXPECT_EQ(late.energy, energyOf(p, start)) << "no slice before the node limit";
 }
 
 TEST(CycleSearch, CancelStopsWithin50MillisecondsDuringASlice) {
