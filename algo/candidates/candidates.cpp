@@ -1,10 +1,12 @@
 // Candidates from the STAs of every port: de-duplication, energies, the geodesic pieces generated on demand and the
 // face index (ALGORITHM.md 4-5).
 #include <algorithm>
+#include <map>
 #include <string>
 #include <tuple>
 
 #include "algo/candidates/candidates.h"
+#include "algo/candidates/zigzag.h"
 
 #include "algo/core/error.h"
 
@@ -211,6 +213,60 @@ void visitGeodesic(const QuadTopology& t, const Candidate& c, AddFace& addFace) 
       });
 }
 
+// Adds the zig-zag separatrices (zigzag.h): per unordered port pair, the cheapest path that either port's search
+// found (least X + Y, then fewest switches, then found from the lesser port), unless a candidate already joins the
+// pair with X + Y at most the path's.
+void addZigzags(const QuadTopology& topo, CandidateSet& set, int perPort, long stateBudget) {
+  const int P = int(topo.ports.size());
+  std::map<std::pair<int, int>, int> bestOfPair; // unordered port pair -> least X + Y of its candidates
+  for (const Candidate& c : set.candidates) {
+    if (c.port1 < 0) continue;
+    const auto key = std::make_pair(std::min(c.port0, c.port1), std::max(c.port0, c.port1));
+    auto it = bestOfPair.find(key);
+    if (it == bestOfPair.end()) bestOfPair.emplace(key, c.X + c.Y);
+    else it->second = std::min(it->second, c.X + c.Y);
+  }
+  std::map<std::pair<int, int>, ZigzagPath> chosen;
+  for (int p = 0; p < P; ++p) {
+    for (ZigzagPath& z : zigzagPathsFrom(topo, p, perPort, stateBudget)) {
+      const auto key = std::make_pair(std::min(z.port0, z.port1), std::max(z.port0, z.port1));
+      auto it = bestOfPair.find(key);
+      if (it != bestOfPair.end() && it->second <= z.X + z.Y) {
+        ++set.stats.zigzagDominated;
+        continue;
+      }
+      auto c = chosen.find(key);
+      if (c == chosen.end()) chosen.emplace(key, std::move(z));
+      else if (std::make_pair(z.X + z.Y, z.switches) < std::make_pair(c->second.X + c->second.Y, c->second.switches))
+        c->second = std::move(z);
+    }
+  }
+  for (auto& [key, z] : chosen) {
+    Candidate c;
+    c.id = int(set.candidates.size());
+    c.port0 = z.port0;
+    c.port1 = z.port1;
+    c.halfedge0 = topo.ports[size_t(c.port0)];
+    c.halfedge1 = z.halfedge1;
+    c.vertex0 = topo.from(c.halfedge0);
+    c.vertex1 = topo.from(c.halfedge1);
+    c.side = StaSide::None;
+    c.X = z.X;
+    c.Y = z.Y;
+    c.zigzag = true;
+    c.explicitPieces = std::move(z.pieces);
+    if (overlapsItself(topo, c)) {
+      ++set.stats.zigzagSelfOverlap;
+      continue;
+    }
+    ++set.stats.zigzag;
+    set.ofPort[size_t(c.port0)].push_back(c.id);
+    set.ofPort[size_t(c.port1)].push_back(c.id);
+    ++set.stats.count;
+    set.candidates.push_back(std::move(c));
+  }
+}
+
 } // namespace
 
 const char* toString(LengthMode m) { return m == LengthMode::Geometric ? "geometric" : "edges"; }
@@ -221,17 +277,26 @@ LengthMode parseLengthMode(const std::string& text) {
   throw InputError("--length '" + text + "' is not one of edges, geometric");
 }
 
-const char* toString(CandidateFamily f) { return f == CandidateFamily::Extended ? "extended" : "paper"; }
+const char* toString(CandidateFamily f) {
+  return f == CandidateFamily::Extended ? "extended" : f == CandidateFamily::Zigzag ? "zigzag" : "paper";
+}
 
 CandidateFamily parseCandidateFamily(const std::string& text) {
   if (text == "paper") return CandidateFamily::Paper;
   if (text == "extended") return CandidateFamily::Extended;
-  throw InputError("--candidates '" + text + "' is not one of paper, extended");
+  if (text == "zigzag") return CandidateFamily::Zigzag;
+  throw InputError("--candidates '" + text + "' is not one of paper, extended, zigzag");
 }
 
 int countImmersed(const CandidateSet& set, const std::vector<int>& ids) {
   int n = 0;
   for (int id : ids) n += set.candidates[size_t(id)].immersed ? 1 : 0;
+  return n;
+}
+
+int countZigzag(const CandidateSet& set, const std::vector<int>& ids) {
+  int n = 0;
+  for (int id : ids) n += set.candidates[size_t(id)].zigzag ? 1 : 0;
   return n;
 }
 
@@ -279,7 +344,7 @@ CandidateSet findCandidates(const QuadTopology& topo, const CandidateOptions& op
   all.reserve(topo.ports.size() * 8);
   CandidateSet set;
   const int P = int(topo.ports.size());
-  const bool extended = options.family == CandidateFamily::Extended;
+  const bool extended = options.family != CandidateFamily::Paper;
   std::vector<SweepRule> rules{SweepRule::Injective};
   if (extended) rules.push_back(SweepRule::Immersed);
   for (int p = 0; p < P; ++p) {
@@ -351,9 +416,10 @@ CandidateSet findCandidates(const QuadTopology& topo, const CandidateOptions& op
     }
     set.candidates.push_back(std::move(c));
   }
+  if (options.family == CandidateFamily::Zigzag)
+    addZigzags(topo, set, options.zigzagPerPort, long(options.zigzagStatesPerVertex) * topo.numVertices);
   // The index walks every chart once more (integers only), which also checks that each reaches its far port.
-  set.index = makeIndex(topo, int(set.candidates.size()),
-                        [&](int id, auto& addFace) { visitGeodesic(topo, set.candidates[id], addFace); });
+  set.index = buildCandidateIndex(topo, set.candidates);
   return set;
 }
 

@@ -49,31 +49,39 @@ struct Candidate {
   // x and along y), in thousandths of the mesh's mean edge length, rounded to integers once; -1: the edge counts X
   // and Y are the lengths.
   int64_t extMilli = -1, widMilli = -1;
-  // --candidates extended: found by the immersed rule only, not by the paper's injective sweep.
+  // --candidates extended or zigzag: found by the immersed rule only, not by the paper's injective sweep.
   bool immersed = false;
+  // --candidates zigzag: a zig-zag separatrix (zigzag.h); its explicitPieces are its polyline, X counts its
+  // advances and Y its shifts, and side is None.
+  bool zigzag = false;
   // For tests and hand-made candidates only: when non-empty, these pieces are the candidate's polyline instead of
   // the geodesic generated from its chart. findCandidates leaves it empty.
   std::vector<PolylinePiece> explicitPieces;
 };
 
-// Which separatrices are candidates: the paper's STAs, whose rectangles are injective (ALGORITHM.md 4), or those
-// together with the STAs of immersed rectangles, which may overlap themselves (beyond the paper:
-// docs/extended_candidates.md).
-enum class CandidateFamily : int8_t { Paper = 0, Extended = 1 };
-const char* toString(CandidateFamily f); // "paper", "extended"
-// Parses "paper" or "extended" (the value of --candidates); throws InputError naming --candidates otherwise.
+// Which separatrices are candidates: the paper's STAs, whose rectangles are injective (ALGORITHM.md 4); those
+// together with the STAs of immersed rectangles, which may overlap themselves; or both together with zig-zag
+// separatrices, which shift sideways any number of times (beyond the paper: docs/extended_candidates.md).
+enum class CandidateFamily : int8_t { Paper = 0, Extended = 1, Zigzag = 2 };
+const char* toString(CandidateFamily f); // "paper", "extended", "zigzag"
+// Parses "paper", "extended" or "zigzag" (the value of --candidates); throws InputError naming --candidates
+// otherwise.
 CandidateFamily parseCandidateFamily(const std::string& text);
 
 struct CandidateOptions {
   int maxWid = -1;           // largest L_wid swept, by both rules (-1: unlimited)
   LengthMode length = LengthMode::Edges; // Geometric: the pipeline measures the lengths (candidate_lengths.h)
   CandidateFamily family = CandidateFamily::Paper;
+  // --candidates zigzag: the zig-zag paths searched from each port (its cheapest far ports), and the states one
+  // port's search may settle, in multiples of the mesh's vertex count.
+  int zigzagPerPort = 4;
+  int zigzagStatesPerVertex = 4;
 };
 
 struct CandidateStats {
   int count = 0;         // candidates kept
   int wid0 = 0;          // candidates with Y = 0 (the initial separatrices)
-  int widPositive = 0;   // candidates with Y >= 1
+  int widPositive = 0;   // STAs with Y >= 1 (zig-zag separatrices not included)
   int staLeft = 0;       // left STAs with Y >= 1
   int staRight = 0;      // right STAs with Y >= 1
   int droppedSelfPort = 0; // STAs dropped because e1 == e0 (a chart wrapping round onto its own port)
@@ -82,6 +90,10 @@ struct CandidateStats {
   int immersed = 0;           // candidates that only the immersed rule found (not the paper's injective one)
   int droppedSelfOverlap = 0; // immersed STAs dropped because their polyline shares a piece with itself
   int budgetStops = 0;        // immersed sweeps (port and side) that their budget ended
+  // --candidates zigzag only:
+  int zigzag = 0;               // zig-zag separatrices kept
+  int zigzagDominated = 0;      // zig-zag paths dropped because an STA joins the same two ports at most as long
+  int zigzagSelfOverlap = 0;    // zig-zag paths dropped because their polyline shares a piece with itself
 };
 
 // Which candidates' polylines meet each mesh face, as CSR arrays (int32 to keep it small).
@@ -129,8 +141,11 @@ bool overlapsItself(const QuadTopology& topo, const Candidate& c);
 // How many of the candidates `ids` (a selection) only the immersed rule found (--candidates extended).
 int countImmersed(const CandidateSet& set, const std::vector<int>& ids);
 
-// Sweeps every port on both sides (with --candidates extended also by the immersed rule), keeps one candidate per
-// STA, and builds the face index.
+// How many of the candidates `ids` (a selection) are zig-zag separatrices (--candidates zigzag).
+int countZigzag(const CandidateSet& set, const std::vector<int>& ids);
+
+// Sweeps every port on both sides (with --candidates extended or zigzag also by the immersed rule), keeps one
+// candidate per STA, adds the zig-zag separatrices (--candidates zigzag), and builds the face index.
 CandidateSet findCandidates(const QuadTopology& topo, const CandidateOptions& options = {});
 
 // Clears `out` and fills it with the pieces of c's polyline, in order from vertex0 to vertex1: its explicitPieces

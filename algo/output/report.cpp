@@ -72,11 +72,16 @@ std::string buildReport(const LayoutPipeline& pl, const LayoutSolution* sol, con
   w.value("sta_right", cs.staRight);
   w.value("to_boundary", cs.toBoundary);
   w.value("overlap_pairs", int(pl.overlapPairs().size()));
-  if (pl.family() == CandidateFamily::Extended) { // absent for the paper's family
+  if (pl.family() != CandidateFamily::Paper) { // absent for the paper's family
     w.value("family", toString(pl.family()));
     w.value("immersed", cs.immersed);
     w.value("dropped_self_overlap", cs.droppedSelfOverlap);
     w.value("budget_stops", cs.budgetStops);
+  }
+  if (pl.family() == CandidateFamily::Zigzag) {
+    w.value("zigzag", cs.zigzag);
+    w.value("zigzag_dominated", cs.zigzagDominated);
+    w.value("zigzag_self_overlap", cs.zigzagSelfOverlap);
   }
   w.endObject();
 
@@ -108,8 +113,10 @@ std::string buildReport(const LayoutPipeline& pl, const LayoutSolution* sol, con
     w.value("lower_bound", layoutLowerBound(t));
     w.value("motorcycle_patches", traceMotorcycles(t).numPatches());
     writeShape(w, best ? layoutShape(*best) : ShapeStats());
-    if (pl.family() == CandidateFamily::Extended) // absent for the paper's family
+    if (pl.family() != CandidateFamily::Paper) // absent for the paper's family
       w.value("immersed_separatrices", countImmersed(pl.candidates(), r.best));
+    if (pl.family() == CandidateFamily::Zigzag)
+      w.value("zigzag_separatrices", countZigzag(pl.candidates(), r.best));
     w.endObject();
   } else if (t.irregularVertices.empty()) {
     w.value("status", "nothing to lay out: the mesh has no irregular vertex");
@@ -180,7 +187,8 @@ std::string buildCandidatesJson(const LayoutPipeline& pl, int64_t alphaMilli) {
                        ", \"vertex1\": " + std::to_string(c.vertex1) + ", \"side\": \"" + sideName(c.side) +
                        "\", \"X\": " + std::to_string(c.X) + ", \"Y\": " + std::to_string(c.Y) +
                        ", \"energy\": " + JsonWriter::milliText(candidateEnergy(c, alphaMilli)) +
-                       (c.immersed ? ", \"immersed\": true}" : "}"); // --candidates extended only
+                       (c.immersed ? ", \"immersed\": true" : "") + // --candidates extended or zigzag only
+                       (c.zigzag ? ", \"zigzag\": true}" : "}");     // --candidates zigzag only
     w.raw("", line);
   }
   w.endArray();

@@ -1,4 +1,5 @@
 #include "algo/pipeline/pipeline.h"
+#include "algo/pipeline/warm_start.h"
 
 #include <algorithm>
 #include <cctype>
@@ -116,7 +117,12 @@ SolverResult LayoutPipeline::solveWhole(const LayoutProblem& problem, const Solv
     }
     return out;
   };
-  SolverResult r = solveLayout(problem, oracle, options);
+  // --candidates zigzag: a first phase without the zig-zag separatrices (warm_start.h).
+  std::vector<int> held;
+  if (family_ == CandidateFamily::Zigzag && options.method == SolverMethod::BranchAndBound)
+    for (const Candidate& c : candidates_.candidates)
+      if (c.zigzag) held.push_back(c.id);
+  SolverResult r = solveWarmStarted(problem, oracle, options, held);
   dropGadgetEdges(boundaryPorts_, r);
   return r;
 }

@@ -126,6 +126,11 @@ LayoutRequest parseLayoutRequest(const ParsedArgs& a) {
   if (a.has("max-wid")) r.candidates.maxWid = int(parseInteger("max-wid", a.get("max-wid"), 0, 1000000000));
   if (a.has("length")) r.candidates.length = parseLengthMode(a.get("length"));
   if (a.has("candidates")) r.candidates.family = parseCandidateFamily(a.get("candidates"));
+  if (a.has("zigzag-paths")) {
+    if (r.candidates.family != CandidateFamily::Zigzag)
+      throw UsageError("option --zigzag-paths needs --candidates zigzag");
+    r.candidates.zigzagPerPort = int(parseInteger("zigzag-paths", a.get("zigzag-paths"), 1, 1000));
+  }
   return r;
 }
 

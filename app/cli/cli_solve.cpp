@@ -31,7 +31,7 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 }
 
 const std::vector<OptionSpec> kSolveOptions = {
-    {"alpha", true},      {"max-wid", true},   {"length", true},     {"candidates", true}, {"out", true},        {"solver", true},
+    {"alpha", true},      {"max-wid", true},   {"length", true},     {"candidates", true}, {"zigzag-paths", true}, {"out", true},        {"solver", true},
     {"time-limit", true}, {"node-limit", true}, {"memory-limit", true}, {"ties", true},      {"force-in", true},
     {"force-out", true},  {"layout", true},      {"threads", true},   {"batch-nodes", true}, {"plain-nogood", false}, {"no-timings", false},
     {"stages-only", false}, {"help", false}};
@@ -77,7 +77,7 @@ SolveSettings readSettings(const ParsedArgs& a, int defaultThreads) {
   }
   // The motorcycle layout runs no solve and uses no candidate: the options of those would be ignored.
   if (s.motorcycle)
-    for (const char* o : {"alpha", "max-wid", "length", "candidates", "solver", "time-limit", "node-limit", "memory-limit", "ties",
+    for (const char* o : {"alpha", "max-wid", "length", "candidates", "zigzag-paths", "solver", "time-limit", "node-limit", "memory-limit", "ties",
                           "force-in", "force-out", "plain-nogood", "stages-only", "threads", "batch-nodes"})
       if (a.has(o)) throw UsageError(std::string("option --") + o + " has no meaning with --layout motorcycle (no solve)");
   s.outDir = a.get("out");
@@ -115,8 +115,11 @@ void printSolveHelp() {
       "  --max-wid W        sweep STAs up to L_wid = W (default unlimited)\n"
       "  --length L         edges (L_ext, L_wid as edge counts, the paper; default) or geometric (measured on\n"
       "                     the surface: the STA rectangle's mean side lengths, in mean edge lengths)\n"
-      "  --candidates C     paper (the STAs of injective rectangles, default) or extended (also those of\n"
-      "                     immersed rectangles, which may overlap themselves: docs/extended_candidates.md)\n"
+      "  --candidates C     paper (the STAs of injective rectangles, default), extended (also those of\n"
+      "                     immersed rectangles, which may overlap themselves) or zigzag (also separatrices\n"
+      "                     that shift sideways any number of times): docs/extended_candidates.md\n"
+      "  --zigzag-paths K   --candidates zigzag: the zig-zag paths searched from each port, to its K nearest\n"
+      "                     far ports, 1..1000 (default 4)\n"
       "  --solver S         bnb (branch-and-bound with matching bounds, default) or glpk-nogood (the paper's loop with GLPK)\n"
       "  --plain-nogood     glpk-nogood: add only the paper's Eqn. 4 cuts, not the defect cuts\n"
       "  --time-limit S     stop after S seconds and report the incumbent and the gap (default 60; 0: none)\n"
@@ -145,7 +148,7 @@ void printTableHelp() {
   std::printf(
       "usage: quadlayout table MESH... [--alpha A] [--length L] [--candidates C] [--time-limit S (default 60, 0: none)]\n"
       "                                [--node-limit N] [--solver S] [--max-wid W] [--jobs J] [--threads N]\n"
-      "                                [--batch-nodes B] [--no-timings]\n"
+      "                                [--batch-nodes B] [--zigzag-paths K] [--no-timings]\n"
       "Solves each mesh and prints a Markdown table with the paper's Table 1 columns (model, N1, N2, M, T)\n"
       "plus irregular vertices, ports, candidates, energy, whether the optimum was proven, and the quality\n"
       "columns: LB (the least patch count of any quad layout), MC (patches of the motorcycle T-layout), N2 / LB,\n"
@@ -239,7 +242,7 @@ std::string tableRow(const std::string& file, const SolveSettings& s) {
 
 int runTable(const std::vector<std::string>& args) {
   std::vector<OptionSpec> specs = {{"alpha", true},   {"time-limit", true}, {"node-limit", true}, {"solver", true},
-                                   {"max-wid", true}, {"length", true},     {"candidates", true}, {"jobs", true},       {"threads", true},       {"batch-nodes", true},
+                                   {"max-wid", true}, {"length", true},     {"candidates", true}, {"zigzag-paths", true}, {"jobs", true},       {"threads", true},       {"batch-nodes", true},
                                    {"no-timings", false}, {"help", false}};
   ParsedArgs a = parseArgs(args, specs);
   if (a.positional.empty()) throw UsageError("table needs at least one MESH");

@@ -16,7 +16,7 @@ const std::vector<OptionSpec> kRenderOptions = {
     {"view", true},   {"save-view", true}, {"transparent", false}, {"port", true},       {"step", true},
     {"tie", true},    {"candidate", true}, {"supersample", true},  {"flat", false},      {"no-wireframe", false},
     {"up", true},     {"backend", true},   {"time-limit", true},   {"node-limit", true}, {"max-wid", true},
-    {"length", true}, {"candidates", true}, {"threads", true}, {"batch-nodes", true},   {"ortho", false},       {"help", false}};
+    {"length", true}, {"candidates", true}, {"zigzag-paths", true}, {"threads", true}, {"batch-nodes", true},   {"ortho", false},       {"help", false}};
 
 bool folderOf(const std::string& path, std::string* folder) {
   size_t slash = path.find_last_of('/');
@@ -52,7 +52,9 @@ void printRenderHelp() {
               "  --alpha A             energy weight of L_wid, A >= 1 (default 1)\n"
               "  --max-wid W           sweep STAs up to L_wid = W (default unlimited)\n"
               "  --length L            edges (default) or geometric: how L_ext and L_wid are measured\n"
-              "  --candidates C        paper (default) or extended: also the STAs of immersed rectangles\n"
+              "  --candidates C        paper (default), extended (also the STAs of immersed rectangles) or zigzag\n"
+              "                        (also zig-zag separatrices)\n"
+              "  --zigzag-paths K      --candidates zigzag: the zig-zag paths searched from each port (default 4)\n"
               "  --time-limit S        stop the solver after S seconds and show its best layout (default 60; 0: none)\n"
               "  --node-limit N        stop the solver after N nodes\n"
               "  --threads N           threads of the branch-and-bound, 1..1024 (default: every core); the\n"

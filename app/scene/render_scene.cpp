@@ -413,7 +413,7 @@ MeshDisplay buildMeshDisplay(const Mesh& mesh, const QuadTopology& topo) {
 
 std::vector<int> staRectangleFaces(const QuadTopology& topo, const Candidate& c) {
   std::vector<int> faces;
-  if (c.Y < 1 || c.X < 1 || c.halfedge0 < 0) return faces;
+  if (c.Y < 1 || c.X < 1 || c.halfedge0 < 0 || !c.explicitPieces.empty()) return faces; // no rectangle
   const bool left = c.side != StaSide::Right;
   int rowStart = c.halfedge0; // x-halfedge at (0, j)
   for (int j = 0; j < c.Y; ++j) {
@@ -490,12 +490,12 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
     LineLayer& geo = b.lines(style.geodesicWidth);
     std::vector<int> otherPorts;
     std::vector<uint32_t> otherColors;
-    int nLeft = 0, nRight = 0, nZero = 0, nImmersed = 0;
+    int nLeft = 0, nRight = 0, nZero = 0, nImmersed = 0, nZigzag = 0;
     for (int id : ids) {
       if (view.candidate >= 0 && id != view.candidate) continue;
       const Candidate& c = cands[size_t(id)];
       bool left = c.side == StaSide::Left, right = c.side == StaSide::Right;
-      nLeft += left, nRight += right, nZero += c.Y == 0, nImmersed += c.immersed;
+      nLeft += left, nRight += right, nZero += c.Y == 0, nImmersed += c.immersed, nZigzag += c.zigzag;
       for (int f : staRectangleFaces(topo, c))
         ++(left ? leftCount : rightCount)[size_t(f)];
       glm::vec4 lc = left ? leftLine : right ? rightLine : style.separatrixColor;
@@ -516,8 +516,10 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
     std::snprintf(buf, sizeof buf, "port %d: %d left STAs, %d right STAs, %d initial (%d candidates)", view.port, nLeft,
                   nRight, nZero, int(ids.size()));
     b.scene.caption = buf;
-    if (pipe.family() == CandidateFamily::Extended)
+    if (pipe.family() != CandidateFamily::Paper)
       b.scene.caption += "; " + std::to_string(nImmersed) + " of the STAs from immersed rectangles";
+    if (pipe.family() == CandidateFamily::Zigzag)
+      b.scene.caption += "; " + std::to_string(nZigzag) + " zig-zag separatrices";
     break;
   }
   case Stage::Candidates: {
@@ -545,8 +547,10 @@ StageScene buildStageScene(const LayoutPipeline& pipe, const MeshDisplay& displa
                   st.count, st.wid0, st.staLeft, st.staRight, milliTextFixed(lo == INT64_MAX ? 0 : lo).c_str(),
                   milliTextFixed(hi == INT64_MIN ? 0 : hi).c_str());
     b.scene.caption = buf;
-    if (pipe.family() == CandidateFamily::Extended)
+    if (pipe.family() != CandidateFamily::Paper)
       b.scene.caption += "; " + std::to_string(st.immersed) + " of them from immersed rectangles";
+    if (pipe.family() == CandidateFamily::Zigzag)
+      b.scene.caption += "; " + std::to_string(st.zigzag) + " zig-zag separatrices";
     break;
   }
   case Stage::Steps: {

@@ -79,7 +79,7 @@ std::function<Mesh()> meshMaker(const std::string& source) {
 ViewerApp::ViewerApp(const ViewerOptions& options) : options_(options) {
   settings_ = loadSettings();
   request_.candidates.length = options.geometricLengths ? LengthMode::Geometric : LengthMode::Edges;
-  request_.candidates.family = options.extendedCandidates ? CandidateFamily::Extended : CandidateFamily::Paper;
+  request_.candidates.family = options.candidates;
   solverThreads_ = std::max(1, options.solverThreads);
   style_.wireframe = settings_.wireframe;
   style_.shading = settings_.flatShading ? Shading::Flat : Shading::Smooth;

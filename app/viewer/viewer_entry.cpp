@@ -16,7 +16,8 @@ void printViewHelp() {
               "\n"
               "  --view FILE          start with the camera of FILE (as saved by the viewer or render --save-view)\n"
               "  --length L           edges (default) or geometric: how L_ext and L_wid are measured\n"
-              "  --candidates C       paper (default) or extended: also the STAs of immersed rectangles\n"
+              "  --candidates C       paper (default), extended (also the STAs of immersed rectangles) or zigzag\n"
+              "                       (also zig-zag separatrices)\n"
               "  --threads N          threads of the branch-and-bound, 1..1024 (default: every core); the layouts do\n"
               "                       not depend on N (also the panel's threads field)\n"
               "  --smoke-test OUT.png steps through every stage, saves a screenshot through the GUI, and exits\n"
@@ -69,7 +70,7 @@ int runViewer(const std::vector<std::string>& args, int solverThreads) {
     } else if (a == "--length") {
       o.geometricLengths = parseLengthMode(value("--length")) == LengthMode::Geometric; // InputError: exit 2
     } else if (a == "--candidates") {
-      o.extendedCandidates = parseCandidateFamily(value("--candidates")) == CandidateFamily::Extended;
+      o.candidates = parseCandidateFamily(value("--candidates"));
     } else if (!a.empty() && a[0] == '-') {
       std::fprintf(stderr, "quadlayout view: unknown option '%s' (try quadlayout view --help)\n", a.c_str());
       return 2;

@@ -250,7 +250,7 @@ LayoutFile LayoutFile::fromText(const std::string& text) {
     } else if (key == "length") {
       f.length = parseWord(ls, parseLengthMode, "edges, geometric");
     } else if (key == "candidates") {
-      f.family = parseWord(ls, parseCandidateFamily, "paper, extended");
+      f.family = parseWord(ls, parseCandidateFamily, "paper, extended, zigzag");
     } else if (key == "in" || key == "out") {
       fixings << line << '\n';
     } else if (key == "selection") {

@@ -163,7 +163,7 @@ void ViewerApp::drawLeftPanel() {
   }
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("L_ext and L_wid measured on the surface (--length geometric) instead of counted in edges");
-  bool extended = request_.candidates.family == CandidateFamily::Extended;
+  bool extended = request_.candidates.family != CandidateFamily::Paper;
   if (ImGui::Checkbox("immersed STAs", &extended)) {
     request_.candidates.family = extended ? CandidateFamily::Extended : CandidateFamily::Paper;
     if (mesh_) openMesh(mesh_->source); // other candidates: the mesh is reloaded
@@ -172,6 +172,15 @@ void ViewerApp::drawLeftPanel() {
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("also the STAs of rectangles that overlap themselves (--candidates extended); reloads the "
                       "mesh, so the fixings are cleared");
+  bool zigzag = request_.candidates.family == CandidateFamily::Zigzag;
+  if (ImGui::Checkbox("zig-zag separatrices", &zigzag)) {
+    request_.candidates.family = zigzag ? CandidateFamily::Zigzag : CandidateFamily::Extended;
+    if (mesh_) openMesh(mesh_->source);
+  }
+  probe_.record("zig-zag separatrices");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("also separatrices that shift sideways any number of times, with the immersed STAs "
+                      "(--candidates zigzag); reloads the mesh, so the fixings are cleared");
   // Threads of the next solves (--threads); the layout does not depend on them, so a change starts no solve.
   const int maxThreads = 4 * int(std::max(1u, std::thread::hardware_concurrency()));
   ImGui::SetNextItemWidth(8 * ImGui::GetFontSize());
@@ -236,13 +245,18 @@ void ViewerApp::drawRightPanel() {
     ImGui::Text("%d irregular vertices, %d ports", int(t.irregularVertices.size()), int(t.ports.size()));
     ImGui::Text("N1 = %d, %d candidates", mesh_->pipeline->initial().numPatches,
                 int(mesh_->pipeline->candidates().candidates.size()));
-    if (mesh_->pipeline->family() == CandidateFamily::Extended)
+    const CandidateFamily family = mesh_->pipeline->family();
+    if (family != CandidateFamily::Paper)
       ImGui::Text("%d of them from immersed rectangles", mesh_->pipeline->candidates().stats.immersed);
+    if (family == CandidateFamily::Zigzag)
+      ImGui::Text("%d zig-zag separatrices", mesh_->pipeline->candidates().stats.zigzag);
     if (solution_ && solution_->best()) {
       ImGui::Text("N2 = %d", int(solution_->best()->patches.size()));
-      if (mesh_->pipeline->family() == CandidateFamily::Extended)
+      if (family != CandidateFamily::Paper)
         ImGui::Text("%d of its separatrices from immersed rectangles",
                     countImmersed(mesh_->pipeline->candidates(), solution_->solver.best));
+      if (family == CandidateFamily::Zigzag)
+        ImGui::Text("%d of its separatrices zig-zag", countZigzag(mesh_->pipeline->candidates(), solution_->solver.best));
     }
     ImGui::Text("valence:");
     for (int v : {2, 3, 5, 6, 7}) {

@@ -482,35 +482,38 @@ TEST(Cli, CandidateFamilyIsParsedAndReported) {
   EXPECT_EQ(table.exitCode, 0) << table.err;
 }
 
-// The extended family through the rest of the command line: GLPK's reference loop finds the branch-and-bound's
+// The extended and zig-zag families through the rest of the command line: GLPK's reference loop finds the branch-and-bound's
 // energy, fixings and ties work, several components are solved one by one, and render draws its candidates.
 TEST(Cli, ExtendedCandidatesWorkWithEveryMode) {
+  for (const std::string family : {"extended", "zigzag"}) {
+  SCOPED_TRACE(family);
   TempDir tmp;
-  RunResult bnb = run("solve default --no-timings --candidates extended", tmp);
-  RunResult glpk = run("solve default --no-timings --candidates extended --solver glpk-nogood", tmp);
+  RunResult bnb = run("solve default --no-timings --candidates " + family, tmp);
+  RunResult glpk = run("solve default --no-timings --candidates " + family + " --solver glpk-nogood", tmp);
   ASSERT_EQ(bnb.exitCode, 0) << bnb.err;
   ASSERT_EQ(glpk.exitCode, 0) << glpk.err;
   EXPECT_NE(glpk.out.find("\"optimal\": true"), std::string::npos) << glpk.out;
   EXPECT_EQ(layoutEnergy(glpk.out), layoutEnergy(bnb.out));
-  RunResult tied = run("solve default --no-timings --candidates extended --ties 4 --force-out 0", tmp);
+  RunResult tied = run("solve default --no-timings --candidates " + family + " --ties 4 --force-out 0", tmp);
   EXPECT_EQ(tied.exitCode, 0) << tied.err;
   EXPECT_NE(tied.out.find("\"valid\": true"), std::string::npos) << tied.out;
-  RunResult badFix = run("solve default --candidates extended --force-in 100000", tmp);
+  RunResult badFix = run("solve default --candidates " + family + " --force-in 100000", tmp);
   EXPECT_EQ(badFix.exitCode, 2);
   EXPECT_NE(badFix.err.find("candidate 100000 does not exist"), std::string::npos) << badFix.err;
 
   writeCubeAndTorus(tmp.path / "two.obj");
-  RunResult two = run("solve " + (tmp.path / "two.obj").string() + " --no-timings --candidates extended", tmp);
+  RunResult two = run("solve " + (tmp.path / "two.obj").string() + " --no-timings --candidates " + family, tmp);
   ASSERT_EQ(two.exitCode, 0) << two.err;
   EXPECT_NE(two.out.find("\"components\": 2"), std::string::npos) << two.out;
   EXPECT_NE(two.out.find("\"valid\": true"), std::string::npos) << two.out;
 
-  if (run("render --help", tmp).exitCode != 0) return; // built without the renderer
+  if (run("render --help", tmp).exitCode != 0) continue; // built without the renderer
   const fs::path png = tmp.path / "candidates.png";
-  RunResult shot = run("render default --stage candidates --candidates extended --width 200 --height 150 --out " +
+  RunResult shot = run("render default --stage candidates --candidates " + family + " --width 200 --height 150 --out " +
                            png.string(), tmp);
   EXPECT_EQ(shot.exitCode, 0) << shot.err;
   EXPECT_TRUE(fs::exists(png));
+  }
 }
 
 // layout.immersed_separatrices counts the layout's separatrices that candidates.json marks immersed, recounted here
@@ -537,4 +540,38 @@ TEST(Cli, ImmersedSeparatricesAreCountedFromTheLayoutsCandidates) {
   ASSERT_NE(at, std::string::npos) << r.out;
   EXPECT_EQ(std::stoi(r.out.substr(at + 25)), expected);
   EXPECT_GT(expected, 0) << "no immersed separatrix in the layout: the count is not exercised";
+}
+
+// --candidates zigzag: the report names the family and counts the zig-zag candidates and separatrices, as
+// candidates.json and layout.json mark and use them; the immersed counts stay.
+TEST(Cli, ZigzagSeparatricesAreCountedFromTheLayoutsCandidates) {
+  QL_SKIP_WITHOUT_MESHES();
+  TempDir tmp;
+  const fs::path out = tmp.path / "run";
+  RunResult r = run("solve " + qltest::meshDir() + "/fandisk_bommes_quad.obj --no-timings --candidates zigzag "
+                    "--node-limit 30000 --out " + out.string(), tmp);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("\"family\": \"zigzag\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"immersed_separatrices\": "), std::string::npos) << r.out;
+  std::set<int> marked, used;
+  std::istringstream candidates(readFile(out / "candidates.json"));
+  for (std::string line; std::getline(candidates, line);)
+    if (line.find("\"zigzag\": true") != std::string::npos)
+      marked.insert(std::stoi(line.substr(line.find("\"id\": ") + 6)));
+  const size_t at = r.out.find("\"zigzag\": ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  EXPECT_EQ(std::stoi(r.out.substr(at + 10)), int(marked.size()));
+  const std::string layout = readFile(out / "layout.json");
+  for (size_t pos = layout.find("\"candidate\": "); pos != std::string::npos;
+       pos = layout.find("\"candidate\": ", pos + 1))
+    used.insert(std::stoi(layout.substr(pos + 13)));
+  int expected = 0;
+  for (int id : used) expected += marked.count(id) ? 1 : 0;
+  const size_t sep = r.out.find("\"zigzag_separatrices\": ");
+  ASSERT_NE(sep, std::string::npos) << r.out;
+  EXPECT_EQ(std::stoi(r.out.substr(sep + 23)), expected);
+  EXPECT_GT(expected, 0) << "no zig-zag separatrix in the layout: the count is not exercised";
+  RunResult again = run("solve " + qltest::meshDir() + "/fandisk_bommes_quad.obj --no-timings --candidates zigzag "
+                        "--node-limit 30000", tmp);
+  EXPECT_EQ(again.out, r.out) << "not byte-identical between runs";
 }

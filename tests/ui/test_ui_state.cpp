@@ -151,7 +151,7 @@ TEST(LayoutFile, RecordsTheCandidateFamily) {
   EXPECT_EQ(ql::LayoutFile::fromText("quadlayout-layout 1\nmesh a\n").family, ql::CandidateFamily::Paper);
   EXPECT_THROW(ql::LayoutFile::fromText("quadlayout-layout 1\nmesh a\ncandidates all\n"), ql::InputError);
   for (const auto& [text, message] :
-       {std::pair<std::string, std::string>{"candidates all", "line 3: candidates 'all' is not one of paper, extended"},
+       {std::pair<std::string, std::string>{"candidates all", "line 3: candidates 'all' is not one of paper, extended, zigzag"},
         {"length metres", "line 3: length 'metres' is not one of edges, geometric"}}) {
     try {
       ql::LayoutFile::fromText("quadlayout-layout 1\nmesh a\n" + text + "\n");
