@@ -149,6 +149,7 @@ void benchFamily(benchmark::State& state, const Case* c, ql::CandidateFamily fam
     state.counters["faces"] = double(c->mesh->n_faces());
     state.counters["candidates"] = double(pl.candidates().candidates.size());
     state.counters["immersed"] = double(pl.candidates().stats.immersed);
+    state.counters["zigzag"] = double(pl.candidates().stats.zigzag);
     state.counters["stages_ms"] = stagesMs;
     state.counters["solve_ms"] = sol.solveMs;
     state.counters["last_improvement_ms"] = lastImprovementMs;
@@ -191,7 +192,8 @@ int main(int argc, char** argv) {
           ->Unit(benchmark::kMillisecond)
           ->Iterations(1);
   for (const Case& c : cases)
-    for (ql::CandidateFamily f : {ql::CandidateFamily::Paper, ql::CandidateFamily::Extended})
+    for (ql::CandidateFamily f :
+         {ql::CandidateFamily::Paper, ql::CandidateFamily::Extended, ql::CandidateFamily::Zigzag})
       benchmark::RegisterBenchmark(("candidates/" + c.name + "/" + ql::toString(f)).c_str(), benchFamily, &c, f)
           ->Unit(benchmark::kMillisecond)
           ->Iterations(1);

@@ -97,6 +97,9 @@ int main(int argc, char** argv) {
   for (const MeshCase& c : cases())
     benchmark::RegisterBenchmark(("extended/" + c.name).c_str(), benchStages, &c, ql::CandidateFamily::Extended)
         ->Unit(benchmark::kMillisecond);
+  for (const MeshCase& c : cases())
+    benchmark::RegisterBenchmark(("zigzag/" + c.name).c_str(), benchStages, &c, ql::CandidateFamily::Zigzag)
+        ->Unit(benchmark::kMillisecond);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -4,8 +4,8 @@
 # take tens of minutes, so run them on an otherwise idle machine.
 #
 # usage: scripts/benchmarks.sh [--build DIR] [--meshes DIR] [--only REGEX] [PART...]
-#   PART: stages, solver, threads, closed, extended, open, components, lengths (default: all of them, in that
-#         order)
+#   PART: stages, solver, threads, closed, extended, zigzag, open, components, lengths (default: all of them, in
+#         that order)
 #   --build DIR   a Release build folder with quadlayout, bench_stages and bench_solver (default build/)
 #   --meshes DIR  the real meshes (default ../shared/meshes, relative to the project root)
 #   --only REGEX  for a quick check: only the meshes whose names match REGEX (an extended regex; for the two
@@ -23,11 +23,11 @@ while [ $# -gt 0 ]; do
   --meshes) meshes="$2"; shift 2 ;;
   --only) only="$2"; shift 2 ;;
   -h | --help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-  stages | solver | threads | closed | extended | open | components | lengths) parts+=("$1"); shift ;;
+  stages | solver | threads | closed | extended | zigzag | open | components | lengths) parts+=("$1"); shift ;;
   *) echo "benchmarks.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
   esac
 done
-[ ${#parts[@]} -gt 0 ] || parts=(stages solver threads closed extended open components lengths)
+[ ${#parts[@]} -gt 0 ] || parts=(stages solver threads closed extended zigzag open components lengths)
 [ -d "$meshes" ] || { echo "benchmarks.sh: no meshes folder '$meshes'" >&2; exit 2; }
 meshes="$(cd "$meshes" && pwd)"
 for exe in quadlayout bench_stages bench_solver; do
@@ -105,7 +105,8 @@ csv_table() {
     }'
 }
 
-# The table of bench_stages' family $1 (stages: the paper's candidates, extended: --candidates extended), titled $2.
+# The table of bench_stages' family $1 (stages: the paper's candidates, extended or zigzag: --candidates $1), titled
+# $2.
 stages_table() {
   local filter
   filter="^$1/.*($(bench_filter "$stages_filter"))"
@@ -211,6 +212,19 @@ part_extended() {
   echo "\`../shared/meshes\`:"
   echo
   "$ql" table "${files[@]}" --candidates extended --time-limit 10
+  echo
+}
+
+part_zigzag() {
+  stages_table zigzag "Zig-zag candidates: stages"
+  mapfile -t files < <(selected "$meshes"/*.obj)
+  [ ${#files[@]} -gt 0 ] || return 0
+  echo "### Zig-zag candidates: every closed mesh with a 10 s limit"
+  echo
+  echo "\`./build/quadlayout table F... --candidates zigzag --time-limit 10\` over the closed meshes of"
+  echo "\`../shared/meshes\`:"
+  echo
+  "$ql" table "${files[@]}" --candidates zigzag --time-limit 10
   echo
 }
 

@@ -117,11 +117,13 @@ SolverResult LayoutPipeline::solveWhole(const LayoutProblem& problem, const Solv
     }
     return out;
   };
-  // --candidates zigzag: a first phase without the zig-zag separatrices (warm_start.h).
-  std::vector<int> held;
-  if (family_ == CandidateFamily::Zigzag && options.method == SolverMethod::BranchAndBound)
+  // --candidates zigzag: a phase with the paper's candidates only, then the whole family (warm_start.h).
+  std::vector<std::vector<int>> held;
+  if (family_ == CandidateFamily::Zigzag && options.method == SolverMethod::BranchAndBound) {
+    held.resize(1);
     for (const Candidate& c : candidates_.candidates)
-      if (c.zigzag) held.push_back(c.id);
+      if (c.zigzag || c.immersed) held[0].push_back(c.id);
+  }
   SolverResult r = solveWarmStarted(problem, oracle, options, held);
   dropGadgetEdges(boundaryPorts_, r);
   return r;

@@ -1,4 +1,4 @@
-// The two-phase solve of warm_start.h.
+// The phased solve of warm_start.h.
 #include "algo/pipeline/warm_start.h"
 
 #include <algorithm>
@@ -7,40 +7,50 @@
 namespace ql {
 
 SolverResult solveWarmStarted(const LayoutProblem& problem, const SelectionOracle& oracle, const SolverOptions& options,
-                              const std::vector<int>& held) {
+                              const std::vector<std::vector<int>>& held) {
   if (held.empty()) return solveLayout(problem, oracle, options);
   const auto t0 = std::chrono::steady_clock::now();
-  SolverOptions first = options;
-  for (int id : held)
-    if (std::find(options.forceIn.begin(), options.forceIn.end(), id) == options.forceIn.end())
-      first.forceOut.push_back(id);
-  first.maxTies = 1;
-  first.recordSteps = false;
   const bool timed = options.timeLimitSeconds > 0, counted = options.nodeLimit >= 0;
-  if (timed) first.timeLimitSeconds = options.timeLimitSeconds / 2;
-  if (counted) first.nodeLimit = options.nodeLimit / 2;
-  if (!timed && !counted) first.nodeLimit = kWarmStartNodes;
-  SolverResult w = solveLayout(problem, oracle, first);
-  if (w.status == SolverStatus::Cancelled) return w;
-  SolverOptions second = options;
-  if (timed) {
-    const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (spent >= options.timeLimitSeconds) return w;
-    second.timeLimitSeconds = options.timeLimitSeconds - spent;
+  const int phases = int(held.size()) + 1;
+  std::vector<int> incumbent = options.incumbent;
+  SolverResult total;
+  int64_t nodesLeft = options.nodeLimit;
+  for (int k = 0; k < phases; ++k) {
+    SolverOptions o = options;
+    o.incumbent = incumbent;
+    const int toCome = phases - k;
+    if (timed) {
+      const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double left = options.timeLimitSeconds - spent;
+      if (left <= 0) return total;
+      o.timeLimitSeconds = left / toCome;
+    }
+    if (counted) {
+      if (k > 0 && nodesLeft <= 0) return total;
+      o.nodeLimit = nodesLeft / toCome;
+    }
+    if (k + 1 < phases) {
+      for (int id : held[size_t(k)])
+        if (std::find(options.forceIn.begin(), options.forceIn.end(), id) == options.forceIn.end())
+          o.forceOut.push_back(id);
+      o.maxTies = 1;
+      o.recordSteps = false;
+      if (!timed && !counted) o.nodeLimit = kWarmStartNodes;
+    } else if (counted) {
+      o.nodeLimit = nodesLeft;
+    }
+    SolverResult r = solveLayout(problem, oracle, o);
+    r.nodes += total.nodes;
+    r.relaxations += total.relaxations;
+    r.validityChecks += total.validityChecks;
+    r.improvements += total.improvements;
+    if (counted) nodesLeft = options.nodeLimit - r.nodes;
+    total = std::move(r);
+    if (total.status == SolverStatus::Cancelled) return total;
+    if (!total.best.empty() && (incumbent.empty() || total.energy < selectionEnergy(problem, incumbent)))
+      incumbent = total.best;
   }
-  if (counted) {
-    if (w.nodes >= options.nodeLimit) return w;
-    second.nodeLimit = options.nodeLimit - w.nodes;
-  }
-  if (!w.best.empty() &&
-      (second.incumbent.empty() || w.energy < selectionEnergy(problem, second.incumbent)))
-    second.incumbent = w.best;
-  SolverResult r = solveLayout(problem, oracle, second);
-  r.nodes += w.nodes;
-  r.relaxations += w.relaxations;
-  r.validityChecks += w.validityChecks;
-  r.improvements += w.improvements;
-  return r;
+  return total;
 }
 
 } // namespace ql

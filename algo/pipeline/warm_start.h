@@ -1,4 +1,4 @@
-// A solve in two phases: first without some candidates, then with every one, from the first phase's layout.
+// A solve in phases: first without some candidates, then with more, each phase from the layout of the one before.
 #pragma once
 #include <vector>
 
@@ -6,16 +6,18 @@
 
 namespace ql {
 
-// The first phase's share of the limits: half the time limit and half the node limit; with neither, this many
-// nodes.
+// With neither a time limit nor a node limit, each phase before the last gets this many nodes.
 constexpr int64_t kWarmStartNodes = 16384;
 
-// Solves `problem` with the candidates `held` fixed out (those of them that `options` forces in excepted), within
-// the first phase's share of the limits, then solves it whole with the rest of the limits, starting from the
-// first phase's layout when that is cheaper than options.incumbent. The counts of the result (nodes, relaxations,
-// validity checks, improvements) add both phases; everything else is the second phase's. A first phase that is
-// cancelled, or that leaves nothing of the limits, is the result. With `held` empty, one plain solve.
+// Solves `problem` in phases. Phase k < n (n = held.size()) fixes out the candidates held[k] (those of them that
+// `options` forces in excepted); the last phase, n, solves the whole problem. Each phase gets an equal share of
+// what the phases before it left of the limits: the time limit and the node limit divided by the phases still to
+// come (kWarmStartNodes nodes for a phase before the last when neither limit is set). Each phase starts from the
+// layout of the phase before it when that is cheaper than its own incumbent (options.incumbent for the first).
+// The counts of the result (nodes, relaxations, validity checks, improvements) add every phase; everything else is
+// the last phase's. A phase that is cancelled, or that leaves nothing of the limits, ends the solve with its
+// result. With `held` empty, one plain solve.
 SolverResult solveWarmStarted(const LayoutProblem& problem, const SelectionOracle& oracle, const SolverOptions& options,
-                              const std::vector<int>& held);
+                              const std::vector<std::vector<int>>& held);
 
 } // namespace ql

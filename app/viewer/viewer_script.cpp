@@ -432,6 +432,21 @@ void ViewerApp::scriptStep() {
     } catch (const std::exception&) {
     }
     check(text.find("candidates extended\n") != std::string::npos, "the layout file records the family");
+    scriptValue_ = int(mesh_->pipeline->candidates().candidates.size());
+    check(clickItem("zig-zag separatrices"), "the zig-zag separatrices box is drawn");
+    next(30);
+    break;
+  }
+  case 30: { // the second box reloads the mesh with the zig-zag family, which keeps the extended candidates
+    if (!solved || mesh_->pipeline->family() != CandidateFamily::Zigzag) {
+      if (scriptFrames_ > 600) check(false, "the zig-zag separatrices box reloads the mesh"), finish();
+      break;
+    }
+    const CandidateSet& cs = mesh_->pipeline->candidates();
+    check(int(cs.candidates.size()) == scriptValue_ + cs.stats.zigzag,
+          "the zig-zag family adds its separatrices to the extended candidates (" + std::to_string(scriptValue_) +
+              " -> " + std::to_string(cs.candidates.size()) + ")");
+    check(solution_ && solution_->best() && solution_->best()->valid, "the zig-zag family's layout is valid");
     finish();
     break;
   }

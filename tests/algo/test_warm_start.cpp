@@ -1,5 +1,5 @@
-// solveWarmStarted (algo/pipeline/warm_start.h): the first phase without the held candidates, the second with all
-// of them from the first phase's layout, and the limits and counts shared between the phases.
+// solveWarmStarted (algo/pipeline/warm_start.h): the phases without the held candidates, the last with all of
+// them, each from the layout of the one before, and the limits and counts shared between the phases.
 #include <gtest/gtest.h>
 
 #include "algo/pipeline/warm_start.h"
@@ -47,7 +47,7 @@ TEST(WarmStart, TheSecondPhaseStartsFromTheFirstAndAddsItsCounts) {
   const SolverResult a = solveLayout(square(), noChords, first);
   ASSERT_EQ(a.status, SolverStatus::Optimal);
   EXPECT_EQ(a.energy, 10000);
-  const SolverResult warm = solveWarmStarted(square(), noChords, o, {1});
+  const SolverResult warm = solveWarmStarted(square(), noChords, o, {{1}});
   ASSERT_EQ(warm.status, SolverStatus::Optimal);
   EXPECT_EQ(warm.energy, 8000);
   EXPECT_EQ(warm.best, (std::vector<int>{1, 3}));
@@ -60,7 +60,7 @@ TEST(WarmStart, TheSecondPhaseStartsFromTheFirstAndAddsItsCounts) {
 TEST(WarmStart, AHeldCandidateForcedInStaysAllowed) {
   SolverOptions o;
   o.forceIn = {1};
-  const SolverResult warm = solveWarmStarted(square(), noChords, o, {1});
+  const SolverResult warm = solveWarmStarted(square(), noChords, o, {{1}});
   ASSERT_EQ(warm.status, SolverStatus::Optimal);
   EXPECT_EQ(warm.best, (std::vector<int>{1, 3}));
 }
@@ -70,6 +70,19 @@ TEST(WarmStart, TheNodeLimitIsShared) {
   o.nodeLimit = 1;
   o.incumbent = {0, 2};
   // Half of one node is none: the first phase stops at once, and the second gets the one node.
-  const SolverResult warm = solveWarmStarted(square(), noChords, o, {1});
+  const SolverResult warm = solveWarmStarted(square(), noChords, o, {{1}});
   EXPECT_LE(warm.nodes, 1);
+}
+
+TEST(WarmStart, ThreePhasesEndWithTheWholeOptimum) {
+  SolverOptions o;
+  o.incumbent = {0, 2};
+  o.nodeLimit = 3000;
+  const SolverResult warm = solveWarmStarted(square(), noChords, o, {{1, 3, 4}, {1}});
+  ASSERT_EQ(warm.status, SolverStatus::Optimal);
+  EXPECT_EQ(warm.best, (std::vector<int>{1, 3}));
+  EXPECT_LE(warm.nodes, 3000);
+  // Each phase solves at least its root: the counts add three phases.
+  const SolverResult plain = solveLayout(square(), noChords, o);
+  EXPECT_GT(warm.relaxations, plain.relaxations);
 }
