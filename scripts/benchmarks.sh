@@ -204,28 +204,25 @@ part_extended() {
   QL_BENCH_TIME_LIMIT=10 "$build/bench_solver" --benchmark_filter="$filter" --benchmark_format=csv 2>/dev/null |
     csv_table candidates
   echo
+  family_closed_table extended "Extended candidates"
+}
+
+# The table of every closed mesh with --candidates $1 and a 10 s limit, titled "$2: every closed mesh ...".
+family_closed_table() {
   mapfile -t files < <(selected "$meshes"/*.obj)
   [ ${#files[@]} -gt 0 ] || return 0
-  echo "### Extended candidates: every closed mesh with a 10 s limit"
+  echo "### $2: every closed mesh with a 10 s limit"
   echo
-  echo "\`./build/quadlayout table F... --candidates extended --time-limit 10\` over the closed meshes of"
+  echo "\`./build/quadlayout table F... --candidates $1 --time-limit 10\` over the closed meshes of"
   echo "\`../shared/meshes\`:"
   echo
-  "$ql" table "${files[@]}" --candidates extended --time-limit 10
+  "$ql" table "${files[@]}" --candidates "$1" --time-limit 10
   echo
 }
 
 part_zigzag() {
   stages_table zigzag "Zig-zag candidates: stages"
-  mapfile -t files < <(selected "$meshes"/*.obj)
-  [ ${#files[@]} -gt 0 ] || return 0
-  echo "### Zig-zag candidates: every closed mesh with a 10 s limit"
-  echo
-  echo "\`./build/quadlayout table F... --candidates zigzag --time-limit 10\` over the closed meshes of"
-  echo "\`../shared/meshes\`:"
-  echo
-  "$ql" table "${files[@]}" --candidates zigzag --time-limit 10
-  echo
+  family_closed_table zigzag "Zig-zag candidates"
 }
 
 part_open() {

@@ -516,6 +516,29 @@ TEST(Cli, ExtendedCandidatesWorkWithEveryMode) {
   }
 }
 
+namespace {
+
+// The ids of the lines of candidates.json that hold `mark`.
+std::set<int> markedCandidates(const fs::path& candidatesJson, const std::string& mark) {
+  std::set<int> ids;
+  std::istringstream lines(readFile(candidatesJson));
+  for (std::string line; std::getline(lines, line);)
+    if (line.find(mark) != std::string::npos) ids.insert(std::stoi(line.substr(line.find("\"id\": ") + 6)));
+  return ids;
+}
+
+// The candidate of every arc of layout.json.
+std::set<int> layoutCandidates(const fs::path& layoutJson) {
+  std::set<int> ids;
+  const std::string layout = readFile(layoutJson);
+  for (size_t pos = layout.find("\"candidate\": "); pos != std::string::npos;
+       pos = layout.find("\"candidate\": ", pos + 1))
+    ids.insert(std::stoi(layout.substr(pos + 13)));
+  return ids;
+}
+
+} // namespace
+
 // layout.immersed_separatrices counts the layout's separatrices that candidates.json marks immersed, recounted here
 // from the files: the candidate of every arc of layout.json, and the marked ids.
 TEST(Cli, ImmersedSeparatricesAreCountedFromTheLayoutsCandidates) {
@@ -525,15 +548,8 @@ TEST(Cli, ImmersedSeparatricesAreCountedFromTheLayoutsCandidates) {
   RunResult r = run("solve " + qltest::meshDir() + "/igea_qf_1k.obj --no-timings --candidates extended --node-limit "
                     "30000 --out " + out.string(), tmp);
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  std::set<int> marked, used;
-  std::istringstream candidates(readFile(out / "candidates.json"));
-  for (std::string line; std::getline(candidates, line);)
-    if (line.find("\"immersed\": true") != std::string::npos)
-      marked.insert(std::stoi(line.substr(line.find("\"id\": ") + 6)));
-  const std::string layout = readFile(out / "layout.json");
-  for (size_t pos = layout.find("\"candidate\": "); pos != std::string::npos;
-       pos = layout.find("\"candidate\": ", pos + 1))
-    used.insert(std::stoi(layout.substr(pos + 13)));
+  const std::set<int> marked = markedCandidates(out / "candidates.json", "\"immersed\": true");
+  const std::set<int> used = layoutCandidates(out / "layout.json");
   int expected = 0;
   for (int id : used) expected += marked.count(id) ? 1 : 0;
   const size_t at = r.out.find("\"immersed_separatrices\": ");
@@ -553,18 +569,11 @@ TEST(Cli, ZigzagSeparatricesAreCountedFromTheLayoutsCandidates) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("\"family\": \"zigzag\""), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"immersed_separatrices\": "), std::string::npos) << r.out;
-  std::set<int> marked, used;
-  std::istringstream candidates(readFile(out / "candidates.json"));
-  for (std::string line; std::getline(candidates, line);)
-    if (line.find("\"zigzag\": true") != std::string::npos)
-      marked.insert(std::stoi(line.substr(line.find("\"id\": ") + 6)));
+  const std::set<int> marked = markedCandidates(out / "candidates.json", "\"zigzag\": true");
   const size_t at = r.out.find("\"zigzag\": ");
   ASSERT_NE(at, std::string::npos) << r.out;
   EXPECT_EQ(std::stoi(r.out.substr(at + 10)), int(marked.size()));
-  const std::string layout = readFile(out / "layout.json");
-  for (size_t pos = layout.find("\"candidate\": "); pos != std::string::npos;
-       pos = layout.find("\"candidate\": ", pos + 1))
-    used.insert(std::stoi(layout.substr(pos + 13)));
+  const std::set<int> used = layoutCandidates(out / "layout.json");
   int expected = 0;
   for (int id : used) expected += marked.count(id) ? 1 : 0;
   const size_t sep = r.out.find("\"zigzag_separatrices\": ");

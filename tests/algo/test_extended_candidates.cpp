@@ -15,6 +15,7 @@
 #include "algo/mesh/mesh_io.h"
 #include "algo/mesh/quad_topology.h"
 #include "algo/pipeline/pipeline.h"
+#include "family_helpers.h"
 #include "test_helpers.h"
 
 using namespace ql;
@@ -108,18 +109,6 @@ std::vector<int> rectangleVertices(const QuadTopology& t, const Candidate& c, bo
   return out;
 }
 
-std::vector<std::pair<std::string, Mesh>> closedTestMeshes() {
-  std::vector<std::pair<std::string, Mesh>> out;
-  out.emplace_back("default", defaultMesh());
-  out.emplace_back("cube 4", makeSubdividedCube(4));
-  SpiralBlobOptions blob;
-  blob.n = 6;
-  blob.twist = 3;
-  out.emplace_back("spiral blob", makeSpiralBlob(blob));
-  out.emplace_back("torus with defects", makeTorusWithDefects());
-  return out;
-}
-
 } // namespace
 
 TEST(ExtendedCandidates, FamilyNamesParseAndBadOnesAreNamed) {
@@ -136,7 +125,7 @@ TEST(ExtendedCandidates, FamilyNamesParseAndBadOnesAreNamed) {
 
 TEST(ExtendedCandidates, AreTheCornersOfTheDefinitionAndKeepThePapersCandidates) {
   int immersedSeen = 0, foldedSeen = 0, budgetStops = 0;
-  for (const auto& [name, mesh] : closedTestMeshes()) {
+  for (const auto& [name, mesh] : qltest::closedTestMeshes()) {
     SCOPED_TRACE(name);
     const QuadTopology t = buildQuadTopology(mesh);
     const CandidateSet paper = candidatesOf(t, CandidateFamily::Paper);
@@ -233,16 +222,15 @@ TEST(ExtendedCandidates, SelfOverlapIsAnEdgeOrAChordTwice) {
 // Extended solves: valid layouts, and the certified optimum never costs more than the paper's (its candidates are
 // a superset).
 TEST(ExtendedCandidates, OptimumIsValidAndNoDearerThanThePapers) {
-  for (const auto& [name, mesh] : closedTestMeshes()) {
+  for (const auto& [name, mesh] : qltest::closedTestMeshes()) {
     SCOPED_TRACE(name);
-    auto shared = std::make_shared<const Mesh>(mesh);
     SolverOptions so;
     so.timeLimitSeconds = 20;
     so.threads = 1;
-    CandidateOptions paperOptions, extOptions;
-    extOptions.family = CandidateFamily::Extended;
-    const LayoutPipeline paper(shared, paperOptions), ext(shared, extOptions);
-    const LayoutSolution a = paper.solve(1000, so), b = ext.solve(1000, so);
+    const qltest::TwoFamilySolves s(std::make_shared<const Mesh>(mesh), CandidateFamily::Paper,
+                                    CandidateFamily::Extended, so);
+    const LayoutSolution &a = s.a, &b = s.b;
+    const LayoutPipeline& ext = s.second;
     ASSERT_NE(b.best(), nullptr);
     EXPECT_TRUE(b.best()->valid);
     if (a.solver.status != SolverStatus::Optimal || b.solver.status != SolverStatus::Optimal) continue;
@@ -279,14 +267,13 @@ TEST(ExtendedCandidates, RealOptimaAreValidAndNoDearerThanThePapers) {
   QL_SKIP_WITHOUT_MESHES();
   for (const char* name : {"igea_qf_1k.obj", "fandisk_bommes_quad.obj"}) {
     SCOPED_TRACE(name);
-    auto mesh = std::make_shared<const Mesh>(loadQuadMesh(qltest::meshDir() + "/" + name));
     SolverOptions so;
     so.nodeLimit = 200000;
     so.threads = 2;
-    CandidateOptions extOptions;
-    extOptions.family = CandidateFamily::Extended;
-    const LayoutPipeline paper(mesh, CandidateOptions{}), ext(mesh, extOptions);
-    const LayoutSolution a = paper.solve(1000, so), b = ext.solve(1000, so);
+    const qltest::TwoFamilySolves s(std::make_shared<const Mesh>(loadQuadMesh(qltest::meshDir() + "/" + name)),
+                                    CandidateFamily::Paper, CandidateFamily::Extended, so);
+    const LayoutSolution &a = s.a, &b = s.b;
+    const LayoutPipeline& ext = s.second;
     ASSERT_EQ(a.solver.status, SolverStatus::Optimal);
     ASSERT_EQ(b.solver.status, SolverStatus::Optimal);
     ASSERT_NE(b.best(), nullptr);

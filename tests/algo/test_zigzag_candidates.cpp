@@ -17,6 +17,7 @@
 #include "algo/mesh/mesh_io.h"
 #include "algo/mesh/quad_topology.h"
 #include "algo/pipeline/pipeline.h"
+#include "family_helpers.h"
 #include "test_helpers.h"
 
 using namespace ql;
@@ -27,18 +28,6 @@ CandidateSet candidatesOf(const QuadTopology& t, CandidateFamily family) {
   CandidateOptions o;
   o.family = family;
   return findCandidates(t, o);
-}
-
-std::vector<std::pair<std::string, Mesh>> testMeshes() {
-  std::vector<std::pair<std::string, Mesh>> out;
-  out.emplace_back("default", defaultMesh());
-  out.emplace_back("cube 4", makeSubdividedCube(4));
-  SpiralBlobOptions blob;
-  blob.n = 6;
-  blob.twist = 3;
-  out.emplace_back("spiral blob", makeSpiralBlob(blob));
-  out.emplace_back("torus with defects", makeTorusWithDefects());
-  return out;
 }
 
 // The corner of face f at vertex v, in the face frame.
@@ -184,7 +173,7 @@ TEST(ZigzagCandidates, FamilyNameParses) {
 
 TEST(ZigzagCandidates, PathsFollowTheDefinitionAndAreShortest) {
   int seen = 0;
-  for (const auto& [name, mesh] : testMeshes()) {
+  for (const auto& [name, mesh] : qltest::closedTestMeshes()) {
     SCOPED_TRACE(name);
     checkFamily(buildQuadTopology(mesh), &seen);
   }
@@ -224,17 +213,14 @@ TEST(ZigzagCandidates, SearchReturnsTheCheapestFarPortsInOrder) {
 
 // Solves: valid layouts, and the certified optimum never costs more than the extended family's (a superset).
 TEST(ZigzagCandidates, OptimumIsValidAndNoDearerThanTheExtendedOne) {
-  for (const auto& [name, mesh] : testMeshes()) {
+  for (const auto& [name, mesh] : qltest::closedTestMeshes()) {
     SCOPED_TRACE(name);
-    auto shared = std::make_shared<const Mesh>(mesh);
     SolverOptions so;
     so.timeLimitSeconds = 20;
     so.threads = 1;
-    CandidateOptions extOptions, zigOptions;
-    extOptions.family = CandidateFamily::Extended;
-    zigOptions.family = CandidateFamily::Zigzag;
-    const LayoutPipeline ext(shared, extOptions), zig(shared, zigOptions);
-    const LayoutSolution a = ext.solve(1000, so), b = zig.solve(1000, so);
+    const qltest::TwoFamilySolves s(std::make_shared<const Mesh>(mesh), CandidateFamily::Extended,
+                                    CandidateFamily::Zigzag, so);
+    const LayoutSolution &a = s.a, &b = s.b;
     ASSERT_NE(b.best(), nullptr);
     EXPECT_TRUE(b.best()->valid);
     if (a.solver.status != SolverStatus::Optimal || b.solver.status != SolverStatus::Optimal) continue;
@@ -246,15 +232,14 @@ TEST(ZigzagCandidates, OptimumIsValidAndNoDearerThanTheExtendedOne) {
 // again from scratch.
 TEST(ZigzagCandidates, RealOptimumIsValidAndCheaper) {
   QL_SKIP_WITHOUT_MESHES();
-  auto mesh = std::make_shared<const Mesh>(loadQuadMesh(qltest::meshDir() + "/fandisk_bommes_quad.obj"));
   SolverOptions so;
   so.nodeLimit = 200000;
   so.threads = 2;
-  CandidateOptions extOptions, zigOptions;
-  extOptions.family = CandidateFamily::Extended;
-  zigOptions.family = CandidateFamily::Zigzag;
-  const LayoutPipeline ext(mesh, extOptions), zig(mesh, zigOptions);
-  const LayoutSolution a = ext.solve(1000, so), b = zig.solve(1000, so);
+  const qltest::TwoFamilySolves s(
+      std::make_shared<const Mesh>(loadQuadMesh(qltest::meshDir() + "/fandisk_bommes_quad.obj")),
+      CandidateFamily::Extended, CandidateFamily::Zigzag, so);
+  const LayoutSolution &a = s.a, &b = s.b;
+  const LayoutPipeline& zig = s.second;
   ASSERT_EQ(a.solver.status, SolverStatus::Optimal);
   ASSERT_EQ(b.solver.status, SolverStatus::Optimal);
   ASSERT_NE(b.best(), nullptr);
