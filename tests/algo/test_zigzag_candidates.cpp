@@ -3,6 +3,7 @@
 // solves that stay valid and never cost more than the extended family's.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <map>
 #include <queue>
 #include <set>
@@ -248,4 +249,27 @@ TEST(ZigzagCandidates, RealOptimumIsValidAndCheaper) {
   const LayoutCheck again = checkLayout(zig.mesh(), zig.topology(), zig.candidates(), b.solver.best);
   EXPECT_TRUE(again.valid);
   EXPECT_EQ(again.patches.size(), b.best()->patches.size());
+}
+
+// Open meshes: the zig-zag family solves them as the paper's does (its paths never end on the boundary).
+TEST(ZigzagCandidates, OpenMeshesSolveToValidLayouts) {
+  QL_SKIP_WITHOUT_MESHES();
+  const std::string file = qltest::meshDir() + "/open/inspired_mesh_quads_smooth_open.obj";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is absent";
+  SolverOptions so;
+  so.nodeLimit = 20000;
+  so.threads = 2;
+  const qltest::TwoFamilySolves s(std::make_shared<const Mesh>(loadQuadMesh(file)), CandidateFamily::Paper,
+                                  CandidateFamily::Zigzag, so);
+  ASSERT_NE(s.b.best(), nullptr);
+  EXPECT_TRUE(s.b.best()->valid);
+  EXPECT_GT(s.second.topology().boundaryLoops, 0);
+  for (const Candidate& c : s.second.candidates().candidates) {
+    if (c.zigzag) {
+      EXPECT_GE(c.port1, 0) << "zig-zag candidate " << c.id << " ends on the boundary";
+    }
+  }
+  if (s.a.solver.status == SolverStatus::Optimal && s.b.solver.status == SolverStatus::Optimal) {
+    EXPECT_LE(s.b.solver.energy, s.a.solver.energy);
+  }
 }
