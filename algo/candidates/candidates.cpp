@@ -228,7 +228,10 @@ void addZigzags(const QuadTopology& topo, CandidateSet& set, int perPort, long s
   }
   std::map<std::pair<int, int>, ZigzagPath> chosen;
   for (int p = 0; p < P; ++p) {
-    for (ZigzagPath& z : zigzagPathsFrom(topo, p, perPort, stateBudget)) {
+    bool spent = false;
+    std::vector<ZigzagPath> paths = zigzagPathsFrom(topo, p, perPort, stateBudget, &spent);
+    if (spent) ++set.stats.zigzagBudgetStops;
+    for (ZigzagPath& z : paths) {
       const auto key = std::make_pair(std::min(z.port0, z.port1), std::max(z.port0, z.port1));
       auto it = bestOfPair.find(key);
       if (it != bestOfPair.end() && it->second <= z.X + z.Y) {

@@ -94,6 +94,7 @@ struct CandidateStats {
   int zigzag = 0;               // zig-zag separatrices kept
   int zigzagDominated = 0;      // zig-zag paths dropped because an STA joins the same two ports at most as long
   int zigzagSelfOverlap = 0;    // zig-zag paths dropped because their polyline shares a piece with itself
+  int zigzagBudgetStops = 0;    // ports whose zig-zag search its state budget ended
 };
 
 // Which candidates' polylines meet each mesh face, as CSR arrays (int32 to keep it small).

@@ -66,8 +66,10 @@ struct Terminal {
 
 } // namespace
 
-std::vector<ZigzagPath> zigzagPathsFrom(const QuadTopology& t, int port, int perPort, long stateBudget) {
+std::vector<ZigzagPath> zigzagPathsFrom(const QuadTopology& t, int port, int perPort, long stateBudget,
+                                        bool* budgetSpent) {
   std::vector<ZigzagPath> out;
+  if (budgetSpent) *budgetSpent = false;
   if (perPort <= 0) return out;
   const int h0 = t.ports[size_t(port)];
   const int a = t.to[h0];
@@ -105,7 +107,10 @@ std::vector<ZigzagPath> zigzagPathsFrom(const QuadTopology& t, int port, int per
     queue.pop();
     if (sc.settled[s] || sc.key[s] != key) continue;
     if (cutoff != INT64_MAX && key + kSwitchRange > cutoff) break;
-    if (++settledCount > stateBudget) break;
+    if (++settledCount > stateBudget) {
+      if (budgetSpent) *budgetSpent = true;
+      break;
+    }
     sc.settled[s] = 1;
     const int h = s / kMoves, m = s % kMoves;
     const int wid = sc.wid[s];

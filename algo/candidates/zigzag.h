@@ -20,7 +20,9 @@ struct ZigzagPath {
 // The up to `perPort` cheapest zig-zag paths from `port` to distinct far ports, cheapest first: least X + Y, then
 // fewest switches, then far port. A path starts with the port's edge and ends with an edge into an irregular
 // vertex; every vertex in between is a regular interior vertex. Paths with Y = 0 (the initial separatrix) are
-// not returned. The search ends after `stateBudget` settled states.
-std::vector<ZigzagPath> zigzagPathsFrom(const QuadTopology& topo, int port, int perPort, long stateBudget);
+// not returned. The search ends after `stateBudget` settled states; `budgetSpent` (optional) is set to whether it
+// did.
+std::vector<ZigzagPath> zigzagPathsFrom(const QuadTopology& topo, int port, int perPort, long stateBudget,
+                                        bool* budgetSpent = nullptr);
 
 } // namespace ql

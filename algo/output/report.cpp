@@ -82,6 +82,7 @@ std::string buildReport(const LayoutPipeline& pl, const LayoutSolution* sol, con
     w.value("zigzag", cs.zigzag);
     w.value("zigzag_dominated", cs.zigzagDominated);
     w.value("zigzag_self_overlap", cs.zigzagSelfOverlap);
+    w.value("zigzag_budget_stops", cs.zigzagBudgetStops);
   }
   w.endObject();
 
