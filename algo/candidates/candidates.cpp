@@ -227,6 +227,9 @@ void addZigzags(const QuadTopology& topo, CandidateSet& set, int perPort, long s
     else it->second = std::min(it->second, c.X + c.Y);
   }
   std::map<std::pair<int, int>, ZigzagPath> chosen;
+  struct Release {
+    ~Release() { releaseZigzagScratch(); }
+  } release;
   for (int p = 0; p < P; ++p) {
     bool spent = false;
     std::vector<ZigzagPath> paths = zigzagPathsFrom(topo, p, perPort, stateBudget, &spent);

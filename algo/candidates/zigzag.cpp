@@ -25,7 +25,6 @@ struct Scratch {
   std::vector<int> stamp;   // per state: the search that reached it last
   std::vector<int64_t> key; // per state: the best key found in that search
   std::vector<int> pred;    // per state: the state it was reached from (-1: the start)
-  std::vector<int> wid;     // per state: Y of its best path
   std::vector<char> settled;
   int current = 0;
   void begin(int numStates) {
@@ -33,7 +32,6 @@ struct Scratch {
       stamp.assign(numStates, 0);
       key.assign(numStates, 0);
       pred.assign(numStates, -1);
-      wid.assign(numStates, 0);
       settled.assign(numStates, 0);
       current = 0;
     }
@@ -43,6 +41,7 @@ struct Scratch {
     }
   }
   bool seen(int s) const { return stamp[s] == current; }
+  void release() { *this = Scratch(); }
 };
 
 thread_local Scratch scratch;
@@ -61,7 +60,6 @@ FacePoint cornerPoint(const QuadTopology& t, int f, int v) {
 struct Terminal {
   int64_t key = 0;
   int state = -1; // the state whose advance reaches v1
-  int wid = 0;
 };
 
 } // namespace
@@ -81,16 +79,15 @@ std::vector<ZigzagPath> zigzagPathsFrom(const QuadTopology& t, int port, int per
   std::vector<int> reached;                   // far ports with a path, in the order first reached
   using Item = std::pair<int64_t, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-  auto relax = [&](int s, int64_t key, int pred, int wid) {
+  auto relax = [&](int s, int64_t key, int pred) {
     if (sc.seen(s) && (sc.settled[s] || sc.key[s] <= key)) return;
     sc.stamp[s] = sc.current;
     sc.settled[s] = 0;
     sc.key[s] = key;
     sc.pred[s] = pred;
-    sc.wid[s] = wid;
     queue.push({key, s});
   };
-  relax(kMoves * t.straight(h0) + Straight, kSwitchRange, -1, 0);
+  relax(kMoves * t.straight(h0) + Straight, kSwitchRange, -1);
   // The perPort-th least key among the far ports reached so far (INT64_MAX while fewer are reached).
   auto bound = [&]() {
     if (int(reached.size()) < perPort) return INT64_MAX;
@@ -113,7 +110,6 @@ std::vector<ZigzagPath> zigzagPathsFrom(const QuadTopology& t, int port, int per
     }
     sc.settled[s] = 1;
     const int h = s / kMoves, m = s % kMoves;
-    const int wid = sc.wid[s];
     auto step = [&](int move, int64_t cost) {
       const bool same = isAdvance(move) ? isAdvance(m) : move == m;
       return key + cost * kSwitchRange + (same ? 0 : 1);
@@ -128,23 +124,23 @@ std::vector<ZigzagPath> zigzagPathsFrom(const QuadTopology& t, int port, int per
         const int64_t k = step(Advance, 1);
         if (b.state < 0) reached.push_back(p1);
         if (b.state < 0 || k < b.key) {
-          b = Terminal{k, s, wid};
+          b = Terminal{k, s};
           cutoff = bound();
         }
       }
     } else {
-      relax(kMoves * t.straight(h) + advance, step(advance, 1), s, wid);
+      relax(kMoves * t.straight(h) + advance, step(advance, 1), s);
     }
     // Shift left: the diagonal of the face left of h, to the corner opposite from(h).
     if (t.face[h] >= 0) {
       const int w = t.to[t.next[h]];
-      if (!t.blockingVertex[w]) relax(kMoves * t.straight(t.upLeft(h)) + ShiftLeft, step(ShiftLeft, 2), s, wid + 1);
+      if (!t.blockingVertex[w]) relax(kMoves * t.straight(t.upLeft(h)) + ShiftLeft, step(ShiftLeft, 2), s);
     }
     // Shift right: the diagonal of the face right of h.
     if (t.face[h ^ 1] >= 0) {
       const int up = t.upRight(h);
       const int w = t.to[up];
-      if (!t.blockingVertex[w]) relax(kMoves * t.straight(up) + ShiftRight, step(ShiftRight, 2), s, wid + 1);
+      if (!t.blockingVertex[w]) relax(kMoves * t.straight(up) + ShiftRight, step(ShiftRight, 2), s);
     }
   }
   std::sort(reached.begin(), reached.end(), [&](int p, int q) {
@@ -157,9 +153,7 @@ std::vector<ZigzagPath> zigzagPathsFrom(const QuadTopology& t, int port, int per
     z.port0 = port;
     z.port1 = p1;
     z.halfedge1 = t.ports[size_t(p1)];
-    z.Y = b.wid;
     z.switches = int(b.key % kSwitchRange);
-    z.X = int(b.key / kSwitchRange) - z.Y;
     // The moves, from the last state back to the start.
     std::vector<PolylinePiece> rev;
     PolylinePiece last;
@@ -184,9 +178,13 @@ std::vector<ZigzagPath> zigzagPathsFrom(const QuadTopology& t, int port, int per
       s = prev;
     }
     z.pieces.assign(rev.rbegin(), rev.rend());
+    for (const PolylinePiece& p : z.pieces) z.Y += p.isEdge() ? 0 : 1;
+    z.X = int(b.key / kSwitchRange) - z.Y;
     out.push_back(std::move(z));
   }
   return out;
 }
+
+void releaseZigzagScratch() { scratch.release(); }
 
 } // namespace ql

@@ -25,4 +25,8 @@ struct ZigzagPath {
 std::vector<ZigzagPath> zigzagPathsFrom(const QuadTopology& topo, int port, int perPort, long stateBudget,
                                         bool* budgetSpent = nullptr);
 
+// Frees this thread's search arrays (about 17 bytes per state, four states per halfedge), which zigzagPathsFrom
+// keeps between calls.
+void releaseZigzagScratch();
+
 } // namespace ql
