@@ -537,6 +537,14 @@ std::set<int> layoutCandidates(const fs::path& layoutJson) {
   return ids;
 }
 
+// How many of the layout's candidates (layout.json in `out`) candidates.json marks with `mark`.
+int markedInLayout(const fs::path& out, const std::string& mark) {
+  const std::set<int> marked = markedCandidates(out / "candidates.json", mark);
+  int n = 0;
+  for (int id : layoutCandidates(out / "layout.json")) n += marked.count(id) ? 1 : 0;
+  return n;
+}
+
 } // namespace
 
 // layout.immersed_separatrices counts the layout's separatrices that candidates.json marks immersed, recounted here
@@ -548,10 +556,7 @@ TEST(Cli, ImmersedSeparatricesAreCountedFromTheLayoutsCandidates) {
   RunResult r = run("solve " + qltest::meshDir() + "/igea_qf_1k.obj --no-timings --candidates extended --node-limit "
                     "30000 --out " + out.string(), tmp);
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  const std::set<int> marked = markedCandidates(out / "candidates.json", "\"immersed\": true");
-  const std::set<int> used = layoutCandidates(out / "layout.json");
-  int expected = 0;
-  for (int id : used) expected += marked.count(id) ? 1 : 0;
+  const int expected = markedInLayout(out, "\"immersed\": true");
   const size_t at = r.out.find("\"immersed_separatrices\": ");
   ASSERT_NE(at, std::string::npos) << r.out;
   EXPECT_EQ(std::stoi(r.out.substr(at + 25)), expected);
@@ -573,9 +578,7 @@ TEST(Cli, ZigzagSeparatricesAreCountedFromTheLayoutsCandidates) {
   const size_t at = r.out.find("\"zigzag\": ");
   ASSERT_NE(at, std::string::npos) << r.out;
   EXPECT_EQ(std::stoi(r.out.substr(at + 10)), int(marked.size()));
-  const std::set<int> used = layoutCandidates(out / "layout.json");
-  int expected = 0;
-  for (int id : used) expected += marked.count(id) ? 1 : 0;
+  const int expected = markedInLayout(out, "\"zigzag\": true");
   const size_t sep = r.out.find("\"zigzag_separatrices\": ");
   ASSERT_NE(sep, std::string::npos) << r.out;
   EXPECT_EQ(std::stoi(r.out.substr(sep + 23)), expected);
