@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -27,7 +28,8 @@ fs::path workDir() {
 }
 
 CliRun render(const std::string& args) {
-  fs::path errFile = workDir() / "stderr.txt";
+  // One file per test process: ctest runs the tests of this file in parallel processes.
+  fs::path errFile = workDir() / ("stderr_" + std::to_string(::getpid()) + ".txt");
   std::string cmd = std::string("\"") + QL_BINARY + "\" render " + args + " >/dev/null 2>\"" + errFile.string() + "\"";
   int status = std::system(cmd.c_str());
   CliRun r;
@@ -36,6 +38,8 @@ CliRun render(const std::string& args) {
   std::stringstream ss;
   ss << in.rdbuf();
   r.err = ss.str();
+  in.close();
+  fs::remove(errFile);
   return r;
 }
 
