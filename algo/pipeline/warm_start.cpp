@@ -15,6 +15,17 @@ SolverResult solveWarmStarted(const LayoutProblem& problem, const SelectionOracl
   std::vector<int> incumbent = options.incumbent;
   SolverResult total;
   int64_t nodesLeft = options.nodeLimit;
+  // The limits ran out before the last phase: an optimum of a restricted problem is not the whole problem's, and
+  // no bound is known for the whole problem.
+  auto endEarly = [&]() {
+    if (total.status == SolverStatus::Optimal) {
+      total.status = SolverStatus::LimitReached;
+      total.failure = "the limits ran out before the phase with every candidate: no bound is known for it";
+      total.gap = total.energy;
+      total.ties.assign(1, total.best);
+    }
+    return total;
+  };
   for (int k = 0; k < phases; ++k) {
     SolverOptions o = options;
     o.incumbent = incumbent;
@@ -22,11 +33,11 @@ SolverResult solveWarmStarted(const LayoutProblem& problem, const SelectionOracl
     if (timed) {
       const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double left = options.timeLimitSeconds - spent;
-      if (left <= 0) return total;
-      o.timeLimitSeconds = left / toCome;
+      if (k > 0 && left <= 0) return endEarly();
+      o.timeLimitSeconds = (k == 0 ? options.timeLimitSeconds : left) / toCome;
     }
     if (counted) {
-      if (k > 0 && nodesLeft <= 0) return total;
+      if (k > 0 && nodesLeft <= 0) return endEarly();
       o.nodeLimit = nodesLeft / toCome;
     }
     if (k + 1 < phases) {

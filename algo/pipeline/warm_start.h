@@ -16,7 +16,8 @@ constexpr int64_t kWarmStartNodes = 16384;
 // layout of the phase before it when that is cheaper than its own incumbent (options.incumbent for the first).
 // The counts of the result (nodes, relaxations, validity checks, improvements) add every phase; everything else is
 // the last phase's. A phase that is cancelled, or that leaves nothing of the limits, ends the solve with its
-// result. With `held` empty, one plain solve.
+// result; that result is never optimal (the limit is reached, with the layout as its only tie and a gap of its whole
+// energy) unless the phase was the last. The first phase always runs. With `held` empty, one plain solve.
 SolverResult solveWarmStarted(const LayoutProblem& problem, const SelectionOracle& oracle, const SolverOptions& options,
                               const std::vector<std::vector<int>>& held);
 

@@ -86,3 +86,19 @@ TEST(WarmStart, ThreePhasesEndWithTheWholeOptimum) {
   const SolverResult plain = solveLayout(square(), noChords, o);
   EXPECT_GT(warm.relaxations, plain.relaxations);
 }
+
+// A time limit too short for the phases: the first phase still runs from the incumbent, and a restricted optimum
+// found before the limits ran out is never reported as the whole problem's.
+TEST(WarmStart, LimitsSpentBeforeTheLastPhaseProveNothing) {
+  for (double seconds : {1e-9, 1e-6}) {
+    SCOPED_TRACE(seconds);
+    SolverOptions o;
+    o.incumbent = {0, 2};
+    o.timeLimitSeconds = seconds;
+    const SolverResult warm = solveWarmStarted(square(), noChords, o, {{1}});
+    EXPECT_FALSE(warm.best.empty());
+    if (warm.status == SolverStatus::Optimal) {
+      EXPECT_EQ(warm.energy, 8000);
+    }
+  }
+}
