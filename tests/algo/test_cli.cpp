@@ -586,4 +586,28 @@ TEST(Cli, ZigzagSeparatricesAreCountedFromTheLayoutsCandidates) {
   RunResult again = run("solve " + qltest::meshDir() + "/fandisk_bommes_quad.obj --no-timings --candidates zigzag "
                         "--node-limit 30000", tmp);
   EXPECT_EQ(again.out, r.out) << "not byte-identical between runs";
+  EXPECT_NE(r.out.find("\"zigzag_budget_stops\": 0"), std::string::npos) << r.out;
+}
+
+// --zigzag-paths K: the paths searched per port; it needs --candidates zigzag, and a bad K is one line and exit 2.
+TEST(Cli, ZigzagPathsSetsThePathsPerPort) {
+  TempDir tmp;
+  auto zigzagCount = [&](const std::string& extra) {
+    RunResult r = run("solve default --stages-only --no-timings --candidates zigzag" + extra, tmp);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    const size_t at = r.out.find("\"zigzag\": ");
+    return at == std::string::npos ? -1 : std::stoi(r.out.substr(at + 10));
+  };
+  const int two = zigzagCount(" --zigzag-paths 2"), byDefault = zigzagCount(""), four = zigzagCount(" --zigzag-paths 4");
+  EXPECT_EQ(byDefault, four);
+  EXPECT_GT(two, 0);
+  EXPECT_LT(two, byDefault) << "two paths per port keep as many candidates as four";
+  for (const std::string& args : {"solve default --zigzag-paths 2", "solve default --candidates extended --zigzag-paths 2",
+                                  "solve default --candidates zigzag --zigzag-paths 0",
+                                  "table default --candidates zigzag --zigzag-paths x"}) {
+    RunResult r = run(args, tmp);
+    EXPECT_EQ(r.exitCode, 2) << args;
+    EXPECT_EQ(countLines(r.err), 1) << args << ": " << r.err;
+    EXPECT_NE(r.err.find("--zigzag-paths"), std::string::npos) << args << ": " << r.err;
+  }
 }

@@ -212,6 +212,32 @@ TEST(ZigzagCandidates, SearchReturnsTheCheapestFarPortsInOrder) {
   EXPECT_GT(found, 0);
 }
 
+// The state budget: a search that it ends says so, and returns the far ports it had reached (cheapest first); with
+// room to spare it says nothing.
+TEST(ZigzagCandidates, TheStateBudgetEndsASearchAndIsReported) {
+  const QuadTopology t = buildQuadTopology(makeSubdividedCube(6));
+  int spentSeen = 0;
+  for (int p = 0; p < int(t.ports.size()); ++p) {
+    bool spent = true;
+    const std::vector<ZigzagPath> all = zigzagPathsFrom(t, p, 4, 1L << 40, &spent);
+    EXPECT_FALSE(spent) << "port " << p;
+    const std::vector<ZigzagPath> cut = zigzagPathsFrom(t, p, 4, 10, &spent);
+    spentSeen += spent ? 1 : 0;
+    EXPECT_LE(cut.size(), all.size());
+    for (size_t i = 1; i < cut.size(); ++i)
+      EXPECT_LE(cut[i - 1].X + cut[i - 1].Y, cut[i].X + cut[i].Y) << "port " << p;
+  }
+  EXPECT_GT(spentSeen, 0) << "a budget of 10 states never ended a search";
+  CandidateOptions o;
+  o.family = CandidateFamily::Zigzag;
+  o.zigzagStatesPerVertex = 0; // no state at all: every search that gets past the port's edge ends at once
+  const CandidateSet none = findCandidates(t, o);
+  EXPECT_EQ(none.stats.zigzag, 0);
+  EXPECT_GT(none.stats.zigzagBudgetStops, 0);
+  o.zigzagStatesPerVertex = 4;
+  EXPECT_EQ(findCandidates(t, o).stats.zigzagBudgetStops, 0);
+}
+
 // Solves: valid layouts, and the certified optimum never costs more than the extended family's (a superset).
 TEST(ZigzagCandidates, OptimumIsValidAndNoDearerThanTheExtendedOne) {
   for (const auto& [name, mesh] : qltest::closedTestMeshes()) {

@@ -148,6 +148,9 @@ TEST(LayoutFile, RecordsTheCandidateFamily) {
   f.family = ql::CandidateFamily::Extended;
   EXPECT_NE(f.toText().find("candidates extended\n"), std::string::npos);
   EXPECT_EQ(ql::LayoutFile::fromText(f.toText()).family, ql::CandidateFamily::Extended);
+  f.family = ql::CandidateFamily::Zigzag;
+  EXPECT_NE(f.toText().find("candidates zigzag\n"), std::string::npos);
+  EXPECT_EQ(ql::LayoutFile::fromText(f.toText()).family, ql::CandidateFamily::Zigzag);
   EXPECT_EQ(ql::LayoutFile::fromText("quadlayout-layout 1\nmesh a\n").family, ql::CandidateFamily::Paper);
   EXPECT_THROW(ql::LayoutFile::fromText("quadlayout-layout 1\nmesh a\ncandidates all\n"), ql::InputError);
   for (const auto& [text, message] :
