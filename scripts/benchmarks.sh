@@ -95,8 +95,8 @@ csv_table() {
     }
     kind == "candidates" {
       s = unq($1); sub(/\/iterations:1$/, "", s); f = s; sub(/^.*\//, "", f); sub(/\/[a-z]+$/, "", s)
-      printf "| %s | %s | %d | %d | %.0f | %.0f | %.0f | %s | %d |\n", name(s), f, $col["candidates"], $col["immersed"],
-             $col["stages_ms"], $col["last_improvement_ms"], $col["solve_ms"], ($col["optimal"] + 0 > 0 ? "yes" : "no"),
+      printf "| %s | %s | %d | %d | %d | %.0f | %.0f | %.0f | %s | %d |\n", name(s), f, $col["candidates"],
+             $col["immersed"], $col["zigzag"], $col["stages_ms"], $col["last_improvement_ms"], $col["solve_ms"], ($col["optimal"] + 0 > 0 ? "yes" : "no"),
              $col["N2"]
     }
     kind == "threads" {
@@ -199,8 +199,8 @@ part_extended() {
   echo "\`QL_BENCH_TIME_LIMIT=10 ./build/bench_solver --benchmark_filter='$filter'\` (every core; last"
   echo "improvement: when the solve found the layout it ends with)"
   echo
-  echo "| mesh | family | candidates | immersed | stages (ms) | last improvement (ms) | solve (ms) | optimal | N2 |"
-  echo "|:---|:---|---:|---:|---:|---:|---:|:---:|---:|"
+  echo "| mesh | family | candidates | immersed | zig-zag | stages (ms) | last improvement (ms) | solve (ms) | optimal | N2 |"
+  echo "|:---|:---|---:|---:|---:|---:|---:|---:|:---:|---:|"
   QL_BENCH_TIME_LIMIT=10 "$build/bench_solver" --benchmark_filter="$filter" --benchmark_format=csv 2>/dev/null |
     csv_table candidates
   echo
