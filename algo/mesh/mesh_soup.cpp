@@ -6,6 +6,7 @@
 #include <array>
 #include <climits>
 #include <cmath>
+#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,22 +33,43 @@ std::string polygonName(long long count) {
   return "a polygon with " + std::to_string(count) + " vertices";
 }
 
-// Turns OpenMesh's messages off while alive (add_face prints to std::cerr when it refuses a face).
+// Turns OpenMesh's messages off while alive (add_face prints to std::cerr when it refuses a face). OpenMesh's three
+// streams are process-wide and created on first use without a lock, and meshes may be built on several threads at
+// once (table --jobs): the first silencer alive saves and disables them under one mutex, the last restores them.
 class OpenMeshSilencer {
 public:
-  OpenMeshSilencer() : err_(::omerr().is_enabled()), log_(::omlog().is_enabled()), out_(::omout().is_enabled()) {
+  OpenMeshSilencer() {
+    std::lock_guard<std::mutex> lock(state().mutex);
+    State& s = state();
+    if (s.alive++ > 0) return;
+    s.err = ::omerr().is_enabled();
+    s.log = ::omlog().is_enabled();
+    s.out = ::omout().is_enabled();
     ::omerr().disable();
     ::omlog().disable();
     ::omout().disable();
   }
   ~OpenMeshSilencer() {
-    if (err_) ::omerr().enable();
-    if (log_) ::omlog().enable();
-    if (out_) ::omout().enable();
+    std::lock_guard<std::mutex> lock(state().mutex);
+    State& s = state();
+    if (--s.alive > 0) return;
+    if (s.err) ::omerr().enable();
+    if (s.log) ::omlog().enable();
+    if (s.out) ::omout().enable();
   }
+  OpenMeshSilencer(const OpenMeshSilencer&) = delete;
+  OpenMeshSilencer& operator=(const OpenMeshSilencer&) = delete;
 
 private:
-  bool err_, log_, out_;
+  struct State {
+    std::mutex mutex;
+    int alive = 0;              // silencers alive
+    bool err = false, log = false, out = false; // the streams' states before the first of them
+  };
+  static State& state() {
+    static State s;
+    return s;
+  }
 };
 
 } // namespace
