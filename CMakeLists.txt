@@ -96,6 +96,7 @@ if(QUADLAYOUT_BUILD_TESTS)
   # algo libraries up to the pipeline only, so that test.sh builds little under TSan (QL_BUILD_TARGETS=test_tsan).
   if(QUADLAYOUT_TSAN)
     add_executable(test_tsan ${CMAKE_SOURCE_DIR}/tests/algo/test_parallel_bnb.cpp
+                             ${CMAKE_SOURCE_DIR}/tests/algo/test_warm_start.cpp
                              ${CMAKE_SOURCE_DIR}/tests/algo/test_work_team.cpp)
     target_link_libraries(test_tsan PRIVATE quadlayout_pipeline GTest::gtest GTest::gtest_main)
     target_compile_definitions(test_tsan PRIVATE QL_MESH_DIR="${QUADLAYOUT_MESH_DIR}")

@@ -67,6 +67,10 @@ const char* toString(CandidateFamily f); // "paper", "extended", "zigzag"
 // Parses "paper", "extended" or "zigzag" (the value of --candidates); throws InputError naming --candidates
 // otherwise.
 CandidateFamily parseCandidateFamily(const std::string& text);
+// The family of the quadlayout tool (command line and viewer) when --candidates is not given: the one that gives
+// the coarser layouts on the corpus (docs/extended_candidates.md, "Measured, and the default"). CandidateOptions
+// itself keeps the paper's family, so that the library reads ALGORITHM.md unless asked otherwise.
+constexpr CandidateFamily kToolDefaultFamily = CandidateFamily::Zigzag;
 
 struct CandidateOptions {
   int maxWid = -1;           // largest L_wid swept, by both rules (-1: unlimited)

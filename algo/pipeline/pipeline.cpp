@@ -117,14 +117,19 @@ SolverResult LayoutPipeline::solveWhole(const LayoutProblem& problem, const Solv
     }
     return out;
   };
-  // --candidates zigzag: a phase with the paper's candidates only, then the whole family (warm_start.h).
-  std::vector<std::vector<int>> held;
+  // --candidates zigzag: a first phase with the paper's candidates and, beside it, one with the extended family's;
+  // then the whole family from the cheaper of their layouts (warm_start.h).
+  std::vector<WarmPhase> early;
   if (family_ == CandidateFamily::Zigzag && options.method == SolverMethod::BranchAndBound) {
-    held.resize(1);
-    for (const Candidate& c : candidates_.candidates)
-      if (c.zigzag || c.immersed) held[0].push_back(c.id);
+    WarmPhase first;
+    first.held.resize(2);
+    for (const Candidate& c : candidates_.candidates) {
+      if (c.zigzag || c.immersed) first.held[0].push_back(c.id);
+      if (c.zigzag) first.held[1].push_back(c.id);
+    }
+    early.push_back(std::move(first));
   }
-  SolverResult r = solveWarmStarted(problem, oracle, options, held);
+  SolverResult r = solveWarmStarted(problem, oracle, options, early);
   dropGadgetEdges(boundaryPorts_, r);
   return r;
 }

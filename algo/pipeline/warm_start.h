@@ -9,16 +9,37 @@ namespace ql {
 // With neither a time limit nor a node limit, each phase before the last gets this many nodes.
 constexpr int64_t kWarmStartNodes = 16384;
 
-// Solves `problem` in phases. Phase k < n (n = held.size()) fixes out the candidates held[k] (those of them that
-// `options` forces in excepted); the last phase, n, solves the whole problem. Each phase gets an equal share of
-// what the phases before it left of the limits: the time limit and the node limit divided by the phases still to
-// come (kWarmStartNodes nodes for a phase before the last when neither limit is set). Each phase starts from the
-// layout of the phase before it when that is cheaper than its own incumbent (options.incumbent for the first).
-// The counts of the result (nodes, relaxations, validity checks, improvements) add every phase; everything else is
-// the last phase's. A phase that is cancelled, or that leaves nothing of the limits, ends the solve with its
-// result; that result is never optimal (the limit is reached, with the layout as its only tie and a gap of its whole
-// energy) unless the phase was the last. The first phase always runs. With `held` empty, one plain solve.
+// One plain solve of the smaller problem that has every candidate of `problem` except those of `held` that `options`
+// does not force in, renumbered in id order: with the zig-zag family's immersed and zig-zag candidates held, exactly
+// the paper's problem. The options and the result name the ids of `problem`; held candidates in the incumbent leave
+// the solve without one, and the result's cut pool holds the given cuts and then the oracle's as it gave them, in
+// ascending order (the solve itself saw them without their held members, which none of its selections holds).
+SolverResult solveWithoutHeld(const LayoutProblem& problem, const SelectionOracle& oracle, const SolverOptions& options,
+                              const std::vector<int>& held);
+
+// A phase before the last: one restricted problem per entry of `held`, each solved without those candidates
+// (solveWithoutHeld). With as many threads as alternatives they run side by side, each with its share of the
+// threads and the phase's whole time; otherwise one after the other, each with its share of the time. Each gets its
+// share of the phase's node limit and of the memory limit either way, so that a solve stopped by either does not
+// depend on the threads. The phase ends with the cheapest of their layouts (the first of equal ones) and the counts
+// of all of them; the caller's progress callback hears from the first alternative only.
+struct WarmPhase {
+  std::vector<std::vector<int>> held;
+};
+
+// The share of the limits that the phases before the last get together.
+constexpr double kEarlyShare = 0.75;
+
+// Solves `problem` in phases: the phases of `early`, then the whole problem. A phase before the last gets
+// kEarlyShare of what the phases before it left of the limits (the time limit and the node limit), divided by the
+// phases before the last still to come (kWarmStartNodes nodes when neither limit is set); the last phase gets what
+// is left. Each phase starts from the layout of the phase before it when that is cheaper than its own incumbent
+// (options.incumbent for the first). The counts of the result (nodes, relaxations, validity checks, improvements)
+// add every phase; everything else is the last phase's. A phase that is cancelled, or that leaves nothing of the
+// limits, ends the solve with its result; that result is never optimal (the limit is reached, with the layout as
+// its only tie and a gap of its whole energy) unless the phase was the last. The first phase always runs. With
+// `early` empty, one plain solve.
 SolverResult solveWarmStarted(const LayoutProblem& problem, const SelectionOracle& oracle, const SolverOptions& options,
-                              const std::vector<std::vector<int>>& held);
+                              const std::vector<WarmPhase>& early);
 
 } // namespace ql

@@ -26,8 +26,8 @@ void printHelp() {
       "MESH may be the word 'default' for the built-in procedural mesh.\n"
       "solve, table, render and view take --threads N: the branch-and-bound's threads (default: every core);\n"
       "solve, table and render take --batch-nodes B: the open nodes it evaluates together (default 16).\n"
-      "solve, table, render and view take --candidates paper|extended|zigzag: the paper's STAs (default), also\n"
-      "those of immersed rectangles, or also zig-zag separatrices (docs/extended_candidates.md).\n"
+      "solve, table, render and view take --candidates paper|extended|zigzag: the paper's STAs, also those of\n"
+      "immersed rectangles, or also zig-zag separatrices (default; docs/extended_candidates.md).\n"
       "Exit codes: 0 success, 1 failure while running, 2 bad input or usage.\n");
 }
 

@@ -411,19 +411,20 @@ void ViewerApp::scriptStep() {
     check(checked >= 6 && bad == 0, "stage counts keep a gap after their titles (" + std::to_string(checked) +
                                         " rows, " + std::to_string(bad) + " crowded)");
     scriptValue_ = int(mesh_->pipeline->candidates().candidates.size());
-    check(mesh_->pipeline->family() == CandidateFamily::Paper, "the paper's candidates by default");
-    check(clickItem("immersed STAs"), "the immersed STAs box is drawn");
+    check(mesh_->pipeline->family() == CandidateFamily::Zigzag, "the zig-zag family by default");
+    check(clickItem("zig-zag separatrices"), "the zig-zag separatrices box is drawn");
     next(29);
     break;
   }
-  case 29: { // the box reloads the mesh with the extended family; a saved layout file records it
+  case 29: { // unticking the zig-zag box reloads the mesh with the extended family; a saved layout file records it
     if (!solved || mesh_->pipeline->family() != CandidateFamily::Extended) {
-      if (scriptFrames_ > 600) check(false, "the immersed STAs box reloads the mesh"), finish();
+      if (scriptFrames_ > 600) check(false, "the zig-zag separatrices box reloads the mesh"), finish();
       break;
     }
-    check(int(mesh_->pipeline->candidates().candidates.size()) >= scriptValue_,
-          "the extended family keeps the paper's candidates (" + std::to_string(scriptValue_) + " -> " +
-              std::to_string(mesh_->pipeline->candidates().candidates.size()) + ")");
+    const CandidateSet& cs = mesh_->pipeline->candidates();
+    check(int(cs.candidates.size()) <= scriptValue_ && cs.stats.zigzag == 0,
+          "the extended family drops the zig-zag separatrices (" + std::to_string(scriptValue_) + " -> " +
+              std::to_string(cs.candidates.size()) + ")");
     const std::string path = options_.guiScriptDir + "/extended.qlayout";
     saveLayoutFile(path);
     std::string text;
@@ -432,21 +433,21 @@ void ViewerApp::scriptStep() {
     } catch (const std::exception&) {
     }
     check(text.find("candidates extended\n") != std::string::npos, "the layout file records the family");
-    scriptValue_ = int(mesh_->pipeline->candidates().candidates.size());
-    check(clickItem("zig-zag separatrices"), "the zig-zag separatrices box is drawn");
+    scriptValue_ = int(cs.candidates.size());
+    check(clickItem("immersed STAs"), "the immersed STAs box is drawn");
     next(30);
     break;
   }
-  case 30: { // the second box reloads the mesh with the zig-zag family, which keeps the extended candidates
-    if (!solved || mesh_->pipeline->family() != CandidateFamily::Zigzag) {
-      if (scriptFrames_ > 600) check(false, "the zig-zag separatrices box reloads the mesh"), finish();
+  case 30: { // unticking the immersed box reloads the mesh with the paper's candidates, which the extended ones keep
+    if (!solved || mesh_->pipeline->family() != CandidateFamily::Paper) {
+      if (scriptFrames_ > 600) check(false, "the immersed STAs box reloads the mesh"), finish();
       break;
     }
     const CandidateSet& cs = mesh_->pipeline->candidates();
-    check(int(cs.candidates.size()) == scriptValue_ + cs.stats.zigzag,
-          "the zig-zag family adds its separatrices to the extended candidates (" + std::to_string(scriptValue_) +
-              " -> " + std::to_string(cs.candidates.size()) + ")");
-    check(solution_ && solution_->best() && solution_->best()->valid, "the zig-zag family's layout is valid");
+    check(int(cs.candidates.size()) <= scriptValue_ && cs.stats.immersed == 0,
+          "the paper's family drops the immersed STAs (" + std::to_string(scriptValue_) + " -> " +
+              std::to_string(cs.candidates.size()) + ")");
+    check(solution_ && solution_->best() && solution_->best()->valid, "the paper family's layout is valid");
     finish();
     break;
   }

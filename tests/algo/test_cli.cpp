@@ -446,12 +446,16 @@ TEST(Cli, CandidateFamilyIsParsedAndReported) {
     EXPECT_EQ(countLines(r.err), 1) << args << ": " << r.err;
     EXPECT_NE(r.err.find("--candidates"), std::string::npos) << r.err;
   }
-  RunResult paper = run("solve default --no-timings", tmp);
-  RunResult paperNamed = run("solve default --no-timings --candidates paper", tmp);
+  // Without --candidates the tool takes the zig-zag family; the paper's is the one that --candidates paper names.
+  RunResult byDefault = run("solve default --no-timings", tmp);
+  RunResult zigzagNamed = run("solve default --no-timings --candidates zigzag", tmp);
+  RunResult paper = run("solve default --no-timings --candidates paper", tmp);
   RunResult ext = run("solve default --no-timings --candidates extended", tmp);
+  ASSERT_EQ(byDefault.exitCode, 0) << byDefault.err;
   ASSERT_EQ(paper.exitCode, 0) << paper.err;
   ASSERT_EQ(ext.exitCode, 0) << ext.err;
-  EXPECT_EQ(paper.out, paperNamed.out);
+  EXPECT_EQ(byDefault.out, zigzagNamed.out);
+  EXPECT_NE(byDefault.out.find("\"family\": \"zigzag\""), std::string::npos) << byDefault.out;
   EXPECT_EQ(paper.out.find("\"family\""), std::string::npos);
   EXPECT_NE(ext.out.find("\"family\": \"extended\""), std::string::npos) << ext.out;
   EXPECT_NE(ext.out.find("\"immersed\": "), std::string::npos);
@@ -463,7 +467,8 @@ TEST(Cli, CandidateFamilyIsParsedAndReported) {
   EXPECT_EQ(paper.out.find("immersed"), std::string::npos);
   // candidates.json marks the immersed candidates, as many as the report counts; the paper's marks none.
   RunResult files = run("solve default --no-timings --candidates extended --out " + (tmp.path / "ext").string(), tmp);
-  RunResult paperFiles = run("solve default --no-timings --out " + (tmp.path / "paper").string(), tmp);
+  RunResult paperFiles =
+      run("solve default --no-timings --candidates paper --out " + (tmp.path / "paper").string(), tmp);
   ASSERT_EQ(files.exitCode, 0) << files.err;
   ASSERT_EQ(paperFiles.exitCode, 0) << paperFiles.err;
   const std::string json = readFile(tmp.path / "ext" / "candidates.json");
@@ -589,7 +594,8 @@ TEST(Cli, ZigzagSeparatricesAreCountedFromTheLayoutsCandidates) {
   EXPECT_NE(r.out.find("\"zigzag_budget_stops\": 0"), std::string::npos) << r.out;
 }
 
-// --zigzag-paths K: the paths searched per port; it needs --candidates zigzag, and a bad K is one line and exit 2.
+// --zigzag-paths K: the paths searched per port; it needs the zig-zag family (the default), and a bad K is one line
+// and exit 2.
 TEST(Cli, ZigzagPathsSetsThePathsPerPort) {
   TempDir tmp;
   auto zigzagCount = [&](const std::string& extra) {
@@ -602,7 +608,12 @@ TEST(Cli, ZigzagPathsSetsThePathsPerPort) {
   EXPECT_EQ(byDefault, four);
   EXPECT_GT(two, 0);
   EXPECT_LT(two, byDefault) << "two paths per port keep as many candidates as four";
-  for (const std::string& args : {"solve default --zigzag-paths 2", "solve default --candidates extended --zigzag-paths 2",
+  RunResult implicitFamily = run("solve default --stages-only --no-timings --zigzag-paths 2", tmp);
+  RunResult namedFamily = run("solve default --stages-only --no-timings --candidates zigzag --zigzag-paths 2", tmp);
+  EXPECT_EQ(implicitFamily.exitCode, 0) << implicitFamily.err;
+  EXPECT_EQ(implicitFamily.out, namedFamily.out);
+  for (const std::string& args : {"solve default --candidates paper --zigzag-paths 2",
+                                  "solve default --candidates extended --zigzag-paths 2",
                                   "solve default --candidates zigzag --zigzag-paths 0",
                                   "table default --candidates zigzag --zigzag-paths x"}) {
     RunResult r = run(args, tmp);

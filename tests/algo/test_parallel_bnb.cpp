@@ -175,6 +175,20 @@ TEST(ParallelBnb, RealMeshGivesTheSameResultForEveryThreadCount) {
   EXPECT_EQ(r.status, SolverStatus::LimitReached);
 }
 
+// The zig-zag family's first phase runs its two alternatives (the paper's and the extended family's problems) side
+// by side once there are two threads: its node-limited solve is the same on one thread and on several.
+TEST(ParallelBnb, ZigzagFamilyPhasesGiveTheSameResultForEveryThreadCount) {
+  CandidateOptions co;
+  co.family = CandidateFamily::Zigzag;
+  LayoutPipeline pl(shared(torus5()), co);
+  expectSameForThreads(pl, limited(2000), kThreadCounts);
+  QL_REAL_MESH_OR_SKIP(mesh, "maxplanck_qf_1k.obj");
+  LayoutPipeline real(mesh, co);
+  EXPECT_GT(real.candidates().stats.zigzag, 0);
+  EXPECT_GT(real.candidates().stats.immersed, 0);
+  expectSameForThreads(real, limited(600), kThreadCounts);
+}
+
 // A real open mesh.
 TEST(ParallelBnb, RealOpenMeshGivesTheSameResultForEveryThreadCount) {
   QL_REAL_MESH_OR_SKIP(mesh, "open/inspired_mesh_quads_conjugate_open.obj");

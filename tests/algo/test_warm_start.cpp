@@ -24,6 +24,13 @@ SelectionCheck noChords(const std::vector<int>& s) {
   return c;
 }
 
+// Phases of one alternative each, one per held list.
+std::vector<WarmPhase> phases(const std::vector<std::vector<int>>& held) {
+  std::vector<WarmPhase> out;
+  for (const std::vector<int>& h : held) out.push_back(WarmPhase{{h}});
+  return out;
+}
+
 } // namespace
 
 TEST(WarmStart, WithoutHeldCandidatesItIsOnePlainSolve) {
@@ -36,18 +43,57 @@ TEST(WarmStart, WithoutHeldCandidatesItIsOnePlainSolve) {
   EXPECT_EQ(warm.relaxations, plain.relaxations);
 }
 
+// The square without candidate 1, renumbered: its ids 0..4 are the square's 0, 2, 3, 4, 5.
+const std::vector<int> kWithout1 = {0, 2, 3, 4, 5};
+LayoutProblem squareWithout1() {
+  LayoutProblem p = square();
+  p.candidates.erase(p.candidates.begin() + 1);
+  return p;
+}
+SelectionCheck noChordsWithout1(const std::vector<int>& s) {
+  std::vector<int> whole;
+  for (int id : s) whole.push_back(kWithout1[size_t(id)]);
+  return noChords(whole);
+}
+
+TEST(WarmStart, APhaseSolvesTheSmallerProblem) {
+  SolverOptions o;
+  o.incumbent = {0, 2};
+  o.nodeLimit = kWarmStartNodes;
+  o.maxTies = 1;
+  SolverOptions small = o;
+  small.incumbent = {0, 1};
+  const SolverResult direct = solveLayout(squareWithout1(), noChordsWithout1, small);
+  const SolverResult phase = solveWithoutHeld(square(), noChords, o, {1});
+  ASSERT_EQ(direct.status, SolverStatus::Optimal);
+  EXPECT_EQ(phase.status, direct.status);
+  EXPECT_EQ(phase.energy, direct.energy);
+  std::vector<int> best;
+  for (int id : direct.best) best.push_back(kWithout1[size_t(id)]);
+  EXPECT_EQ(phase.best, best);
+  EXPECT_EQ(phase.nodes, direct.nodes);
+  EXPECT_EQ(phase.relaxations, direct.relaxations);
+  // A held candidate in the incumbent: the phase solves without one. One forced in stays in the problem.
+  SolverOptions heldIncumbent = o;
+  heldIncumbent.incumbent = {1, 3};
+  EXPECT_EQ(solveWithoutHeld(square(), noChords, heldIncumbent, {1}).energy, 10000);
+  SolverOptions forced = o;
+  forced.forceIn = {1};
+  EXPECT_EQ(solveWithoutHeld(square(), noChords, forced, {1}).best, (std::vector<int>{1, 3}));
+}
+
 TEST(WarmStart, TheSecondPhaseStartsFromTheFirstAndAddsItsCounts) {
   SolverOptions o;
   o.incumbent = {0, 2};
   // Held out: candidate 1. The first phase can only choose {0, 2} (10000); the whole problem has {1, 3} (8000).
   SolverOptions first = o;
-  first.forceOut = {1};
+  first.incumbent = {0, 1};
   first.nodeLimit = kWarmStartNodes;
   first.maxTies = 1;
-  const SolverResult a = solveLayout(square(), noChords, first);
+  const SolverResult a = solveLayout(squareWithout1(), noChordsWithout1, first);
   ASSERT_EQ(a.status, SolverStatus::Optimal);
   EXPECT_EQ(a.energy, 10000);
-  const SolverResult warm = solveWarmStarted(square(), noChords, o, {{1}});
+  const SolverResult warm = solveWarmStarted(square(), noChords, o, phases({{1}}));
   ASSERT_EQ(warm.status, SolverStatus::Optimal);
   EXPECT_EQ(warm.energy, 8000);
   EXPECT_EQ(warm.best, (std::vector<int>{1, 3}));
@@ -60,7 +106,7 @@ TEST(WarmStart, TheSecondPhaseStartsFromTheFirstAndAddsItsCounts) {
 TEST(WarmStart, AHeldCandidateForcedInStaysAllowed) {
   SolverOptions o;
   o.forceIn = {1};
-  const SolverResult warm = solveWarmStarted(square(), noChords, o, {{1}});
+  const SolverResult warm = solveWarmStarted(square(), noChords, o, phases({{1}}));
   ASSERT_EQ(warm.status, SolverStatus::Optimal);
   EXPECT_EQ(warm.best, (std::vector<int>{1, 3}));
 }
@@ -70,7 +116,7 @@ TEST(WarmStart, TheNodeLimitIsShared) {
   o.nodeLimit = 1;
   o.incumbent = {0, 2};
   // Half of one node is none: the first phase stops at once, and the second gets the one node.
-  const SolverResult warm = solveWarmStarted(square(), noChords, o, {{1}});
+  const SolverResult warm = solveWarmStarted(square(), noChords, o, phases({{1}}));
   EXPECT_LE(warm.nodes, 1);
 }
 
@@ -78,7 +124,7 @@ TEST(WarmStart, ThreePhasesEndWithTheWholeOptimum) {
   SolverOptions o;
   o.incumbent = {0, 2};
   o.nodeLimit = 3000;
-  const SolverResult warm = solveWarmStarted(square(), noChords, o, {{1, 3, 4}, {1}});
+  const SolverResult warm = solveWarmStarted(square(), noChords, o, phases({{1, 3, 4}, {1}}));
   ASSERT_EQ(warm.status, SolverStatus::Optimal);
   EXPECT_EQ(warm.best, (std::vector<int>{1, 3}));
   EXPECT_LE(warm.nodes, 3000);
@@ -95,10 +141,45 @@ TEST(WarmStart, LimitsSpentBeforeTheLastPhaseProveNothing) {
     SolverOptions o;
     o.incumbent = {0, 2};
     o.timeLimitSeconds = seconds;
-    const SolverResult warm = solveWarmStarted(square(), noChords, o, {{1}});
+    const SolverResult warm = solveWarmStarted(square(), noChords, o, phases({{1}}));
     EXPECT_FALSE(warm.best.empty());
     if (warm.status == SolverStatus::Optimal) {
       EXPECT_EQ(warm.energy, 8000);
     }
   }
+}
+
+// Two alternatives in one phase: the phase keeps the cheaper layout and adds both counts; side by side (two
+// threads) and one after the other (one thread) give the same node-limited result.
+TEST(WarmStart, AlternativesKeepTheCheaperLayoutOnAnyThreads) {
+  SolverOptions o;
+  o.incumbent = {0, 2};
+  o.nodeLimit = 4000;
+  // Without 1 only {0, 2} (10000) is a layout; without 0 only {1, 3} (8000).
+  const std::vector<WarmPhase> early = {WarmPhase{{{1}, {0}}}};
+  SolverOptions phaseOptions = o;
+  phaseOptions.nodeLimit = int64_t(4000 * kEarlyShare) / 2;
+  phaseOptions.maxTies = 1;
+  const SolverResult without1 = solveWithoutHeld(square(), noChords, phaseOptions, {1});
+  const SolverResult without0 = solveWithoutHeld(square(), noChords, phaseOptions, {0});
+  ASSERT_EQ(without1.energy, 10000);
+  ASSERT_EQ(without0.energy, 8000);
+  SolverResult byThreads[2];
+  for (int threads : {1, 2}) {
+    SCOPED_TRACE(threads);
+    o.threads = threads;
+    SolverResult& warm = byThreads[threads - 1];
+    warm = solveWarmStarted(square(), noChords, o, early);
+    ASSERT_EQ(warm.status, SolverStatus::Optimal);
+    EXPECT_EQ(warm.best, (std::vector<int>{1, 3}));
+    // The last phase starts from {1, 3}: the counts are the two alternatives' and that phase's.
+    SolverOptions last = o;
+    last.incumbent = {1, 3};
+    last.nodeLimit = 4000 - without1.nodes - without0.nodes;
+    const SolverResult tail = solveLayout(square(), noChords, last);
+    EXPECT_EQ(warm.nodes, without1.nodes + without0.nodes + tail.nodes);
+    EXPECT_EQ(warm.relaxations, without1.relaxations + without0.relaxations + tail.relaxations);
+  }
+  EXPECT_EQ(byThreads[0].nodes, byThreads[1].nodes);
+  EXPECT_EQ(byThreads[0].validityChecks, byThreads[1].validityChecks);
 }

@@ -3,6 +3,7 @@
 // solves that stay valid and never cost more than the extended family's.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <queue>
@@ -18,6 +19,7 @@
 #include "algo/mesh/mesh_io.h"
 #include "algo/mesh/quad_topology.h"
 #include "algo/pipeline/pipeline.h"
+#include "algo/pipeline/warm_start.h"
 #include "family_helpers.h"
 #include "test_helpers.h"
 
@@ -297,5 +299,60 @@ TEST(ZigzagCandidates, OpenMeshesSolveToValidLayouts) {
   }
   if (s.a.solver.status == SolverStatus::Optimal && s.b.solver.status == SolverStatus::Optimal) {
     EXPECT_LE(s.b.solver.energy, s.a.solver.energy);
+  }
+}
+
+// The zig-zag solve's first phase (solveWithoutHeld with the immersed and zig-zag candidates held) is the paper's
+// solve: the same tree, node for node, and the same layout, on generated meshes and on real ones.
+TEST(ZigzagCandidates, TheFirstPhaseIsThePapersSolve) {
+  std::vector<std::pair<std::string, Mesh>> meshes = qltest::closedTestMeshes();
+  if (!qltest::meshDir().empty())
+    for (const char* name : {"maxplanck_qf_1k.obj", "spot_qf_1k.obj", "joint_qf_2k.obj"})
+      meshes.emplace_back(name, loadQuadMesh(qltest::meshDir() + "/" + name));
+  for (auto& [name, mesh] : meshes) {
+    SCOPED_TRACE(name);
+    const auto shared = std::make_shared<const Mesh>(std::move(mesh));
+    const LayoutPipeline paper(shared, qltest::familyOptions(CandidateFamily::Paper));
+    const LayoutPipeline zig(shared, qltest::familyOptions(CandidateFamily::Zigzag));
+    auto solveOptions = [](const LayoutPipeline& p) {
+      SolverOptions so;
+      so.nodeLimit = 3000;
+      so.maxTies = 1;
+      so.incumbent = p.initialSelection();
+      for (const auto& [a, b] : p.overlapPairs()) so.initialCuts.push_back(SelectionCut{{a, b}, {}});
+      return so;
+    };
+    auto oracleOf = [](const LayoutPipeline& p) {
+      return [&p](const std::vector<int>& selection) {
+        const LayoutCheck check =
+            checkLayout(p.mesh(), p.topology(), p.candidates(), selection, ArrangementOptions{false, false, true});
+        SelectionCheck out;
+        out.valid = check.valid;
+        for (const LayoutDefect& d : check.defects) out.cuts.push_back(d.cut);
+        return out;
+      };
+    };
+    std::vector<int> held;
+    for (const Candidate& c : zig.candidates().candidates)
+      if (c.immersed || c.zigzag) held.push_back(c.id);
+    const SolverResult a = solveLayout(paper.problem(1000), oracleOf(paper), solveOptions(paper));
+    const SolverResult b = solveWithoutHeld(zig.problem(1000), oracleOf(zig), solveOptions(zig), held);
+    EXPECT_EQ(b.status, a.status);
+    EXPECT_EQ(b.energy, a.energy);
+    EXPECT_EQ(b.nodes, a.nodes);
+    EXPECT_EQ(b.relaxations, a.relaxations);
+    EXPECT_EQ(b.validityChecks, a.validityChecks);
+    // The same candidates, named by their ports and charts.
+    auto keys = [](const LayoutPipeline& p, const std::vector<int>& ids) {
+      std::vector<std::tuple<int, int, int, int, int>> out;
+      for (int id : ids) {
+        const Candidate& c = p.candidates().candidates[size_t(id)];
+        EXPECT_FALSE(c.immersed || c.zigzag) << "candidate " << id;
+        out.emplace_back(c.port0, c.port1, c.X, c.Y, int(c.side));
+      }
+      std::sort(out.begin(), out.end());
+      return out;
+    };
+    EXPECT_EQ(keys(zig, b.best), keys(paper, a.best));
   }
 }
