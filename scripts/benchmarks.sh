@@ -143,7 +143,7 @@ solve_rows() {
   for f in "$@"; do
     name="$(basename "$f" .obj)"
     t0="$(now)"
-    if ! "$ql" solve "$f" --time-limit 10 --no-timings >"$work/report.json" 2>"$work/err.txt"; then
+    if ! "$ql" solve "$f" --candidates paper --time-limit 10 --no-timings >"$work/report.json" 2>"$work/err.txt"; then
       echo "| $name | $(head -n 1 "$work/err.txt") |"
       continue
     fi
@@ -177,11 +177,11 @@ part_closed() {
   [ ${#files[@]} -gt 0 ] || return 0
   echo "### Every closed mesh with a 10 s limit"
   echo
-  echo "\`./build/quadlayout table F... --time-limit 10\` over the closed meshes of \`../shared/meshes\`:"
+  echo "\`./build/quadlayout table F... --candidates paper --time-limit 10\` over the closed meshes of \`../shared/meshes\`:"
   echo
-  "$ql" table "${files[@]}" --time-limit 10
+  "$ql" table "${files[@]}" --candidates paper --time-limit 10
   echo
-  echo "\`./build/quadlayout solve F --time-limit 10 --no-timings\` for each of them, one at a time (wall time"
+  echo "\`./build/quadlayout solve F --candidates paper --time-limit 10 --no-timings\` for each of them, one at a time (wall time"
   echo "includes loading; gap in energy units):"
   echo
   echo "| mesh | irregular | candidates | N1 | N2 | status | nodes | gap | energy | wall (s) |"
@@ -230,9 +230,9 @@ part_open() {
   [ ${#files[@]} -gt 0 ] || return 0
   echo "### Open meshes"
   echo
-  echo "\`./build/quadlayout table ../shared/meshes/open/*.obj --time-limit 10\`"
+  echo "\`./build/quadlayout table ../shared/meshes/open/*.obj --candidates paper --time-limit 10\`"
   echo
-  "$ql" table "${files[@]}" --time-limit 10
+  "$ql" table "${files[@]}" --candidates paper --time-limit 10
   echo
 }
 
@@ -265,7 +265,7 @@ part_components() {
     if [ $printed -eq 0 ]; then
       echo "### Several components"
       echo
-      echo "\`./build/quadlayout solve F --time-limit 30 --no-timings\`, F the meshes side by side in one OBJ:"
+      echo "\`./build/quadlayout solve F --candidates paper --time-limit 30 --no-timings\`, F the meshes side by side in one OBJ:"
       echo
       echo "| meshes | components | status | nodes | gap | energy | wall (s) |"
       echo "|:---|---:|:---|---:|---:|---:|---:|"
@@ -273,7 +273,7 @@ part_components() {
     fi
     side_by_side "$work/side_by_side.obj" "${files[@]}"
     t0="$(now)"
-    "$ql" solve "$work/side_by_side.obj" --time-limit 30 --no-timings >"$work/report.json"
+    "$ql" solve "$work/side_by_side.obj" --candidates paper --time-limit 30 --no-timings >"$work/report.json"
     t1="$(now)"
     report_fields <"$work/report.json" | awk -F= -v name="${set// / + }" -v wall="$(seconds "$t0" "$t1")" '
       { v[$1] = $2 }
@@ -290,14 +290,14 @@ part_lengths() {
   [ ${#files[@]} -gt 0 ] || return 0
   echo "### Measured lengths"
   echo
-  echo "\`./build/quadlayout solve F --length geometric --time-limit 10\` against the default edge counts:"
+  echo "\`./build/quadlayout solve F --candidates paper --length geometric --time-limit 10\` against the default edge counts:"
   echo
   echo "| mesh | length | status | N2 | energy |"
   echo "|:---|:---|:---|---:|---:|"
   local f mode
   for f in "${files[@]}"; do
     for mode in geometric edges; do
-      "$ql" solve "$f" --length "$mode" --time-limit 10 --no-timings | report_fields |
+      "$ql" solve "$f" --candidates paper --length "$mode" --time-limit 10 --no-timings | report_fields |
         awk -F= -v name="$(basename "$f" .obj)" -v mode="$mode" '
           { v[$1] = $2 }
           END { printf "| %s | %s | %s | %s | %s |\n", name, mode, v["solver.status"], v["layout.patches"], v["layout.energy"] }'
