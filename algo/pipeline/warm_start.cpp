@@ -5,7 +5,11 @@
 #include <chrono>
 #include <exception>
 #include <future>
+#include <memory>
 #include <mutex>
+#include <string>
+
+#include "algo/core/error.h"
 
 namespace ql {
 
@@ -60,6 +64,21 @@ struct PhaseProblem {
 
 SolverResult solveWithoutHeld(const LayoutProblem& problem, const SelectionOracle& oracle, const SolverOptions& options,
                               const std::vector<int>& held) {
+  // The ids are renumbered below: each must name a candidate (solveLayout then checks the rest).
+  const int n = int(problem.candidates.size());
+  auto checkIds = [n](const std::vector<int>& ids, const std::string& what) {
+    for (int id : ids)
+      if (id < 0 || id >= n)
+        throw InputError(what + ": candidate " + std::to_string(id) + " out of range [0, " + std::to_string(n) + ")");
+  };
+  checkIds(held, "held");
+  checkIds(options.forceIn, "forceIn");
+  checkIds(options.forceOut, "forceOut");
+  checkIds(options.incumbent, "incumbent");
+  for (size_t k = 0; k < options.initialCuts.size(); ++k) {
+    checkIds(options.initialCuts[k].S, "initialCuts[" + std::to_string(k) + "]");
+    checkIds(options.initialCuts[k].C, "initialCuts[" + std::to_string(k) + "]");
+  }
   const PhaseProblem pp(problem, held, options.forceIn);
   SolverOptions o = options;
   o.forceIn = pp.toPhase(options.forceIn, false);
@@ -125,7 +144,38 @@ SolverResult solveAlternatives(const LayoutProblem& problem, const SelectionOrac
     // The memory limit is shared either way, so that a stop at it does not depend on the threads either.
     if (o.memoryLimitMB > 0) e.memoryLimitMB = std::max<int64_t>(1, o.memoryLimitMB / n);
     if (together) e.threads = std::max(1, o.threads / n);
-    if (a > 0) e.progress = nullptr; // the caller's callback hears from the first alternative only
+  }
+  // The caller's callback hears from every alternative, one call at a time: their nodes added, the least of their
+  // bounds and of their incumbents.
+  if (o.progress) {
+    struct Heard {
+      std::mutex lock;
+      std::vector<SolverProgress> latest; // per alternative: its last report
+      std::vector<char> from;             // per alternative: it has reported
+    };
+    auto heard = std::make_shared<Heard>();
+    heard->latest.resize(size_t(n));
+    heard->from.assign(size_t(n), 0);
+    for (int a = 0; a < n; ++a)
+      each[size_t(a)].progress = [heard, a, report = o.progress](const SolverProgress& p) {
+        const std::lock_guard<std::mutex> hold(heard->lock);
+        heard->latest[size_t(a)] = p;
+        heard->from[size_t(a)] = 1;
+        SolverProgress all;
+        bool bound = false;
+        for (size_t k = 0; k < heard->latest.size(); ++k) {
+          if (!heard->from[k]) continue;
+          const SolverProgress& q = heard->latest[k];
+          all.nodes += q.nodes;
+          if (!bound || q.leastOpenBound < all.leastOpenBound) all.leastOpenBound = q.leastOpenBound;
+          bound = true;
+          if (q.hasIncumbent && (!all.hasIncumbent || q.incumbent < all.incumbent)) {
+            all.incumbent = q.incumbent;
+            all.hasIncumbent = true;
+          }
+        }
+        report(all);
+      };
   }
   std::vector<SolverResult> results(static_cast<size_t>(n));
   if (together) {
@@ -195,6 +245,13 @@ SolverResult solveWarmStarted(const LayoutProblem& problem, const SelectionOracl
   for (int k = 0; k < phases; ++k) {
     SolverOptions o = options;
     o.incumbent = incumbent;
+    // Progress counts the nodes of the phases before this one too.
+    if (options.progress)
+      o.progress = [before = total.nodes, report = options.progress](const SolverProgress& p) {
+        SolverProgress q = p;
+        q.nodes += before;
+        report(q);
+      };
     const bool last = k + 1 == phases;
     // A phase before the last gets kEarlyShare of what is left, divided by the phases before the last still to
     // come; the last phase gets all that is left.

@@ -22,7 +22,8 @@ SolverResult solveWithoutHeld(const LayoutProblem& problem, const SelectionOracl
 // threads and the phase's whole time; otherwise one after the other, each with its share of the time. Each gets its
 // share of the phase's node limit and of the memory limit either way, so that a solve stopped by either does not
 // depend on the threads. The phase ends with the cheapest of their layouts (the first of equal ones) and the counts
-// of all of them; the caller's progress callback hears from the first alternative only.
+// of all of them. The caller's progress callback hears from all of them, one call at a time: their nodes added, the
+// least of their bounds and of their incumbents.
 struct WarmPhase {
   std::vector<std::vector<int>> held;
 };
@@ -37,8 +38,8 @@ constexpr double kEarlyShare = 0.75;
 // (options.incumbent for the first). The counts of the result (nodes, relaxations, validity checks, improvements)
 // add every phase; everything else is the last phase's. A phase that is cancelled, or that leaves nothing of the
 // limits, ends the solve with its result; that result is never optimal (the limit is reached, with the layout as
-// its only tie and a gap of its whole energy) unless the phase was the last. The first phase always runs. With
-// `early` empty, one plain solve.
+// its only tie and a gap of its whole energy) unless the phase was the last. The first phase always runs. The
+// progress callback counts the nodes of every phase so far. With `early` empty, one plain solve.
 SolverResult solveWarmStarted(const LayoutProblem& problem, const SelectionOracle& oracle, const SolverOptions& options,
                               const std::vector<WarmPhase>& early);
 

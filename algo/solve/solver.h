@@ -59,7 +59,8 @@ struct SolverOptions {
                                    // the cut pool and the incumbent (>= 1; 1: one node at a time); the result
                                    // depends on it, not on `threads`
   const std::atomic<bool>* cancel = nullptr;          // set to stop the solve (checked between steps)
-  std::function<void(const SolverProgress&)> progress; // called now and then from the solving thread
+  std::function<void(const SolverProgress&)> progress; // called now and then from a solving thread, one call at a
+                                                       // time (solveWarmStarted's side-by-side phases included)
   bool recordSteps = false;        // keep a SolverStep per examined selection
   int64_t maxRecordedSteps = 10000; // cap on recorded steps
 };

@@ -2,6 +2,11 @@
 // them, each from the layout of the one before, and the limits and counts shared between the phases.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <mutex>
+#include <vector>
+
+#include "algo/core/error.h"
 #include "algo/pipeline/warm_start.h"
 #include "algo/solve/problem.h"
 
@@ -182,4 +187,65 @@ TEST(WarmStart, AlternativesKeepTheCheaperLayoutOnAnyThreads) {
   }
   EXPECT_EQ(byThreads[0].nodes, byThreads[1].nodes);
   EXPECT_EQ(byThreads[0].validityChecks, byThreads[1].validityChecks);
+}
+
+// Ids outside the problem are one InputError naming the list, never a read out of bounds while renumbering.
+TEST(WarmStart, IdsOutsideTheProblemAreInputErrors) {
+  SolverOptions o;
+  o.incumbent = {0, 2};
+  EXPECT_THROW(solveWithoutHeld(square(), noChords, o, {6}), InputError);
+  SolverOptions in = o;
+  in.forceIn = {9};
+  EXPECT_THROW(solveWithoutHeld(square(), noChords, in, {1}), InputError);
+  SolverOptions out = o;
+  out.forceOut = {-1};
+  EXPECT_THROW(solveWithoutHeld(square(), noChords, out, {1}), InputError);
+  SolverOptions cut = o;
+  cut.initialCuts = {SelectionCut{{0, 7}, {}}};
+  EXPECT_THROW(solveWithoutHeld(square(), noChords, cut, {1}), InputError);
+  SolverOptions incumbent;
+  incumbent.incumbent = {0, 12};
+  EXPECT_THROW(solveWarmStarted(square(), noChords, incumbent, phases({{1}})), InputError);
+}
+
+// The progress callback hears from both alternatives of a phase, one call at a time, and counts the nodes of every
+// phase: its last call gives the solve's nodes and the optimum.
+TEST(WarmStart, ProgressCountsEveryPhaseAndBothAlternatives) {
+  SolverOptions phaseOptions;
+  phaseOptions.incumbent = {0, 2};
+  phaseOptions.nodeLimit = int64_t(4000 * kEarlyShare) / 2;
+  phaseOptions.maxTies = 1;
+  const int64_t firstPhaseNodes = solveWithoutHeld(square(), noChords, phaseOptions, {1}).nodes +
+                                  solveWithoutHeld(square(), noChords, phaseOptions, {0}).nodes;
+  for (int threads : {1, 2}) {
+    SCOPED_TRACE(threads);
+    SolverOptions o;
+    o.incumbent = {0, 2};
+    o.nodeLimit = 4000;
+    o.threads = threads;
+    std::mutex lock;
+    std::vector<SolverProgress> calls;
+    std::atomic<int> inside{0}, overlapping{0};
+    o.progress = [&](const SolverProgress& p) {
+      if (++inside > 1) ++overlapping;
+      {
+        const std::lock_guard<std::mutex> hold(lock);
+        calls.push_back(p);
+      }
+      --inside;
+    };
+    const SolverResult r = solveWarmStarted(square(), noChords, o, {WarmPhase{{{1}, {0}}}});
+    ASSERT_EQ(r.status, SolverStatus::Optimal);
+    ASSERT_FALSE(calls.empty());
+    EXPECT_EQ(overlapping.load(), 0) << "two calls at once";
+    EXPECT_EQ(calls.back().nodes, r.nodes);
+    EXPECT_TRUE(calls.back().hasIncumbent);
+    EXPECT_EQ(calls.back().incumbent, 8000);
+    // 8000 is first found by the second alternative (without candidate 0): heard once from the first phase and
+    // once when the last phase starts from it, both within the first phase's nodes.
+    int early8000 = 0;
+    for (const SolverProgress& p : calls)
+      if (p.hasIncumbent && p.incumbent == 8000 && p.nodes <= firstPhaseNodes) ++early8000;
+    EXPECT_GE(early8000, 2);
+  }
 }
