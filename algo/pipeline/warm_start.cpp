@@ -9,8 +9,6 @@
 #include <mutex>
 #include <string>
 
-#include "algo/core/error.h"
-
 namespace ql {
 
 namespace {
@@ -59,68 +57,6 @@ struct PhaseProblem {
     return true;
   }
 };
-
-} // namespace
-
-SolverResult solveWithoutHeld(const LayoutProblem& problem, const SelectionOracle& oracle, const SolverOptions& options,
-                              const std::vector<int>& held) {
-  // The ids are renumbered below: each must name a candidate (solveLayout then checks the rest).
-  const int n = int(problem.candidates.size());
-  auto checkIds = [n](const std::vector<int>& ids, const std::string& what) {
-    for (int id : ids)
-      if (id < 0 || id >= n)
-        throw InputError(what + ": candidate " + std::to_string(id) + " out of range [0, " + std::to_string(n) + ")");
-  };
-  checkIds(held, "held");
-  checkIds(options.forceIn, "forceIn");
-  checkIds(options.forceOut, "forceOut");
-  checkIds(options.incumbent, "incumbent");
-  for (size_t k = 0; k < options.initialCuts.size(); ++k) {
-    checkIds(options.initialCuts[k].S, "initialCuts[" + std::to_string(k) + "]");
-    checkIds(options.initialCuts[k].C, "initialCuts[" + std::to_string(k) + "]");
-  }
-  const PhaseProblem pp(problem, held, options.forceIn);
-  SolverOptions o = options;
-  o.forceIn = pp.toPhase(options.forceIn, false);
-  o.forceOut = pp.toPhase(options.forceOut, false);
-  o.incumbent = pp.toPhase(options.incumbent, true);
-  o.initialCuts.clear();
-  for (const SelectionCut& cut : options.initialCuts) {
-    SelectionCut c;
-    if (pp.toPhase(cut, c)) o.initialCuts.push_back(std::move(c));
-  }
-  // The oracle's cuts as it gave them (whole ids). The tree and its searches' helper thread call the oracle at once.
-  std::vector<SelectionCut> found;
-  std::mutex foundLock;
-  const SelectionOracle phaseOracle = [&](const std::vector<int>& selection) {
-    SelectionCheck check = oracle(pp.toWhole(selection));
-    SelectionCheck out;
-    out.valid = check.valid;
-    for (const SelectionCut& cut : check.cuts) {
-      SelectionCut c;
-      if (pp.toPhase(cut, c)) out.cuts.push_back(std::move(c));
-    }
-    const std::lock_guard<std::mutex> hold(foundLock);
-    for (SelectionCut& cut : check.cuts) found.push_back(std::move(cut));
-    return out;
-  };
-  SolverResult r = solveLayout(pp.problem, phaseOracle, o);
-  r.best = pp.toWhole(r.best);
-  for (std::vector<int>& tie : r.ties) tie = pp.toWhole(tie);
-  for (SolverStep& step : r.steps) {
-    step.selection = pp.toWhole(step.selection);
-    step.cuts.clear();
-  }
-  // The cuts found are those of a deterministic search; sorted, they do not depend on which thread met them first.
-  auto less = [](const SelectionCut& x, const SelectionCut& y) { return x.S != y.S ? x.S < y.S : x.C < y.C; };
-  std::sort(found.begin(), found.end(), less);
-  found.erase(std::unique(found.begin(), found.end()), found.end());
-  r.cutPool = options.initialCuts;
-  r.cutPool.insert(r.cutPool.end(), found.begin(), found.end());
-  return r;
-}
-
-namespace {
 
 // Adds the counts of `from` to `into`.
 void addCounts(SolverResult& into, const SolverResult& from) {
@@ -221,6 +157,59 @@ SolverResult solveAlternatives(const LayoutProblem& problem, const SelectionOrac
 }
 
 } // namespace
+
+SolverResult solveWithoutHeld(const LayoutProblem& problem, const SelectionOracle& oracle, const SolverOptions& options,
+                              const std::vector<int>& held) {
+  // The ids are renumbered below: each must name a candidate (solveLayout then checks the rest).
+  const int n = int(problem.candidates.size());
+  checkCandidateIds(held, n, "held");
+  checkCandidateIds(options.forceIn, n, "forceIn");
+  checkCandidateIds(options.forceOut, n, "forceOut");
+  checkCandidateIds(options.incumbent, n, "incumbent");
+  for (size_t k = 0; k < options.initialCuts.size(); ++k) {
+    checkCandidateIds(options.initialCuts[k].S, n, "initial cut " + std::to_string(k));
+    checkCandidateIds(options.initialCuts[k].C, n, "initial cut " + std::to_string(k));
+  }
+  const PhaseProblem pp(problem, held, options.forceIn);
+  SolverOptions o = options;
+  o.forceIn = pp.toPhase(options.forceIn, false);
+  o.forceOut = pp.toPhase(options.forceOut, false);
+  o.incumbent = pp.toPhase(options.incumbent, true);
+  o.initialCuts.clear();
+  for (const SelectionCut& cut : options.initialCuts) {
+    SelectionCut c;
+    if (pp.toPhase(cut, c)) o.initialCuts.push_back(std::move(c));
+  }
+  // The oracle's cuts as it gave them (whole ids). The tree and its searches' helper thread call the oracle at once.
+  std::vector<SelectionCut> found;
+  std::mutex foundLock;
+  const SelectionOracle phaseOracle = [&](const std::vector<int>& selection) {
+    SelectionCheck check = oracle(pp.toWhole(selection));
+    SelectionCheck out;
+    out.valid = check.valid;
+    for (const SelectionCut& cut : check.cuts) {
+      SelectionCut c;
+      if (pp.toPhase(cut, c)) out.cuts.push_back(std::move(c));
+    }
+    const std::lock_guard<std::mutex> hold(foundLock);
+    for (SelectionCut& cut : check.cuts) found.push_back(std::move(cut));
+    return out;
+  };
+  SolverResult r = solveLayout(pp.problem, phaseOracle, o);
+  r.best = pp.toWhole(r.best);
+  for (std::vector<int>& tie : r.ties) tie = pp.toWhole(tie);
+  for (SolverStep& step : r.steps) {
+    step.selection = pp.toWhole(step.selection);
+    step.cuts.clear();
+  }
+  // The cuts found are those of a deterministic search; sorted, they do not depend on which thread met them first.
+  auto less = [](const SelectionCut& x, const SelectionCut& y) { return x.S != y.S ? x.S < y.S : x.C < y.C; };
+  std::sort(found.begin(), found.end(), less);
+  found.erase(std::unique(found.begin(), found.end()), found.end());
+  r.cutPool = options.initialCuts;
+  r.cutPool.insert(r.cutPool.end(), found.begin(), found.end());
+  return r;
+}
 
 SolverResult solveWarmStarted(const LayoutProblem& problem, const SelectionOracle& oracle, const SolverOptions& options,
                               const std::vector<WarmPhase>& early) {

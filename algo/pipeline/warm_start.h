@@ -28,7 +28,8 @@ struct WarmPhase {
   std::vector<std::vector<int>> held;
 };
 
-// The share of the limits that the phases before the last get together.
+// The share of what is left of the limits that a phase before the last gets, divided by the phases before the last
+// still to come (with one such phase, as for --candidates zigzag: three quarters of the limits).
 constexpr double kEarlyShare = 0.75;
 
 // Solves `problem` in phases: the phases of `early`, then the whole problem. A phase before the last gets

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "algo/core/error.h"
+
 namespace ql {
 
 int64_t selectionEnergy(const LayoutProblem& problem, const std::vector<int>& selection) {
@@ -17,6 +19,12 @@ bool isPerfect(const LayoutProblem& problem, const std::vector<int>& selection) 
     ++cover[problem.candidates[id].b];
   }
   return std::all_of(cover.begin(), cover.end(), [](int c) { return c == 1; });
+}
+
+void checkCandidateIds(const std::vector<int>& ids, int n, const std::string& what) {
+  for (int id : ids)
+    if (id < 0 || id >= n)
+      throw InputError(what + ": candidate " + std::to_string(id) + " out of range [0, " + std::to_string(n) + ")");
 }
 
 } // namespace ql

@@ -3,6 +3,7 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "algo/arrangement/selection_cut.h"
@@ -24,5 +25,8 @@ int64_t selectionEnergy(const LayoutProblem& problem, const std::vector<int>& se
 
 // True when every port lies in exactly one candidate of the selection.
 bool isPerfect(const LayoutProblem& problem, const std::vector<int>& selection);
+
+// Throws InputError, naming `what`, when `ids` names a candidate outside [0, n).
+void checkCandidateIds(const std::vector<int>& ids, int n, const std::string& what);
 
 } // namespace ql

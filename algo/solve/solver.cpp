@@ -29,16 +29,6 @@ const char* toString(SolverStatus s) {
 }
 
 namespace detail {
-namespace {
-
-// Throws InputError when an id list names a candidate outside [0, n).
-void checkIds(const std::vector<int>& ids, int n, const std::string& what) {
-  for (int id : ids)
-    if (id < 0 || id >= n)
-      throw InputError(what + ": candidate " + std::to_string(id) + " out of range [0, " + std::to_string(n) + ")");
-}
-
-} // namespace
 
 void validateInput(const LayoutProblem& problem, const SolverOptions& options) {
   const int n = int(problem.candidates.size());
@@ -53,13 +43,13 @@ void validateInput(const LayoutProblem& problem, const SolverOptions& options) {
   }
   if (options.memoryLimitMB < -1 || options.memoryLimitMB > (int64_t(1) << 40))
     throw InputError("memoryLimitMB: " + std::to_string(options.memoryLimitMB) + " is not -1 (none) or in [0, 2^40]");
-  checkIds(options.forceIn, n, "forceIn");
-  checkIds(options.forceOut, n, "forceOut");
+  checkCandidateIds(options.forceIn, n, "forceIn");
+  checkCandidateIds(options.forceOut, n, "forceOut");
   for (size_t k = 0; k < options.initialCuts.size(); ++k) {
-    checkIds(options.initialCuts[k].S, n, "initial cut " + std::to_string(k));
-    checkIds(options.initialCuts[k].C, n, "initial cut " + std::to_string(k));
+    checkCandidateIds(options.initialCuts[k].S, n, "initial cut " + std::to_string(k));
+    checkCandidateIds(options.initialCuts[k].C, n, "initial cut " + std::to_string(k));
   }
-  checkIds(options.incumbent, n, "incumbent");
+  checkCandidateIds(options.incumbent, n, "incumbent");
   if (!options.incumbent.empty() && !isPerfect(problem, options.incumbent))
     throw InputError("incumbent: not a perfect matching of the " + std::to_string(problem.numPorts) + " ports");
   if (options.maxTies < 1) throw InputError("maxTies: " + std::to_string(options.maxTies) + " is below 1");

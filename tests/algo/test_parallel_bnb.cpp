@@ -164,7 +164,9 @@ TEST(ParallelBnb, SeveralComponentsGiveTheSameResultForEveryThreadCount) {
   SolverOptions o = limited(2000);
   o.maxTies = 100;
   const SolverResult r = expectSameForThreads(pl, o, kThreadCounts);
-  if (r.status == SolverStatus::Optimal) EXPECT_GT(r.ties.size(), 1u) << "the zigzag's ties times the torus' one";
+  if (r.status == SolverStatus::Optimal) {
+    EXPECT_GT(r.ties.size(), 1u) << "the zigzag's ties times the torus' one";
+  }
 }
 
 // A real closed mesh, stopped by the node limit long before the proof (the searches improve the incumbent).
