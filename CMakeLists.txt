@@ -92,12 +92,14 @@ if(QUADLAYOUT_BUILD_TESTS)
   target_compile_definitions(test_fuzz PRIVATE QL_BINARY="$<TARGET_FILE:quadlayout>")
   add_dependencies(test_fuzz quadlayout)
   gtest_discover_tests(test_fuzz PROPERTIES LABELS fuzz TIMEOUT 300 DISCOVERY_TIMEOUT 60)
-  # The ThreadSanitizer build's own test (ctest -L tsan): the solver on several threads, small meshes, from the
-  # algo libraries up to the pipeline only, so that test.sh builds little under TSan (QL_BUILD_TARGETS=test_tsan).
+  # The ThreadSanitizer build's own test (ctest -L tsan): the solver and the zig-zag search on several threads,
+  # small meshes, from the algo libraries up to the pipeline only, so that test.sh builds little under TSan
+  # (QL_BUILD_TARGETS=test_tsan).
   if(QUADLAYOUT_TSAN)
     add_executable(test_tsan ${CMAKE_SOURCE_DIR}/tests/algo/test_parallel_bnb.cpp
                              ${CMAKE_SOURCE_DIR}/tests/algo/test_warm_start.cpp
-                             ${CMAKE_SOURCE_DIR}/tests/algo/test_work_team.cpp)
+                             ${CMAKE_SOURCE_DIR}/tests/algo/test_work_team.cpp
+                             ${CMAKE_SOURCE_DIR}/tests/algo/test_zigzag_threads.cpp)
     target_link_libraries(test_tsan PRIVATE quadlayout_pipeline GTest::gtest GTest::gtest_main)
     target_compile_definitions(test_tsan PRIVATE QL_MESH_DIR="${QUADLAYOUT_MESH_DIR}")
     gtest_discover_tests(test_tsan PROPERTIES LABELS tsan DISCOVERY_TIMEOUT 60)

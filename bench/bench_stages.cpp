@@ -1,6 +1,7 @@
 // bench_stages: milliseconds per stage (topology, initial separatrices, STA sweep) on the real meshes and on a
 // generated cube of about one million quads, with the peak heap of the stages relative to the mesh itself;
-// "stages/MESH" sweeps the paper's candidates, "extended/MESH" the extended family (--candidates extended).
+// "stages/MESH" sweeps the paper's candidates, "extended/MESH" the extended family (--candidates extended),
+// "zigzag/MESH" the zig-zag family on one thread and "zigzag_cores/MESH" on every core (the tool's default).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "algo/candidates/candidates.h"
@@ -39,9 +41,10 @@ void addCase(const std::string& name, const std::function<ql::Mesh()>& make) {
   cases().push_back(c);
 }
 
-void benchStages(benchmark::State& state, const MeshCase* c, ql::CandidateFamily family) {
+void benchStages(benchmark::State& state, const MeshCase* c, ql::CandidateFamily family, int threads) {
   ql::CandidateOptions options;
   options.family = family;
+  options.threads = threads;
   double topo = 0, initial = 0, sta = 0;
   long long peakExtra = 0;
   size_t candidates = 0;
@@ -68,6 +71,7 @@ void benchStages(benchmark::State& state, const MeshCase* c, ql::CandidateFamily
   state.counters["initial_ms"] = initial / n;
   state.counters["sta_ms"] = sta / n;
   state.counters["candidates"] = double(candidates);
+  state.counters["threads"] = double(threads);
   state.counters["mesh_MB"] = double(c->meshBytes) / 1e6;
   state.counters["stages_peak_MB"] = double(peakExtra) / 1e6;
   // Peak of everything in memory during the stages (mesh included) over the mesh alone.
@@ -92,13 +96,18 @@ int main(int argc, char** argv) {
   }
   addCase("generated_cube_408 (998784 quads)", [] { return ql::makeSubdividedCube(408); });
   for (const MeshCase& c : cases())
-    benchmark::RegisterBenchmark(("stages/" + c.name).c_str(), benchStages, &c, ql::CandidateFamily::Paper)
+    benchmark::RegisterBenchmark(("stages/" + c.name).c_str(), benchStages, &c, ql::CandidateFamily::Paper, 1)
         ->Unit(benchmark::kMillisecond);
   for (const MeshCase& c : cases())
-    benchmark::RegisterBenchmark(("extended/" + c.name).c_str(), benchStages, &c, ql::CandidateFamily::Extended)
+    benchmark::RegisterBenchmark(("extended/" + c.name).c_str(), benchStages, &c, ql::CandidateFamily::Extended, 1)
         ->Unit(benchmark::kMillisecond);
   for (const MeshCase& c : cases())
-    benchmark::RegisterBenchmark(("zigzag/" + c.name).c_str(), benchStages, &c, ql::CandidateFamily::Zigzag)
+    benchmark::RegisterBenchmark(("zigzag/" + c.name).c_str(), benchStages, &c, ql::CandidateFamily::Zigzag, 1)
+        ->Unit(benchmark::kMillisecond);
+  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  for (const MeshCase& c : cases())
+    benchmark::RegisterBenchmark(("zigzag_cores/" + c.name).c_str(), benchStages, &c, ql::CandidateFamily::Zigzag,
+                                 cores)
         ->Unit(benchmark::kMillisecond);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

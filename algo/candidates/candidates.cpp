@@ -1,8 +1,12 @@
 // Candidates from the STAs of every port: de-duplication, energies, the geodesic pieces generated on demand and the
 // face index (ALGORITHM.md 4-5).
 #include <algorithm>
+#include <atomic>
+#include <exception>
 #include <map>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <tuple>
 
 #include "algo/candidates/candidates.h"
@@ -216,7 +220,7 @@ void visitGeodesic(const QuadTopology& t, const Candidate& c, AddFace& addFace) 
 // Adds the zig-zag separatrices (zigzag.h): per unordered port pair, the cheapest path that either port's search
 // found (least X + Y, then fewest switches, then found from the lesser port), unless a candidate already joins the
 // pair with X + Y at most the path's.
-void addZigzags(const QuadTopology& topo, CandidateSet& set, int perPort, long stateBudget) {
+void addZigzags(const QuadTopology& topo, CandidateSet& set, int perPort, long stateBudget, int threads) {
   const int P = int(topo.ports.size());
   std::map<std::pair<int, int>, int> bestOfPair; // unordered port pair -> least X + Y of its candidates
   for (const Candidate& c : set.candidates) {
@@ -226,15 +230,41 @@ void addZigzags(const QuadTopology& topo, CandidateSet& set, int perPort, long s
     if (it == bestOfPair.end()) bestOfPair.emplace(key, c.X + c.Y);
     else it->second = std::min(it->second, c.X + c.Y);
   }
+  // The ports' searches are independent: they run on `threads` threads, each taking the next port, and are read
+  // below in port order, so the candidates do not depend on the thread count. A helper's search arrays go with
+  // its thread; the calling thread's are freed at the end.
+  std::vector<std::vector<ZigzagPath>> pathsOf(static_cast<size_t>(P));
+  std::vector<char> spentOf(size_t(P), 0);
+  {
+    struct Release {
+      ~Release() { releaseZigzagScratch(); }
+    } release;
+    std::atomic<int> nextPort{0};
+    std::exception_ptr failure;
+    std::mutex failureLock;
+    auto work = [&]() {
+      try {
+        for (int p = nextPort++; p < P; p = nextPort++) {
+          bool spent = false;
+          pathsOf[size_t(p)] = zigzagPathsFrom(topo, p, perPort, stateBudget, &spent);
+          spentOf[size_t(p)] = spent ? 1 : 0;
+        }
+      } catch (...) {
+        const std::lock_guard<std::mutex> hold(failureLock);
+        if (!failure) failure = std::current_exception();
+        nextPort = P;
+      }
+    };
+    std::vector<std::thread> helpers;
+    for (int k = 1; k < std::min(threads, P); ++k) helpers.emplace_back(work);
+    work();
+    for (std::thread& h : helpers) h.join();
+    if (failure) std::rethrow_exception(failure);
+  }
   std::map<std::pair<int, int>, ZigzagPath> chosen;
-  struct Release {
-    ~Release() { releaseZigzagScratch(); }
-  } release;
   for (int p = 0; p < P; ++p) {
-    bool spent = false;
-    std::vector<ZigzagPath> paths = zigzagPathsFrom(topo, p, perPort, stateBudget, &spent);
-    if (spent) ++set.stats.zigzagBudgetStops;
-    for (ZigzagPath& z : paths) {
+    if (spentOf[size_t(p)]) ++set.stats.zigzagBudgetStops;
+    for (ZigzagPath& z : pathsOf[size_t(p)]) {
       const auto key = std::make_pair(std::min(z.port0, z.port1), std::max(z.port0, z.port1));
       auto it = bestOfPair.find(key);
       if (it != bestOfPair.end() && it->second <= z.X + z.Y) {
@@ -246,6 +276,7 @@ void addZigzags(const QuadTopology& topo, CandidateSet& set, int perPort, long s
       else if (std::make_pair(z.X + z.Y, z.switches) < std::make_pair(c->second.X + c->second.Y, c->second.switches))
         c->second = std::move(z);
     }
+    std::vector<ZigzagPath>().swap(pathsOf[size_t(p)]);
   }
   for (auto& [key, z] : chosen) {
     Candidate c;
@@ -423,7 +454,8 @@ CandidateSet findCandidates(const QuadTopology& topo, const CandidateOptions& op
     set.candidates.push_back(std::move(c));
   }
   if (options.family == CandidateFamily::Zigzag)
-    addZigzags(topo, set, options.zigzagPerPort, long(options.zigzagStatesPerVertex) * topo.numVertices);
+    addZigzags(topo, set, options.zigzagPerPort, long(options.zigzagStatesPerVertex) * topo.numVertices,
+               std::max(1, options.threads));
   // The index walks every chart once more (integers only), which also checks that each reaches its far port.
   set.index = buildCandidateIndex(topo, set.candidates);
   return set;

@@ -80,6 +80,8 @@ struct CandidateOptions {
   // port's search may settle, in multiples of the mesh's vertex count.
   int zigzagPerPort = 4;
   int zigzagStatesPerVertex = 4;
+  // Threads of the zig-zag search (the ports' searches run side by side); the candidates do not depend on it.
+  int threads = 1;
 };
 
 struct CandidateStats {

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <climits>
 #include <cstdint>
-#include <queue>
 
 #include "algo/core/error.h"
 
@@ -22,25 +21,24 @@ bool isAdvance(int m) { return m == Straight || m == Advance; }
 constexpr int64_t kSwitchRange = int64_t(1) << 24;
 
 struct Scratch {
-  std::vector<int> stamp;   // per state: the search that reached it last
-  std::vector<int64_t> key; // per state: the best key found in that search
-  std::vector<int> pred;    // per state: the state it was reached from (-1: the start)
-  std::vector<char> settled;
+  // One state's entry, kept together so that a state is read from one place.
+  struct Entry {
+    int stamp = 0;   // the search that reached it last: +search while open, -search once settled
+    int pred = -1;   // the state it was reached from (-1: the start)
+    int64_t key = 0; // the best key found in that search
+  };
+  std::vector<Entry> entries; // per state
   int current = 0;
   void begin(int numStates) {
-    if (int(stamp.size()) < numStates) {
-      stamp.assign(numStates, 0);
-      key.assign(numStates, 0);
-      pred.assign(numStates, -1);
-      settled.assign(numStates, 0);
+    if (int(entries.size()) < numStates) {
+      entries.assign(size_t(numStates), Entry());
       current = 0;
     }
     if (++current == INT_MAX) {
-      std::fill(stamp.begin(), stamp.end(), 0);
+      for (Entry& e : entries) e.stamp = 0;
       current = 1;
     }
   }
-  bool seen(int s) const { return stamp[s] == current; }
   void release() { *this = Scratch(); }
 };
 
@@ -77,15 +75,19 @@ std::vector<ZigzagPath> zigzagPathsFrom(const QuadTopology& t, int port, int per
   sc.begin(numStates);
   std::vector<Terminal> best(t.ports.size()); // per far port: its cheapest path so far (state -1: none)
   std::vector<int> reached;                   // far ports with a path, in the order first reached
+  // The open entries by length X + Y, in three rings: a move adds 1 or 2 to the length, so while the entries of
+  // one length are taken, new ones go to the next two. The entries of one length are all known when its turn comes,
+  // and are taken in the order (key, state), the order of a priority queue on that pair.
   using Item = std::pair<int64_t, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  std::vector<Item> ring[3];
+  auto ringOf = [](int64_t key) { return size_t((key / kSwitchRange) % 3); };
   auto relax = [&](int s, int64_t key, int pred) {
-    if (sc.seen(s) && (sc.settled[s] || sc.key[s] <= key)) return;
-    sc.stamp[s] = sc.current;
-    sc.settled[s] = 0;
-    sc.key[s] = key;
-    sc.pred[s] = pred;
-    queue.push({key, s});
+    Scratch::Entry& e = sc.entries[size_t(s)];
+    if (e.stamp == -sc.current || (e.stamp == sc.current && e.key <= key)) return;
+    e.stamp = sc.current;
+    e.key = key;
+    e.pred = pred;
+    ring[ringOf(key)].push_back({key, s});
   };
   relax(kMoves * t.straight(h0) + Straight, kSwitchRange, -1);
   // The perPort-th least key among the far ports reached so far (INT64_MAX while fewer are reached).
@@ -99,16 +101,16 @@ std::vector<ZigzagPath> zigzagPathsFrom(const QuadTopology& t, int port, int per
   };
   int64_t cutoff = INT64_MAX;
   long settledCount = 0;
-  while (!queue.empty()) {
-    const auto [key, s] = queue.top();
-    queue.pop();
-    if (sc.settled[s] || sc.key[s] != key) continue;
-    if (cutoff != INT64_MAX && key + kSwitchRange > cutoff) break;
+  // Settles the entry (key, s) unless it is stale; false once the search ends.
+  auto visit = [&](int64_t key, int s) {
+    Scratch::Entry& e = sc.entries[size_t(s)];
+    if (e.stamp == -sc.current || e.key != key) return true; // a later, dearer entry of a settled state
+    if (cutoff != INT64_MAX && key + kSwitchRange > cutoff) return false;
     if (++settledCount > stateBudget) {
       if (budgetSpent) *budgetSpent = true;
-      break;
+      return false;
     }
-    sc.settled[s] = 1;
+    e.stamp = -sc.current;
     const int h = s / kMoves, m = s % kMoves;
     auto step = [&](int move, int64_t cost) {
       const bool same = isAdvance(move) ? isAdvance(m) : move == m;
@@ -142,6 +144,16 @@ std::vector<ZigzagPath> zigzagPathsFrom(const QuadTopology& t, int port, int per
       const int w = t.to[up];
       if (!t.blockingVertex[w]) relax(kMoves * t.straight(up) + ShiftRight, step(ShiftRight, 2), s);
     }
+    return true;
+  };
+  bool searching = true;
+  for (size_t r = ringOf(kSwitchRange); searching && !(ring[0].empty() && ring[1].empty() && ring[2].empty());
+       r = (r + 1) % 3) {
+    std::vector<Item>& level = ring[r];
+    std::sort(level.begin(), level.end());
+    for (size_t i = 0; i < level.size() && searching; ++i)
+      searching = visit(level[i].first, level[i].second);
+    level.clear();
   }
   std::sort(reached.begin(), reached.end(), [&](int p, int q) {
     return best[size_t(p)].key != best[size_t(q)].key ? best[size_t(p)].key < best[size_t(q)].key : p < q;
@@ -160,7 +172,7 @@ std::vector<ZigzagPath> zigzagPathsFrom(const QuadTopology& t, int port, int per
     last.halfedge = b.state / kMoves;
     rev.push_back(last);
     for (int s = b.state; s >= 0;) {
-      const int prev = sc.pred[s];
+      const int prev = sc.entries[size_t(s)].pred;
       const int m = s % kMoves;
       const int hs = s / kMoves;
       const int hp = prev >= 0 ? prev / kMoves : h0;

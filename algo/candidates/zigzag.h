@@ -25,7 +25,7 @@ struct ZigzagPath {
 std::vector<ZigzagPath> zigzagPathsFrom(const QuadTopology& topo, int port, int perPort, long stateBudget,
                                         bool* budgetSpent = nullptr);
 
-// Frees this thread's search arrays (about 17 bytes per state, four states per halfedge), which zigzagPathsFrom
+// Frees this thread's search arrays (16 bytes per state, four states per halfedge), which zigzagPathsFrom
 // keeps between calls.
 void releaseZigzagScratch();
 

@@ -57,8 +57,8 @@ void printRenderHelp() {
               "  --zigzag-paths K      zigzag: the zig-zag paths searched from each port (default 4)\n"
               "  --time-limit S        stop the solver after S seconds and show its best layout (default 60; 0: none)\n"
               "  --node-limit N        stop the solver after N nodes\n"
-              "  --threads N           threads of the branch-and-bound, 1..1024 (default: every core); the\n"
-              "                        picture does not depend on N\n"
+              "  --threads N           threads of the zig-zag search and of the branch-and-bound, 1..1024 (default:\n"
+              "                        every core); the picture does not depend on N\n"
               "  --batch-nodes B       open nodes the branch-and-bound evaluates together (default 16)\n"
               "  --backend B           offscreen backend: osmesa or auto (default auto)\n"
               "Exit codes: 0 written, 1 the solver or the renderer failed, 2 bad arguments or input.\n");
@@ -100,6 +100,7 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& args) {
   o.solver.timeLimitSeconds = timeLimitOption(a);
   o.solver.nodeLimit = nodeLimitOption(a);
   o.solver.threads = threadsOption(a, defaultThreads());
+  o.request.candidates.threads = o.solver.threads;
   o.solver.batchNodes = batchNodesOption(a);
   if (a.has("backend")) {
     o.backend = a.get("backend");

@@ -477,7 +477,9 @@ StageView ViewerApp::wantedView() const {
 
 void ViewerApp::openMesh(const std::string& source) {
   pendingSource_ = source;
-  requestedGeneration_ = worker_->requestLoad(source, meshMaker(source), request_.candidates);
+  CandidateOptions candidates = request_.candidates;
+  candidates.threads = solverThreads_; // the zig-zag search's threads (the candidates do not depend on them)
+  requestedGeneration_ = worker_->requestLoad(source, meshMaker(source), candidates);
   solvePending_ = false;
   requestRedraw();
 }
