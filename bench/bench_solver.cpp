@@ -2,7 +2,8 @@
 // the whole pipeline after loading and a re-solve for a new alpha with the candidates reused; and
 // ("threads/MESH/N") the branch-and-bound's nodes per second on N threads, over a fixed number of nodes; and
 // ("candidates/MESH/FAMILY") one solve with the paper's or the extended candidates: the stages, the layout at the
-// time limit and when its incumbent was found.
+// time limit and when its incumbent was found; and ("check/MESH") one validity check of the base complex, as the
+// solver's oracle makes it (defects and their cuts, no geometry, no face labels).
 // Each solve has a time limit (environment QL_BENCH_TIME_LIMIT, seconds, default 60). Solves shorter than 200 ms
 // are repeated and averaged, for both solvers alike; "pipeline" is the first (cold) solve after the stages.
 #include <benchmark/benchmark.h>
@@ -16,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "algo/arrangement/arrangement.h"
 #include "algo/mesh/generators.h"
 #include "algo/mesh/mesh_io.h"
 #include "algo/pipeline/pipeline.h"
@@ -159,6 +161,21 @@ void benchFamily(benchmark::State& state, const Case* c, ql::CandidateFamily fam
   }
 }
 
+void benchCheck(benchmark::State& state, const Case* c) {
+  const ql::LayoutPipeline pl(c->mesh);
+  const ql::ArrangementOptions oracle{false, false, true};
+  size_t patches = 0;
+  int crossings = 0;
+  for (auto _ : state) {
+    const ql::LayoutCheck check =
+        ql::checkLayout(pl.mesh(), pl.topology(), pl.candidates(), pl.initialSelection(), oracle);
+    patches = check.patches.size();
+    crossings = check.numCrossings();
+  }
+  state.counters["patches"] = double(patches);
+  state.counters["crossings"] = double(crossings);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -197,6 +214,8 @@ int main(int argc, char** argv) {
       benchmark::RegisterBenchmark(("candidates/" + c.name + "/" + ql::toString(f)).c_str(), benchFamily, &c, f)
           ->Unit(benchmark::kMillisecond)
           ->Iterations(1);
+  for (const Case& c : cases)
+    benchmark::RegisterBenchmark(("check/" + c.name).c_str(), benchCheck, &c)->Unit(benchmark::kMillisecond);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -117,17 +117,34 @@ Occurrence jointOccurrence(const Built& b, int j, int i) {
 
 // The joints that may meet another pass: several joints at one vertex or edge, or a joint on an edge that a
 // polyline runs along. Returns their occurrences (rays computed only for these).
+// Sorts the joint keys by (key, poly, piece). They were listed poly after poly, piece after piece: a stable
+// counting sort by the point (vertices, then edges, then faces, each by id) gives that order.
+void sortJointKeys(const QuadTopology& t, std::vector<JointKey>& keys) {
+  const size_t V = size_t(t.numVertices), E = size_t(t.numHalfedges / 2), F = size_t(t.numFaces);
+  auto slot = [&](const JointKey& k) {
+    const size_t id = size_t(k.key & 0xffffffffu);
+    switch (SurfaceLocation::Kind(k.key >> 32)) {
+      case SurfaceLocation::Vertex: return id;
+      case SurfaceLocation::Edge: return V + id;
+      default: return V + E + id;
+    }
+  };
+  std::vector<int> start(V + E + F + 1, 0);
+  for (const JointKey& k : keys) ++start[slot(k) + 1];
+  for (size_t i = 0; i + 1 < start.size(); ++i) start[i + 1] += start[i];
+  std::vector<JointKey> sorted(keys.size());
+  for (const JointKey& k : keys) sorted[size_t(start[slot(k)]++)] = k;
+  keys.swap(sorted);
+}
+
 std::vector<Occurrence> sharedJoints(const Built& b, std::vector<JointKey>& keys) {
-  std::sort(keys.begin(), keys.end());
+  sortJointKeys(*b.topo, keys);
   std::vector<Occurrence> occ;
   size_t shared = 0;
   for (size_t i = 0; i + 1 < keys.size(); ++i)
     shared += keys[i].key == keys[i + 1].key ? 2 : 0;
   occ.reserve(shared + 16);
-  auto edgeHasRun = [&](int e) {
-    auto it = std::lower_bound(b.runs.begin(), b.runs.end(), e, [](const RunRec& r, int x) { return r.edge < x; });
-    return it != b.runs.end() && it->edge == e;
-  };
+  auto edgeHasRun = [&](int e) { return b.runStart[size_t(e) + 1] > b.runStart[size_t(e)]; };
   for (size_t i = 0; i < keys.size();) {
     size_t k = i + 1;
     while (k < keys.size() && keys[k].key == keys[i].key)

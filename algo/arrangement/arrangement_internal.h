@@ -63,6 +63,7 @@ struct Built {
   std::vector<int> pieceStart;                      // per poly j: its pieces start at pieces[pieceStart[j]] (P + 1)
   std::vector<ChordRec> chords;                     // sorted by (face, poly, piece)
   std::vector<RunRec> runs;                         // sorted by (edge, poly, piece)
+  std::vector<int> runStart;                        // per mesh edge e: its runs are runs[runStart[e]..[e + 1])
   std::vector<std::vector<SurfaceLocation>> joints; // per poly: start of piece i (i < n) and the end (i = n)
   std::vector<std::vector<int>> pieceRec;           // per poly, per piece: index into chords or runs
   std::vector<std::vector<NodeHit>> hits;           // per poly: nodes along it, sorted by position (ends included)

@@ -89,6 +89,22 @@ void readBoundaryPoly(Built& b, int j) {
   QL_ASSERT(sameLocation(js[0], js[n]), "boundary loop poly " + std::to_string(j) + " does not close");
 }
 
+// Sorts b.runs by (edge, poly, piece) and fills b.runStart. The runs were read poly after poly, the boundary loops
+// (the last polys) first: a stable counting sort by edge over the selected polys' runs, then the loops', gives
+// that order.
+void sortRuns(Built& b) {
+  const int E = b.topo->numHalfedges / 2;
+  b.runStart.assign(size_t(E) + 1, 0);
+  for (const RunRec& r : b.runs) ++b.runStart[size_t(r.edge) + 1];
+  for (int e = 0; e < E; ++e) b.runStart[size_t(e) + 1] += b.runStart[size_t(e)];
+  std::vector<int> next(b.runStart.begin(), b.runStart.end() - 1);
+  std::vector<RunRec> sorted(b.runs.size());
+  for (bool loops : {false, true})
+    for (const RunRec& r : b.runs)
+      if ((r.poly >= b.numSelected) == loops) sorted[size_t(next[size_t(r.edge)]++)] = r;
+  b.runs.swap(sorted);
+}
+
 // Reads the selected polylines into b (joints, chords, runs) and lists every interior joint; then the boundary
 // loops (whose joints meet no candidate's: a candidate's polyline reaches the boundary only at its end).
 void readPolylines(Built& b, std::vector<JointKey>& jointKeys) {
@@ -161,10 +177,7 @@ void readPolylines(Built& b, std::vector<JointKey>& jointKeys) {
       jointKeys.push_back(JointKey{locationKey(js[i]), j, i});
     }
   }
-  std::sort(b.runs.begin(), b.runs.end(), [](const RunRec& x, const RunRec& y) {
-    if (x.edge != y.edge) return x.edge < y.edge;
-    return x.poly != y.poly ? x.poly < y.poly : x.piece < y.piece;
-  });
+  sortRuns(b);
   // Keep the (stable) order by face; remember where each piece went.
   std::vector<int> order(b.chords.size());
   for (size_t i = 0; i < order.size(); ++i)
