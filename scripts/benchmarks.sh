@@ -4,8 +4,8 @@
 # take tens of minutes, so run them on an otherwise idle machine.
 #
 # usage: scripts/benchmarks.sh [--build DIR] [--meshes DIR] [--only REGEX] [PART...]
-#   PART: stages, solver, threads, closed, extended, zigzag, open, components, lengths (default: all of them, in
-#         that order)
+#   PART: stages, solver, threads, closed, extended, zigzag, checks, open, components, lengths (default: all of
+#         them, in that order)
 #   --build DIR   a Release build folder with quadlayout, bench_stages and bench_solver (default build/)
 #   --meshes DIR  the real meshes (default ../shared/meshes, relative to the project root)
 #   --only REGEX  for a quick check: only the meshes whose names match REGEX (an extended regex; for the two
@@ -23,11 +23,11 @@ while [ $# -gt 0 ]; do
   --meshes) meshes="$2"; shift 2 ;;
   --only) only="$2"; shift 2 ;;
   -h | --help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-  stages | solver | threads | closed | extended | zigzag | open | components | lengths) parts+=("$1"); shift ;;
+  stages | solver | threads | closed | extended | zigzag | checks | open | components | lengths) parts+=("$1"); shift ;;
   *) echo "benchmarks.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
   esac
 done
-[ ${#parts[@]} -gt 0 ] || parts=(stages solver threads closed extended zigzag open components lengths)
+[ ${#parts[@]} -gt 0 ] || parts=(stages solver threads closed extended zigzag checks open components lengths)
 [ -d "$meshes" ] || { echo "benchmarks.sh: no meshes folder '$meshes'" >&2; exit 2; }
 meshes="$(cd "$meshes" && pwd)"
 for exe in quadlayout bench_stages bench_solver; do
@@ -41,6 +41,7 @@ trap 'rm -rf "$work"' EXIT
 stages_filter='20k|cube|igea_qf_200k|fandisk_quad|bunny_quad'
 threads_filter='bunny_qf_1k|model6_quadwild|spot_catmullclark_L2'
 families_filter='_20k|_22k'
+checks_filter='20k|_5k|1k|quad'
 solver_filter='default_blob|torus|botijo|bumpycube|cup_qf_1k|duck_miq_8|fandisk_qf_1k|fandisk_quad|igea_qf_1k|igea_qf_20k|igea_qf_5k|joint_qf_2k|maxplanck_qf_1k|fandisk_bommes|joint_quadwild_5k'
 
 # Prints the files among the arguments whose names match --only (all of them without --only).
@@ -72,7 +73,7 @@ csv_table() {
   awk -F, -v kind="$1" '
     function unq(s) { gsub(/"/, "", s); return s }
     function name(s) {
-      s = unq(s); sub(/^[a-z]+\//, "", s); sub(/\/iterations:1$/, "", s); sub(/\.obj$/, "", s)
+      s = unq(s); sub(/^[a-z_]+\//, "", s); sub(/\/iterations:1$/, "", s); sub(/\.obj$/, "", s)
       if (s == "default_blob") return "default blob"
       if (s == "torus_defects") return "torus with defects"
       if (s ~ /^generated_cube_408/) return "generated cube 408 x 408 per face"
@@ -98,6 +99,9 @@ csv_table() {
       printf "| %s | %s | %d | %d | %d | %.0f | %.0f | %.0f | %s | %d |\n", name(s), f, $col["candidates"],
              $col["immersed"], $col["zigzag"], $col["stages_ms"], $col["last_improvement_ms"], $col["solve_ms"], ($col["optimal"] + 0 > 0 ? "yes" : "no"),
              $col["N2"]
+    }
+    kind == "check" {
+      printf "| %s | %d | %.3f |\n", name($1), $col["crossings"], $col["real_time"]
     }
     kind == "threads" {
       s = unq($1); sub(/\/iterations:1$/, "", s); t = s; sub(/^.*\//, "", t); sub(/\/[0-9]+$/, "", s)
@@ -222,7 +226,22 @@ family_closed_table() {
 
 part_zigzag() {
   stages_table zigzag "Zig-zag candidates: stages"
+  stages_table zigzag_cores "Zig-zag candidates: stages on every core"
   family_closed_table zigzag "Zig-zag candidates"
+}
+
+part_checks() {
+  local filter
+  filter="^check/.*($(bench_filter "$checks_filter"))"
+  echo "### Validity checks (bench_solver)"
+  echo
+  echo "\`./build/bench_solver --benchmark_filter='$filter' --benchmark_min_time=0.5\`"
+  echo
+  echo "| mesh | crossings | ms |"
+  echo "|:---|---:|---:|"
+  "$build/bench_solver" --benchmark_filter="$filter" --benchmark_min_time=0.5 --benchmark_format=csv 2>/dev/null |
+    csv_table check
+  echo
 }
 
 part_open() {
