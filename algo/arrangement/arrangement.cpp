@@ -115,8 +115,6 @@ Occurrence jointOccurrence(const Built& b, int j, int i) {
   return o;
 }
 
-// The joints that may meet another pass: several joints at one vertex or edge, or a joint on an edge that a
-// polyline runs along. Returns their occurrences (rays computed only for these).
 // Sorts the joint keys by (key, poly, piece). They were listed poly after poly, piece after piece: a stable
 // counting sort by the point (vertices, then edges, then faces, each by id) gives that order.
 void sortJointKeys(const QuadTopology& t, std::vector<JointKey>& keys) {
@@ -137,6 +135,8 @@ void sortJointKeys(const QuadTopology& t, std::vector<JointKey>& keys) {
   keys.swap(sorted);
 }
 
+// The joints that may meet another pass: several joints at one vertex or edge, or a joint on an edge that a
+// polyline runs along. Returns their occurrences (rays computed only for these).
 std::vector<Occurrence> sharedJoints(const Built& b, std::vector<JointKey>& keys) {
   sortJointKeys(*b.topo, keys);
   std::vector<Occurrence> occ;
