@@ -76,10 +76,10 @@ std::vector<ZigzagPath> zigzagPathsFrom(const QuadTopology& t, int port, int per
   std::vector<Terminal> best(t.ports.size()); // per far port: its cheapest path so far (state -1: none)
   std::vector<int> reached;                   // far ports with a path, in the order first reached
   // The open entries by length X + Y, in three rings: a move adds 1 or 2 to the length, so while the entries of
-  // one length are taken, new ones go to the next two. The entries of one length are all known when its turn comes,
-  // and are taken in the order (key, state), the order of a priority queue on that pair.
-  using Item = std::pair<int64_t, int>;
-  std::vector<Item> ring[3];
+  // one length are taken, new ones go to the next two, and a ring holds one length at a time. The entries of one
+  // length are all known when its turn comes, and are taken in the order (key, state), the order of a priority
+  // queue on that pair. An entry is its switches and its state in one word (switches < kSwitchRange < 2^31).
+  std::vector<uint64_t> ring[3];
   auto ringOf = [](int64_t key) { return size_t((key / kSwitchRange) % 3); };
   auto relax = [&](int s, int64_t key, int pred) {
     Scratch::Entry& e = sc.entries[size_t(s)];
@@ -87,7 +87,7 @@ std::vector<ZigzagPath> zigzagPathsFrom(const QuadTopology& t, int port, int per
     e.stamp = sc.current;
     e.key = key;
     e.pred = pred;
-    ring[ringOf(key)].push_back({key, s});
+    ring[ringOf(key)].push_back((uint64_t(key % kSwitchRange) << 32) | uint32_t(s));
   };
   relax(kMoves * t.straight(h0) + Straight, kSwitchRange, -1);
   // The perPort-th least key among the far ports reached so far (INT64_MAX while fewer are reached).
@@ -147,12 +147,11 @@ std::vector<ZigzagPath> zigzagPathsFrom(const QuadTopology& t, int port, int per
     return true;
   };
   bool searching = true;
-  for (size_t r = ringOf(kSwitchRange); searching && !(ring[0].empty() && ring[1].empty() && ring[2].empty());
-       r = (r + 1) % 3) {
-    std::vector<Item>& level = ring[r];
+  for (int64_t length = 1; searching && !(ring[0].empty() && ring[1].empty() && ring[2].empty()); ++length) {
+    std::vector<uint64_t>& level = ring[length % 3];
     std::sort(level.begin(), level.end());
     for (size_t i = 0; i < level.size() && searching; ++i)
-      searching = visit(level[i].first, level[i].second);
+      searching = visit(length * kSwitchRange + int64_t(level[i] >> 32), int(uint32_t(level[i])));
     level.clear();
   }
   std::sort(reached.begin(), reached.end(), [&](int p, int q) {
