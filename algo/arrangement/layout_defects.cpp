@@ -119,18 +119,31 @@ std::vector<char> testPatches(const Built& b, const std::vector<int>& dartNode, 
   out.patches.resize(F);
   bool allQuads = true;
   std::vector<char> repeated(F, 0);
+  std::vector<int> ns, as;
+  // Whether v holds a value twice: pairwise for the short cycles of most patches, else sorted in a copy.
+  auto hasRepeat = [](const std::vector<int>& v, std::vector<int>& copy) {
+    if (v.size() <= 8) {
+      for (size_t i = 0; i < v.size(); ++i)
+        for (size_t k = i + 1; k < v.size(); ++k)
+          if (v[i] == v[k]) return true;
+      return false;
+    }
+    copy.assign(v.begin(), v.end());
+    std::sort(copy.begin(), copy.end());
+    return std::adjacent_find(copy.begin(), copy.end()) != copy.end();
+  };
   for (int c = 0; c < F; ++c) {
     LayoutPatch& p = out.patches[c];
+    const size_t n = b.cycle(c).size();
+    p.nodes.reserve(n);
+    p.arcs.reserve(n);
+    p.forward.reserve(n);
     for (int d : b.cycle(c)) {
       p.nodes.push_back(dartNode[d]);
       p.arcs.push_back(d / 2);
       p.forward.push_back(d % 2 == 0 ? 1 : 0);
     }
-    std::vector<int> ns = p.nodes, as = p.arcs;
-    std::sort(ns.begin(), ns.end());
-    std::sort(as.begin(), as.end());
-    repeated[c] =
-        std::adjacent_find(ns.begin(), ns.end()) != ns.end() || std::adjacent_find(as.begin(), as.end()) != as.end();
+    repeated[c] = hasRepeat(p.nodes, ns) || hasRepeat(p.arcs, as);
     p.quad = p.nodes.size() == 4 && !repeated[c];
     allQuads = allQuads && p.quad;
   }
