@@ -1,6 +1,6 @@
 # algo/: the library, one static library per part. Each part links only the parts below it:
 #   core <- mesh <- candidates <- arrangement <- solve <- pipeline <- output
-# (core: errors, exact rationals and decimals; util/ below them all). tests/check_layering.py checks that no
+# (core: errors, exact rationals and decimals, the thread team; util/ below them all). tests/check_layering.py checks that no
 # source includes a higher part. quadlayout_algo is every part together.
 function(ql_algo_part name)
   cmake_parse_arguments(P "" "" "DEPENDS" ${ARGN})
@@ -11,10 +11,10 @@ function(ql_algo_part name)
   target_link_libraries(quadlayout_${name} PUBLIC ${P_DEPENDS})
 endfunction()
 
-ql_algo_part(core DEPENDS quadlayout_util)
+ql_algo_part(core DEPENDS quadlayout_util Threads::Threads)
 ql_algo_part(mesh DEPENDS quadlayout_core OpenMeshCore Eigen3::Eigen)
 target_compile_definitions(quadlayout_mesh PUBLIC _USE_MATH_DEFINES)
-ql_algo_part(candidates DEPENDS quadlayout_mesh Threads::Threads)
+ql_algo_part(candidates DEPENDS quadlayout_mesh)
 ql_algo_part(arrangement DEPENDS quadlayout_candidates)
 ql_algo_part(solve DEPENDS quadlayout_arrangement ${LEMON_LIBRARY} ${GLPK_LIBRARY} Threads::Threads)
 target_include_directories(quadlayout_solve PUBLIC ${GLPK_INCLUDE_DIR} ${LEMON_INCLUDE_DIR})

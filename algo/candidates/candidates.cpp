@@ -1,18 +1,15 @@
 // Candidates from the STAs of every port: de-duplication, energies, the geodesic pieces generated on demand and the
 // face index (ALGORITHM.md 4-5).
 #include <algorithm>
-#include <atomic>
-#include <exception>
 #include <map>
-#include <mutex>
 #include <string>
-#include <thread>
 #include <tuple>
 
 #include "algo/candidates/candidates.h"
 #include "algo/candidates/zigzag.h"
 
 #include "algo/core/error.h"
+#include "algo/core/work_team.h"
 
 namespace ql {
 
@@ -230,36 +227,21 @@ void addZigzags(const QuadTopology& topo, CandidateSet& set, int perPort, long s
     if (it == bestOfPair.end()) bestOfPair.emplace(key, c.X + c.Y);
     else it->second = std::min(it->second, c.X + c.Y);
   }
-  // The ports' searches are independent: they run on `threads` threads, each taking the next port, and are read
-  // below in port order, so the candidates do not depend on the thread count. A helper's search arrays go with
-  // its thread; the calling thread's are freed at the end.
+  // The ports' searches are independent: they run on a team of `threads` threads, and are read below in port
+  // order, so the candidates do not depend on the thread count. A helper's search arrays go with its thread when
+  // the team ends; the calling thread's are freed after it.
   std::vector<std::vector<ZigzagPath>> pathsOf(static_cast<size_t>(P));
   std::vector<char> spentOf(size_t(P), 0);
   {
     struct Release {
       ~Release() { releaseZigzagScratch(); }
     } release;
-    std::atomic<int> nextPort{0};
-    std::exception_ptr failure;
-    std::mutex failureLock;
-    auto work = [&]() {
-      try {
-        for (int p = nextPort++; p < P; p = nextPort++) {
-          bool spent = false;
-          pathsOf[size_t(p)] = zigzagPathsFrom(topo, p, perPort, stateBudget, &spent);
-          spentOf[size_t(p)] = spent ? 1 : 0;
-        }
-      } catch (...) {
-        const std::lock_guard<std::mutex> hold(failureLock);
-        if (!failure) failure = std::current_exception();
-        nextPort = P;
-      }
-    };
-    std::vector<std::thread> helpers;
-    for (int k = 1; k < std::min(threads, P); ++k) helpers.emplace_back(work);
-    work();
-    for (std::thread& h : helpers) h.join();
-    if (failure) std::rethrow_exception(failure);
+    WorkTeam team(std::max(1, std::min(threads, P)));
+    team.run(P, [&](int p, int) {
+      bool spent = false;
+      pathsOf[size_t(p)] = zigzagPathsFrom(topo, p, perPort, stateBudget, &spent);
+      spentOf[size_t(p)] = spent ? 1 : 0;
+    });
   }
   std::map<std::pair<int, int>, ZigzagPath> chosen;
   for (int p = 0; p < P; ++p) {

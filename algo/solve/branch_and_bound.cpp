@@ -37,7 +37,7 @@
 #include "algo/solve/search_slices.h"
 #include "algo/solve/solver.h"
 #include "algo/solve/solver_internal.h"
-#include "algo/solve/work_team.h"
+#include "algo/core/work_team.h"
 
 namespace ql {
 namespace detail {

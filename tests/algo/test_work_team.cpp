@@ -12,13 +12,13 @@
 #include <vector>
 
 #include "algo/solve/relaxation.h"
-#include "algo/solve/work_team.h"
+#include "algo/core/work_team.h"
 
 namespace {
 
 TEST(WorkTeam, RunsEveryItemOnceOnItsThreads) {
   for (int threads : {1, 2, 3, 5}) {
-    ql::detail::WorkTeam team(threads);
+    ql::WorkTeam team(threads);
     ASSERT_EQ(team.size(), threads);
     for (int round = 0; round < 200; ++round) {
       const int count = 1 + round % 17;
@@ -38,7 +38,7 @@ TEST(WorkTeam, RunsEveryItemOnceOnItsThreads) {
 }
 
 TEST(WorkTeam, HelpersTakeItemsOfLongBatches) {
-  ql::detail::WorkTeam team(2);
+  ql::WorkTeam team(2);
   std::atomic<int> onHelper{0};
   team.run(16, [&](int, int thread) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
@@ -48,7 +48,7 @@ TEST(WorkTeam, HelpersTakeItemsOfLongBatches) {
 }
 
 TEST(WorkTeam, RethrowsTheLowestItemsException) {
-  ql::detail::WorkTeam team(3);
+  ql::WorkTeam team(3);
   for (int round = 0; round < 20; ++round) {
     std::atomic<int> ran{0};
     try {
@@ -68,7 +68,7 @@ TEST(WorkTeam, RethrowsTheLowestItemsException) {
 }
 
 TEST(WorkTeam, ZeroItemsReturnAtOnce) {
-  ql::detail::WorkTeam team(2);
+  ql::WorkTeam team(2);
   bool called = false;
   team.run(0, [&](int, int) { called = true; });
   EXPECT_FALSE(called);

@@ -1,5 +1,6 @@
-// A fixed team of threads that runs the items of one batch at a time, the calling thread included. Between
-// batches the helpers wait a little while awake (batches follow each other closely), then asleep.
+// A fixed team of threads that runs the items of one batch at a time, the calling thread included (the
+// branch-and-bound's batches of nodes, the zig-zag search's ports). Between batches the helpers wait a little while
+// awake (batches follow each other closely), then asleep.
 #pragma once
 #include <atomic>
 #include <condition_variable>
@@ -11,7 +12,6 @@
 #include <vector>
 
 namespace ql {
-namespace detail {
 
 class WorkTeam {
 public:
@@ -51,5 +51,4 @@ private:
   std::vector<std::exception_ptr> errors_;
 };
 
-} // namespace detail
 } // namespace ql

@@ -1,9 +1,8 @@
-#include "algo/solve/work_team.h"
+#include "algo/core/work_team.h"
 
 #include <algorithm>
 
 namespace ql {
-namespace detail {
 namespace {
 constexpr int kSpins = 200000;    // checks of a flag before a thread goes to sleep on it
 constexpr int kQuietSpins = 4096; // the first of them without giving the core away
@@ -114,5 +113,4 @@ void WorkTeam::work(int thread) {
   }
 }
 
-} // namespace detail
 } // namespace ql
