@@ -150,9 +150,18 @@ void addChordGroups(const std::vector<ChordKey>& chords, int numFaces, Groups& g
   }
 }
 
-// The pairs of candidates that share a group, sorted and unique. Each candidate a lists the later members of its
-// groups once (a stamp per candidate), so no pair is listed twice and only a's own partners are sorted.
-std::vector<std::pair<int, int>> pairsOfGroups(const Groups& groups, int numCandidates) {
+// Whether two candidates have a port in common (hand-made candidates may have none: port -1).
+bool sharePort(const Candidate& a, const Candidate& b) {
+  for (int p : {a.port0, a.port1})
+    if (p >= 0 && (p == b.port0 || p == b.port1)) return true;
+  return false;
+}
+
+// The pairs of candidates that share a group and no port, sorted and unique. Each candidate a lists the later
+// members of its groups once (a stamp per candidate), so no pair is listed twice and only a's own partners are
+// sorted.
+std::vector<std::pair<int, int>> pairsOfGroups(const Groups& groups, const std::vector<Candidate>& candidates) {
+  const int numCandidates = int(candidates.size());
   const std::vector<int32_t> kept = groups.distinct();
   // Per candidate: (index of the member after it, end of its group), over the distinct groups.
   std::vector<int32_t> start(size_t(numCandidates) + 1, 0);
@@ -161,7 +170,7 @@ std::vector<std::pair<int, int>> pairsOfGroups(const Groups& groups, int numCand
       ++start[size_t(groups.members[k]) + 1];
   for (int c = 0; c < numCandidates; ++c)
     start[c + 1] += start[c];
-  std::vector<std::pair<int32_t, int32_t>> later(size_t(start[numCandidates]));
+  std::vector<std::pair<int32_t, int32_t>> later(static_cast<size_t>(start[size_t(numCandidates)]));
   std::vector<int32_t> fill(start.begin(), start.end() - 1);
   for (int32_t g : kept)
     for (int32_t k = groups.start[g]; k < groups.start[g + 1]; ++k)
@@ -175,7 +184,7 @@ std::vector<std::pair<int, int>> pairsOfGroups(const Groups& groups, int numCand
         const int32_t b = groups.members[k];
         if (stamp[b] == a) continue;
         stamp[b] = a;
-        out.emplace_back(a, b);
+        if (!sharePort(candidates[size_t(a)], candidates[size_t(b)])) out.emplace_back(a, b);
       }
     std::sort(out.begin() + first, out.end());
   }
@@ -233,7 +242,7 @@ std::vector<std::pair<int, int>> findOverlapPairs(const QuadTopology& topo, cons
   std::vector<std::pair<int32_t, int32_t>>().swap(edges);
   addChordGroups(chords, topo.numFaces, groups);
   std::vector<ChordKey>().swap(chords);
-  return pairsOfGroups(groups, n);
+  return pairsOfGroups(groups, candidates.candidates);
 }
 
 } // namespace ql

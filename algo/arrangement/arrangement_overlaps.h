@@ -15,7 +15,9 @@ int compareFacePoint(const FacePoint& a, const FacePoint& b);
 // True when the chords a0-b0 and a1-b1 of one face are the same chord (in either direction).
 bool sameChord(const FacePoint& a0, const FacePoint& b0, const FacePoint& a1, const FacePoint& b1);
 
-// All pairs of candidates whose polylines share a piece of positive length (cut 1), each pair (a < b) once.
+// All pairs of candidates whose polylines share a piece of positive length (cut 1) and that have no port in common,
+// each pair (a < b) once. Two candidates at one port always share its edge, and the matching already keeps them
+// apart, so they are left out: on meshes with long regular strips they are nearly all of the overlapping pairs.
 std::vector<std::pair<int, int>> findOverlapPairs(const QuadTopology& topo, const CandidateSet& candidates);
 
 } // namespace ql

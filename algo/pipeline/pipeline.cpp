@@ -61,11 +61,6 @@ LayoutProblem LayoutPipeline::problem(int64_t alphaMilli) const {
 
 namespace {
 
-bool sharePort(const Candidate& a, const Candidate& b) {
-  return a.port0 == b.port0 || (b.port1 >= 0 && a.port0 == b.port1) || (a.port1 >= 0 && a.port1 == b.port0) ||
-         (a.port1 >= 0 && a.port1 == b.port1);
-}
-
 // The solver's selections with the boundary gadget's edges dropped (open meshes).
 void dropGadgetEdges(const BoundaryPorts& bp, SolverResult& r) {
   if (!bp.active()) return;
@@ -174,13 +169,9 @@ LayoutSolution LayoutPipeline::solve(int64_t alphaMilli, const SolverOptions& op
   LayoutSolution sol;
   sol.alphaMilli = alphaMilli;
   SolverOptions options = optionsIn;
-  // Overlap pairs as cuts (7.1, cut 1); pairs sharing a port are already excluded by the matching itself.
-  for (const auto& pr : overlaps_) {
-    const Candidate& a = candidates_.candidates[pr.first];
-    const Candidate& b = candidates_.candidates[pr.second];
-    if (sharePort(a, b)) continue;
-    options.initialCuts.push_back(SelectionCut{{pr.first, pr.second}, {}});
-  }
+  // Overlap pairs as cuts (7.1, cut 1); findOverlapPairs leaves out the pairs that share a port, which the
+  // matching itself keeps apart.
+  for (const auto& pr : overlaps_) options.initialCuts.push_back(SelectionCut{{pr.first, pr.second}, {}});
   const bool userIncumbent = !options.incumbent.empty();
   if (!userIncumbent) {
     // The base complex is a valid incumbent unless the user's fixings exclude it.

@@ -166,10 +166,7 @@ SolverResult solveWithoutHeld(const LayoutProblem& problem, const SelectionOracl
   checkCandidateIds(options.forceIn, n, "forceIn");
   checkCandidateIds(options.forceOut, n, "forceOut");
   checkCandidateIds(options.incumbent, n, "incumbent");
-  for (size_t k = 0; k < options.initialCuts.size(); ++k) {
-    checkCandidateIds(options.initialCuts[k].S, n, "initial cut " + std::to_string(k));
-    checkCandidateIds(options.initialCuts[k].C, n, "initial cut " + std::to_string(k));
-  }
+  checkCutIds(options.initialCuts, n, "initial cut");
   const PhaseProblem pp(problem, held, options.forceIn);
   SolverOptions o = options;
   o.forceIn = pp.toPhase(options.forceIn, false);

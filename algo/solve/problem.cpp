@@ -27,4 +27,16 @@ void checkCandidateIds(const std::vector<int>& ids, int n, const std::string& wh
       throw InputError(what + ": candidate " + std::to_string(id) + " out of range [0, " + std::to_string(n) + ")");
 }
 
+void checkCutIds(const std::vector<SelectionCut>& cuts, int n, const std::string& what) {
+  auto inRange = [n](const std::vector<int>& ids) {
+    return std::all_of(ids.begin(), ids.end(), [n](int id) { return id >= 0 && id < n; });
+  };
+  for (size_t k = 0; k < cuts.size(); ++k)
+    if (!inRange(cuts[k].S) || !inRange(cuts[k].C)) {
+      // The message is built only for the cut at fault.
+      checkCandidateIds(cuts[k].S, n, what + " " + std::to_string(k));
+      checkCandidateIds(cuts[k].C, n, what + " " + std::to_string(k));
+    }
+}
+
 } // namespace ql

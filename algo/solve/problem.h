@@ -29,4 +29,7 @@ bool isPerfect(const LayoutProblem& problem, const std::vector<int>& selection);
 // Throws InputError, naming `what`, when `ids` names a candidate outside [0, n).
 void checkCandidateIds(const std::vector<int>& ids, int n, const std::string& what);
 
+// Throws InputError, naming "`what` k", when cut k of `cuts` names a candidate outside [0, n).
+void checkCutIds(const std::vector<SelectionCut>& cuts, int n, const std::string& what);
+
 } // namespace ql

@@ -126,11 +126,17 @@ SolverResult solveByComponents(const ComponentBlocks& blocks, const SolverOption
   }
 
   SolverResult out;
-  std::set<std::pair<std::vector<int>, std::vector<int>>> pooled;
-  auto addCuts = [&](const std::vector<SelectionCut>& cuts) {
-    for (const SelectionCut& cut : cuts)
-      if (pooled.insert({cut.S, cut.C}).second) {
+  CutIndex pooled; // finds a cut in out.cutPool
+  // Adds the cuts not pooled yet; `known` (optional) is a list of pooled cuts that `cuts` usually starts with (the
+  // cuts a component's solve was given), so that those are passed over without a look-up.
+  auto addCuts = [&](const std::vector<SelectionCut>& cuts, const std::vector<SelectionCut>* known = nullptr) {
+    size_t first = 0;
+    if (known)
+      while (first < cuts.size() && first < known->size() && cuts[first] == (*known)[first]) ++first;
+    for (size_t i = first; i < cuts.size(); ++i)
+      if (const SelectionCut& cut = cuts[i]; pooled.find(cut, out.cutPool) < 0) {
         out.cutPool.push_back(cut);
+        pooled.insert(int(out.cutPool.size()) - 1, out.cutPool);
         const int k = cutComponent(cut);
         if (k >= 0) cutsOf[k].push_back(cut);
       }
@@ -150,7 +156,9 @@ SolverResult solveByComponents(const ComponentBlocks& blocks, const SolverOption
     for (int j = 0; j < n; ++j)
       if (j != k) o.forceIn.insert(o.forceIn.end(), comp[j].part.begin(), comp[j].part.end());
     o.forceOut = userOut[k];
-    o.initialCuts = cutsOf[k];
+    // The component's cuts move into the options and back after the solve (they may number millions).
+    o.initialCuts = CutList(std::move(cutsOf[k]));
+    cutsOf[k].clear();
     std::vector<const std::vector<int>*> parts(n);
     for (int j = 0; j < n; ++j)
       parts[j] = &comp[j].part;
@@ -176,7 +184,8 @@ SolverResult solveByComponents(const ComponentBlocks& blocks, const SolverOption
     if (nodesLeft >= 0) nodesLeft = std::max<int64_t>(0, nodesLeft - r.nodes);
     for (SolverStep& s : r.steps)
       out.steps.push_back(std::move(s));
-    addCuts(r.cutPool);
+    cutsOf[k] = o.initialCuts.take();
+    addCuts(r.cutPool, &cutsOf[k]); // appends to cutsOf[k] only after reading its start
 
     ComponentState& c = comp[k];
     c.solved = true;

@@ -45,10 +45,7 @@ void validateInput(const LayoutProblem& problem, const SolverOptions& options) {
     throw InputError("memoryLimitMB: " + std::to_string(options.memoryLimitMB) + " is not -1 (none) or in [0, 2^40]");
   checkCandidateIds(options.forceIn, n, "forceIn");
   checkCandidateIds(options.forceOut, n, "forceOut");
-  for (size_t k = 0; k < options.initialCuts.size(); ++k) {
-    checkCandidateIds(options.initialCuts[k].S, n, "initial cut " + std::to_string(k));
-    checkCandidateIds(options.initialCuts[k].C, n, "initial cut " + std::to_string(k));
-  }
+  checkCutIds(options.initialCuts, n, "initial cut");
   checkCandidateIds(options.incumbent, n, "incumbent");
   if (!options.incumbent.empty() && !isPerfect(problem, options.incumbent))
     throw InputError("incumbent: not a perfect matching of the " + std::to_string(problem.numPorts) + " ports");
@@ -93,10 +90,8 @@ bool respectsFixings(const std::vector<int>& selection, const SolverOptions& opt
 
 int CutPool::add(SelectionCut cut) {
   if (!normalizeCut(cut)) return -1;
-  auto key = std::make_pair(cut.S, cut.C);
-  if (index_.count(key)) return -1;
+  if (index_.find(cut, cuts_) >= 0) return -1;
   const int k = int(cuts_.size());
-  index_.emplace(std::move(key), k);
   if (cut.S.empty())
     emptyS_.push_back(k);
   else
@@ -105,6 +100,7 @@ int CutPool::add(SelectionCut cut) {
   for (int id : cut.C) inC_[id].push_back(k);
   if (cut.S.size() + cut.C.size() <= 1) tiny_.push_back(k);
   cuts_.push_back(std::move(cut));
+  index_.insert(k, cuts_);
   return k;
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "algo/solve/cut_list.h"
 #include "algo/solve/problem.h"
 
 namespace ql {
@@ -47,7 +48,7 @@ struct SolverOptions {
   int maxTies = 16;                // equal-optimal layouts to collect, the optimum included (>= 1)
   std::vector<int> forceIn;        // candidates fixed into the layout (root F1)
   std::vector<int> forceOut;       // candidates fixed out of the layout (root F0)
-  std::vector<SelectionCut> initialCuts; // cuts known before solving (overlap pairs)
+  CutList initialCuts;             // cuts known before solving (overlap pairs); copies share them
   bool useDefectCuts = true;       // glpk mode: add the oracle's cuts (true) or only Eqn. 4 no-goods (false)
   std::vector<int> incumbent;      // a valid selection known up front (the base complex), may be empty
   int64_t improveEvery = 256;      // bnb: popped nodes between two slices of the searches that improve the

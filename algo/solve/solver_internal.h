@@ -2,11 +2,11 @@
 #pragma once
 #include <chrono>
 #include <cstdint>
-#include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "algo/solve/cut_index.h"
 #include "algo/solve/solver.h"
 
 namespace ql {
@@ -47,7 +47,7 @@ public:
 
 private:
   std::vector<SelectionCut> cuts_;
-  std::map<std::pair<std::vector<int>, std::vector<int>>, int> index_;
+  CutIndex index_; // finds a cut in cuts_
   struct Probe {
     int second; // the cut's second smallest S member (-1: none), looked at before the cut itself
     int cut;

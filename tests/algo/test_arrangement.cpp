@@ -423,9 +423,15 @@ TEST(Arrangement, PolylinesSharingEdgesOverlap) {
   EXPECT_EQ(lc.defects[0].kind, LayoutDefect::Overlap);
   EXPECT_EQ(lc.defects[0].cut.S, (std::vector<int>{P, Q}));
   EXPECT_TRUE(lc.defects[0].cut.C.empty());
-  EXPECT_EQ(findOverlapPairs(box.topo, set), (std::vector<std::pair<int, int>>{{P, Q}}));
+  // P and Q end at one port: the matching keeps them apart, so they are no overlap pair.
+  ASSERT_EQ(set.candidates[P].port1, set.candidates[Q].port1);
+  EXPECT_TRUE(findOverlapPairs(box.topo, set).empty());
   EXPECT_EQ(lc.arcs.size(), 2u); // for display: the whole polylines
   EXPECT_TRUE(lc.patches.empty());
+  // R runs along x = 1 from y = 2 to y = 4 too, and has no port in common with either.
+  int R = addCandidate(set, box, {L(6, 6, 1), L(5, 6, 1), L(1, 4, 1), L(1, 2, 1), L(6, 1, 1), L(6, 0, 1)});
+  EXPECT_FALSE(checkLayout(box.mesh, box.topo, set, {P, R}).valid);
+  EXPECT_EQ(findOverlapPairs(box.topo, set), (std::vector<std::pair<int, int>>{{P, R}, {Q, R}}));
 }
 
 TEST(Arrangement, PolylineCrossingItselfMakesOneNodeAndALoopArc) {

@@ -1,0 +1,63 @@
+#include "algo/solve/cut_index.h"
+
+#include "algo/core/error.h"
+
+namespace ql {
+
+namespace {
+
+// splitmix64's finalizer: every input bit reaches every output bit.
+uint64_t scramble(uint64_t x) {
+  x ^= x >> 30;
+  x *= 0xbf58476d1ce4e5b9ull;
+  x ^= x >> 27;
+  x *= 0x94d049bb133111ebull;
+  x ^= x >> 31;
+  return x;
+}
+
+uint64_t mix(uint64_t h, uint64_t x) { return scramble(h ^ (x + 0x9e3779b97f4a7c15ull)); }
+
+} // namespace
+
+uint32_t CutIndex::hashOf(const SelectionCut& cut) {
+  uint64_t h = mix(0, cut.S.size());
+  for (int id : cut.S) h = mix(h, uint64_t(uint32_t(id)));
+  h = mix(h, cut.C.size() + 0x100000000ull);
+  for (int id : cut.C) h = mix(h, uint64_t(uint32_t(id)));
+  return uint32_t(h >> 32);
+}
+
+int CutIndex::find(const SelectionCut& cut, const std::vector<SelectionCut>& cuts) const {
+  if (slots_.empty()) return -1;
+  const uint32_t h = hashOf(cut);
+  const size_t mask = slots_.size() - 1;
+  for (size_t i = h & mask;; i = (i + 1) & mask) {
+    const uint64_t slot = slots_[i];
+    if (slot == 0) return -1;
+    const int k = int(uint32_t(slot)) - 1;
+    if (uint32_t(slot >> 32) == h && cuts[size_t(k)] == cut) return k;
+  }
+}
+
+void CutIndex::place(uint64_t slot) {
+  const size_t mask = slots_.size() - 1;
+  size_t i = size_t(slot >> 32) & mask;
+  while (slots_[i] != 0) i = (i + 1) & mask;
+  slots_[i] = slot;
+}
+
+void CutIndex::insert(int k, const std::vector<SelectionCut>& cuts) {
+  QL_ASSERT(k == size_ && size_t(k) < cuts.size(), "cut index: cut " + std::to_string(k) + " is not the next one");
+  ++size_;
+  if (2 * size_t(size_) > slots_.size()) {
+    std::vector<uint64_t> old;
+    old.swap(slots_);
+    slots_.assign(old.empty() ? 64 : 2 * old.size(), 0);
+    for (uint64_t slot : old)
+      if (slot != 0) place(slot);
+  }
+  place(uint64_t(hashOf(cuts[size_t(k)])) << 32 | uint64_t(uint32_t(k + 1)));
+}
+
+} // namespace ql
