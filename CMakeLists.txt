@@ -99,7 +99,8 @@ if(QUADLAYOUT_BUILD_TESTS)
     add_executable(test_tsan ${CMAKE_SOURCE_DIR}/tests/algo/test_parallel_bnb.cpp
                              ${CMAKE_SOURCE_DIR}/tests/algo/test_warm_start.cpp
                              ${CMAKE_SOURCE_DIR}/tests/algo/test_work_team.cpp
-                             ${CMAKE_SOURCE_DIR}/tests/algo/test_zigzag_threads.cpp)
+                             ${CMAKE_SOURCE_DIR}/tests/algo/test_zigzag_threads.cpp
+                             ${CMAKE_SOURCE_DIR}/tests/algo/test_overlap_threads.cpp)
     target_link_libraries(test_tsan PRIVATE quadlayout_pipeline GTest::gtest GTest::gtest_main)
     target_compile_definitions(test_tsan PRIVATE QL_MESH_DIR="${QUADLAYOUT_MESH_DIR}")
     gtest_discover_tests(test_tsan PROPERTIES LABELS tsan DISCOVERY_TIMEOUT 60)

@@ -6,6 +6,7 @@
 
 #include "algo/arrangement/arrangement.h"
 #include "algo/core/error.h"
+#include "algo/core/work_team.h"
 
 namespace ql {
 
@@ -104,6 +105,12 @@ struct Groups {
     else
       members.resize(begin);
   }
+  // Appends the groups of `other`.
+  void append(const Groups& other) {
+    const int32_t base = int32_t(members.size());
+    members.insert(members.end(), other.members.begin(), other.members.end());
+    for (size_t g = 1; g < other.start.size(); ++g) start.push_back(base + other.start[g]);
+  }
   // The groups in a canonical order with the repeated ones left out.
   std::vector<int32_t> distinct() const {
     auto less = [&](int32_t a, int32_t b) {
@@ -132,11 +139,11 @@ void addEdgeGroups(const std::vector<std::pair<int32_t, int32_t>>& edges, int nu
                        [&](int32_t i) { return edges[size_t(i)].second; });
 }
 
-// Face pieces: bucketed by face, then sorted by key inside each (small) face bucket; equal keys share the chord.
-void addChordGroups(const std::vector<ChordKey>& chords, int numFaces, Groups& groups) {
-  Buckets b = bucketByKey(chords.size(), numFaces, [&](size_t i) { return chords[i].face; });
+// Face pieces of faces [firstFace, lastFace): bucketed by face (`b`), then sorted by key inside each (small) face
+// bucket; equal keys share the chord.
+void addChordGroups(const std::vector<ChordKey>& chords, Buckets& b, int firstFace, int lastFace, Groups& groups) {
   auto key = [&](int32_t i) -> const ChordKey& { return chords[size_t(i)]; };
-  for (int f = 0; f < numFaces; ++f) {
+  for (int f = firstFace; f < lastFace; ++f) {
     if (b.start[f + 1] - b.start[f] < 2) continue;
     const auto first = b.order.begin() + b.start[f], last = b.order.begin() + b.start[f + 1];
     std::sort(first, last, [&](int32_t x, int32_t y) { return chordKeyLess(key(x), key(y)); });
@@ -193,54 +200,74 @@ std::vector<std::pair<int, int>> pairsOfGroups(const Groups& groups, const std::
 
 } // namespace
 
-std::vector<std::pair<int, int>> findOverlapPairs(const QuadTopology& topo, const CandidateSet& candidates) {
+std::vector<std::pair<int, int>> findOverlapPairs(const QuadTopology& topo, const CandidateSet& candidates,
+                                                  int threads) {
   const int n = int(candidates.candidates.size());
-  // Every piece, generated one candidate at a time, kept as a compact exact key (arrays sized exactly up front).
-  PieceCounts total;
+  // Every piece, kept as a compact exact key in arrays sized exactly up front: candidate id's pieces go to
+  // edges[edgeStart[id] ..) and chords[faceStart[id] ..), so that the candidates can be taken in chunks on several
+  // threads and the arrays still hold the pieces in candidate order.
+  std::vector<int64_t> edgeStart(size_t(n) + 1, 0), faceStart(size_t(n) + 1, 0);
   int64_t longest = 0;
-  for (const Candidate& c : candidates.candidates) {
-    const PieceCounts k = candidatePieceCounts(c);
-    total.face += k.face;
-    total.edge += k.edge;
+  for (int id = 0; id < n; ++id) {
+    const PieceCounts k = candidatePieceCounts(candidates.candidates[id]);
+    edgeStart[size_t(id) + 1] = edgeStart[size_t(id)] + k.edge;
+    faceStart[size_t(id) + 1] = faceStart[size_t(id)] + k.face;
     longest = std::max(longest, k.face + k.edge);
   }
-  std::vector<std::pair<int32_t, int32_t>> edges; // (edge, candidate)
-  std::vector<ChordKey> chords;
-  edges.reserve(size_t(total.edge));
-  chords.reserve(size_t(total.face));
-  // The piece buffer too: growing it would touch about twice the memory (page faults dominate a first call).
-  std::vector<PolylinePiece> pieces;
-  pieces.reserve(size_t(longest));
-  for (int id = 0; id < n; ++id) {
-    candidatePieces(topo, candidates.candidates[id], pieces);
-    for (size_t i = 0; i < pieces.size(); ++i) {
-      const PolylinePiece& p = pieces[i];
-      // Explicit pieces are not checked elsewhere before the buckets index by their edge or face.
-      if (p.isEdge() ? p.halfedge >= topo.numHalfedges : (p.face < 0 || p.face >= topo.numFaces))
-        throw InputError("candidate " + std::to_string(id) + " piece " + std::to_string(i) + ": " +
-                         (p.isEdge() ? "halfedge " + std::to_string(p.halfedge) : "face " + std::to_string(p.face)) +
-                         " does not exist");
-      if (p.isEdge()) {
-        edges.emplace_back(p.halfedge / 2, id);
-        continue;
+  std::vector<std::pair<int32_t, int32_t>> edges(size_t(edgeStart.back())); // (edge, candidate)
+  std::vector<ChordKey> chords(size_t(faceStart.back()));
+  WorkTeam team(std::max(1, std::min(threads, std::max(n, 1))));
+  const int chunks = team.size() == 1 ? 1 : 8 * team.size();
+  // One piece buffer per thread, reserved to the longest polyline: growing it would touch about twice the memory
+  // (page faults dominate a first call).
+  std::vector<std::vector<PolylinePiece>> buffers(size_t(team.size()));
+  team.run(chunks, [&](int chunk, int thread) {
+    std::vector<PolylinePiece>& pieces = buffers[size_t(thread)];
+    if (pieces.capacity() < size_t(longest)) pieces.reserve(size_t(longest));
+    for (int id = int(int64_t(n) * chunk / chunks); id < int(int64_t(n) * (chunk + 1) / chunks); ++id) {
+      candidatePieces(topo, candidates.candidates[id], pieces);
+      int64_t e = edgeStart[size_t(id)], f = faceStart[size_t(id)];
+      for (size_t i = 0; i < pieces.size(); ++i) {
+        const PolylinePiece& p = pieces[i];
+        // Explicit pieces are not checked elsewhere before the buckets index by their edge or face.
+        if (p.isEdge() ? p.halfedge >= topo.numHalfedges : (p.face < 0 || p.face >= topo.numFaces))
+          throw InputError("candidate " + std::to_string(id) + " piece " + std::to_string(i) + ": " +
+                           (p.isEdge() ? "halfedge " + std::to_string(p.halfedge)
+                                       : "face " + std::to_string(p.face)) +
+                           " does not exist");
+        QL_ASSERT(p.isEdge() ? e < edgeStart[size_t(id) + 1] : f < faceStart[size_t(id) + 1],
+                  "candidate " + std::to_string(id) + " has more pieces than candidatePieceCounts says");
+        if (p.isEdge()) {
+          edges[size_t(e++)] = {p.halfedge / 2, id};
+          continue;
+        }
+        const uint64_t a = packBoundaryPoint(p.a, id, i), b = packBoundaryPoint(p.b, id, i);
+        ChordKey& k = chords[size_t(f++)];
+        k.face = p.face;
+        k.candidate = id;
+        k.lo = std::min(a, b);
+        k.hi = std::max(a, b);
       }
-      const uint64_t a = packBoundaryPoint(p.a, id, i), b = packBoundaryPoint(p.b, id, i);
-      ChordKey k;
-      k.face = p.face;
-      k.candidate = id;
-      k.lo = std::min(a, b);
-      k.hi = std::max(a, b);
-      chords.push_back(k);
+      QL_ASSERT(e == edgeStart[size_t(id) + 1] && f == faceStart[size_t(id) + 1],
+                "candidate " + std::to_string(id) + " has fewer pieces than candidatePieceCounts says");
     }
-  }
+  });
+  std::vector<std::vector<PolylinePiece>>().swap(buffers);
   // Candidates sharing a piece form a group; two polylines that run together share the same group along many
   // pieces, so groups are de-duplicated before their pairs are listed.
-  // Pieces are generated in candidate order, so bucketing them by edge or face keeps each bucket's candidates
-  // ascending.
+  // The pieces are in candidate order, so bucketing them by edge or face keeps each bucket's candidates ascending.
   Groups groups;
   addEdgeGroups(edges, topo.numEdges, groups);
   std::vector<std::pair<int32_t, int32_t>>().swap(edges);
-  addChordGroups(chords, topo.numFaces, groups);
+  // The faces in chunks on the threads, each chunk's groups apart, joined in face order.
+  Buckets b = bucketByKey(chords.size(), topo.numFaces, [&](size_t i) { return chords[i].face; });
+  std::vector<Groups> ofChunk(static_cast<size_t>(chunks));
+  team.run(chunks, [&](int chunk, int) {
+    addChordGroups(chords, b, int(int64_t(topo.numFaces) * chunk / chunks),
+                   int(int64_t(topo.numFaces) * (chunk + 1) / chunks), ofChunk[size_t(chunk)]);
+  });
+  for (const Groups& g : ofChunk) groups.append(g);
+  std::vector<Groups>().swap(ofChunk);
   std::vector<ChordKey>().swap(chords);
   return pairsOfGroups(groups, candidates.candidates);
 }

@@ -18,6 +18,9 @@ bool sameChord(const FacePoint& a0, const FacePoint& b0, const FacePoint& a1, co
 // All pairs of candidates whose polylines share a piece of positive length (cut 1) and that have no port in common,
 // each pair (a < b) once. Two candidates at one port always share its edge, and the matching already keeps them
 // apart, so they are left out: on meshes with long regular strips they are nearly all of the overlapping pairs.
-std::vector<std::pair<int, int>> findOverlapPairs(const QuadTopology& topo, const CandidateSet& candidates);
+// The candidates' pieces are generated and the faces' pieces compared on `threads` threads; the pairs do not depend
+// on it.
+std::vector<std::pair<int, int>> findOverlapPairs(const QuadTopology& topo, const CandidateSet& candidates,
+                                                  int threads = 1);
 
 } // namespace ql

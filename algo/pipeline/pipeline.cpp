@@ -35,7 +35,7 @@ LayoutPipeline::LayoutPipeline(std::shared_ptr<const Mesh> mesh, const Candidate
   if (options.length == LengthMode::Geometric) measureGeometricLengths(*mesh_, topo_, candidates_);
   timings_.sta = msSince(t0);
   t0 = std::chrono::steady_clock::now();
-  overlaps_ = findOverlapPairs(topo_, candidates_);
+  overlaps_ = findOverlapPairs(topo_, candidates_, options.threads);
   timings_.overlaps = msSince(t0);
   // The Y = 0 candidates are exactly the initial separatrices.
   for (const Candidate& c : candidates_.candidates)

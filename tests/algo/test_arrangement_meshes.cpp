@@ -2,6 +2,7 @@
 // complexes, cuts of matching selections, explicit pieces, and concurrent checks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <map>
@@ -16,6 +17,7 @@
 #include "algo/mesh/mesh_io.h"
 #include "algo/mesh/quad_topology.h"
 #include "algo/solve/matching.h"
+#include "family_helpers.h"
 #include "test_helpers.h"
 
 using namespace ql;
@@ -278,3 +280,38 @@ TEST(ArrangementMeshes, ConcurrentChecksAgreeWithSerialOnes) {
 }
 
 } // namespace
+
+// The overlap pairs are exactly the pairs of candidates without a common port whose arrangement reports an overlap.
+TEST(ArrangementMeshes, OverlapPairsAreThePairsThatOverlapWithoutACommonPort) {
+  int listed = 0, checked = 0;
+  for (const auto& [name, mesh] : qltest::closedTestMeshes()) {
+    SCOPED_TRACE(name);
+    const QuadTopology t = buildQuadTopology(mesh);
+    CandidateOptions o;
+    o.family = CandidateFamily::Zigzag;
+    const CandidateSet set = findCandidates(t, o);
+    const int n = int(set.candidates.size());
+    if (n > 400) continue; // every pair is built: small meshes only
+    const std::vector<std::pair<int, int>> pairs = findOverlapPairs(t, set, 2);
+    const ArrangementOptions defectsOnly{false, false, true};
+    for (int a = 0; a < n; ++a)
+      for (int b = a + 1; b < n; ++b) {
+        const bool isListed = std::binary_search(pairs.begin(), pairs.end(), std::make_pair(a, b));
+        const Candidate &ca = set.candidates[a], &cb = set.candidates[b];
+        if (ca.port0 == cb.port0 || ca.port0 == cb.port1 ||
+            (ca.port1 >= 0 && (ca.port1 == cb.port0 || ca.port1 == cb.port1))) {
+          EXPECT_FALSE(isListed) << a << ", " << b;
+          continue;
+        }
+        const LayoutCheck c = checkLayout(mesh, t, set, {a, b}, defectsOnly);
+        const bool overlap = std::any_of(c.defects.begin(), c.defects.end(), [&](const LayoutDefect& d) {
+          return d.kind == LayoutDefect::Overlap && d.cut.S == std::vector<int>{a, b};
+        });
+        EXPECT_EQ(isListed, overlap) << a << ", " << b;
+        listed += isListed;
+        ++checked;
+      }
+  }
+  EXPECT_GT(listed, 0);
+  EXPECT_GT(checked, 1000);
+}
