@@ -1,7 +1,9 @@
 // bench_stages: milliseconds per stage (topology, initial separatrices, STA sweep) on the real meshes and on a
 // generated cube of about one million quads, with the peak heap of the stages relative to the mesh itself;
 // "stages/MESH" sweeps the paper's candidates, "extended/MESH" the extended family (--candidates extended),
-// "zigzag/MESH" the zig-zag family on one thread and "zigzag_cores/MESH" on every core (the tool's default).
+// "zigzag/MESH" the zig-zag family on one thread and "zigzag_cores/MESH" on every core (the tool's default);
+// "overlaps/MESH" and "overlaps_cores/MESH" list the overlap pairs of the paper's candidates on one thread and on
+// every core.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -12,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "algo/arrangement/arrangement_overlaps.h"
 #include "algo/candidates/candidates.h"
 #include "algo/candidates/separatrices.h"
 #include "algo/mesh/generators.h"
@@ -78,6 +81,25 @@ void benchStages(benchmark::State& state, const MeshCase* c, ql::CandidateFamily
   state.counters["peak_over_mesh"] = double(c->meshBytes + peakExtra) / double(std::max(1LL, c->meshBytes));
 }
 
+// The overlap pairs of the paper's candidates (findOverlapPairs, the pipeline's stage after the sweep) on `threads`
+// threads.
+void benchOverlaps(benchmark::State& state, const MeshCase* c, int threads) {
+  const ql::QuadTopology t = ql::buildQuadTopology(*c->mesh);
+  const ql::CandidateSet cs = ql::findCandidates(t, {});
+  size_t pairs = 0;
+  long long peakExtra = 0;
+  for (auto _ : state) {
+    long long base = qlbench::bytesInUse.load();
+    qlbench::resetPeak();
+    pairs = ql::findOverlapPairs(t, cs, threads).size();
+    peakExtra = std::max(peakExtra, qlbench::peakBytes.load() - base);
+  }
+  state.counters["candidates"] = double(cs.candidates.size());
+  state.counters["pairs"] = double(pairs);
+  state.counters["threads"] = double(threads);
+  state.counters["peak_MB"] = double(peakExtra) / 1e6;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -109,6 +131,11 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("zigzag_cores/" + c.name).c_str(), benchStages, &c, ql::CandidateFamily::Zigzag,
                                  cores)
         ->Unit(benchmark::kMillisecond);
+  for (const MeshCase& c : cases())
+    for (int threads : {1, cores})
+      benchmark::RegisterBenchmark(("overlaps" + std::string(threads == 1 ? "" : "_cores") + "/" + c.name).c_str(),
+                                   benchOverlaps, &c, threads)
+          ->Unit(benchmark::kMillisecond);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

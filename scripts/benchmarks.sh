@@ -4,7 +4,7 @@
 # take tens of minutes, so run them on an otherwise idle machine.
 #
 # usage: scripts/benchmarks.sh [--build DIR] [--meshes DIR] [--only REGEX] [PART...]
-#   PART: stages, solver, threads, closed, extended, zigzag, checks, open, components, lengths (default: all of
+#   PART: stages, solver, threads, closed, extended, zigzag, checks, overlaps, open, components, lengths (default: all of
 #         them, in that order)
 #   --build DIR   a Release build folder with quadlayout, bench_stages and bench_solver (default build/)
 #   --meshes DIR  the real meshes (default ../shared/meshes, relative to the project root)
@@ -23,11 +23,11 @@ while [ $# -gt 0 ]; do
   --meshes) meshes="$2"; shift 2 ;;
   --only) only="$2"; shift 2 ;;
   -h | --help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-  stages | solver | threads | closed | extended | zigzag | checks | open | components | lengths) parts+=("$1"); shift ;;
+  stages | solver | threads | closed | extended | zigzag | checks | overlaps | open | components | lengths) parts+=("$1"); shift ;;
   *) echo "benchmarks.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
   esac
 done
-[ ${#parts[@]} -gt 0 ] || parts=(stages solver threads closed extended zigzag checks open components lengths)
+[ ${#parts[@]} -gt 0 ] || parts=(stages solver threads closed extended zigzag checks overlaps open components lengths)
 [ -d "$meshes" ] || { echo "benchmarks.sh: no meshes folder '$meshes'" >&2; exit 2; }
 meshes="$(cd "$meshes" && pwd)"
 for exe in quadlayout bench_stages bench_solver; do
@@ -102,6 +102,10 @@ csv_table() {
     }
     kind == "check" {
       printf "| %s | %d | %.3f |\n", name($1), $col["crossings"], $col["real_time"]
+    }
+    kind == "overlaps" {
+      printf "| %s | %d | %d | %d | %.1f | %.1f |\n", name($1), $col["threads"], $col["candidates"], $col["pairs"],
+             $col["real_time"], $col["peak_MB"]
     }
     kind == "threads" {
       s = unq($1); sub(/\/iterations:1$/, "", s); t = s; sub(/^.*\//, "", t); sub(/\/[0-9]+$/, "", s)
@@ -241,6 +245,20 @@ part_checks() {
   echo "|:---|---:|---:|"
   "$build/bench_solver" --benchmark_filter="$filter" --benchmark_min_time=0.5 --benchmark_format=csv 2>/dev/null |
     csv_table check
+  echo
+}
+
+part_overlaps() {
+  local filter
+  filter="^overlaps(_cores)?/.*($(bench_filter "$stages_filter"))"
+  echo "### Overlap pairs (bench_stages)"
+  echo
+  echo "\`./build/bench_stages --benchmark_filter='$filter' --benchmark_min_time=0.1\`"
+  echo
+  echo "| mesh | threads | candidates | pairs | ms | peak MB |"
+  echo "|:---|---:|---:|---:|---:|---:|"
+  "$build/bench_stages" --benchmark_filter="$filter" --benchmark_min_time=0.1 --benchmark_format=csv 2>/dev/null |
+    csv_table overlaps
   echo
 }
 
