@@ -6,6 +6,7 @@
 
 #include "algo/arrangement/arrangement.h"
 #include "algo/core/error.h"
+#include "algo/core/hash_mix.h"
 #include "algo/core/work_team.h"
 
 namespace ql {
@@ -50,17 +51,6 @@ uint64_t packBoundaryPoint(const FacePoint& p, int candidate, size_t piece) {
   if (u0) return code(3, p.v);
   bad("is not on the face boundary");
   return 0;
-}
-
-bool sameKey(const ChordKey& x, const ChordKey& y) {
-  return x.face == y.face && x.lo == y.lo && x.hi == y.hi;
-}
-
-bool chordKeyLess(const ChordKey& x, const ChordKey& y) {
-  if (x.face != y.face) return x.face < y.face;
-  if (x.lo != y.lo) return x.lo < y.lo;
-  if (x.hi != y.hi) return x.hi < y.hi;
-  return x.candidate < y.candidate;
 }
 
 // A stable counting sort of n items by an integer key in [0, numKeys), as item indices: bucket k is
@@ -139,20 +129,44 @@ void addEdgeGroups(const std::vector<std::pair<int32_t, int32_t>>& edges, int nu
                        [&](int32_t i) { return edges[size_t(i)].second; });
 }
 
-// Face pieces of faces [firstFace, lastFace): bucketed by face (`b`), then sorted by key inside each (small) face
-// bucket; equal keys share the chord.
-void addChordGroups(const std::vector<ChordKey>& chords, Buckets& b, int firstFace, int lastFace, Groups& groups) {
-  auto key = [&](int32_t i) -> const ChordKey& { return chords[size_t(i)]; };
+// Face pieces of faces [firstFace, lastFace), bucketed by face (`b`, each bucket in candidate order): the pieces of a
+// face with equal keys share the chord. They are found through a small hash table per face (a sort would compare
+// pieces scattered over all of `chords` many times each), and each group lists its candidates in bucket order.
+void addChordGroups(const std::vector<ChordKey>& chords, const Buckets& b, int firstFace, int lastFace,
+                    Groups& groups) {
+  std::vector<int32_t> slots;                        // group of a slot, or -1
+  std::vector<std::pair<uint64_t, uint64_t>> keyOf;  // per group: (lo, hi)
+  std::vector<int32_t> head, tail, next, members;    // per group its first and last piece; per piece the next one
   for (int f = firstFace; f < lastFace; ++f) {
-    if (b.start[f + 1] - b.start[f] < 2) continue;
-    const auto first = b.order.begin() + b.start[f], last = b.order.begin() + b.start[f + 1];
-    std::sort(first, last, [&](int32_t x, int32_t y) { return chordKeyLess(key(x), key(y)); });
-    for (auto i = first; i != last;) {
-      auto k = i + 1;
-      while (k != last && sameKey(key(*i), key(*k)))
-        ++k;
-      if (k - i >= 2) groups.addSorted(i, k, [&](int32_t x) { return key(x).candidate; });
-      i = k;
+    const int32_t begin = b.start[f], count = b.start[f + 1] - begin;
+    if (count < 2) continue;
+    size_t size = 4;
+    while (size < 2 * size_t(count)) size *= 2;
+    slots.assign(size, -1);
+    keyOf.clear();
+    head.clear();
+    tail.clear();
+    next.assign(size_t(count), -1);
+    for (int32_t j = 0; j < count; ++j) {
+      const ChordKey& k = chords[size_t(b.order[size_t(begin + j)])];
+      size_t s = size_t(mixHash(mixHash(0, k.lo), k.hi)) & (size - 1);
+      while (slots[s] >= 0 && keyOf[size_t(slots[s])] != std::make_pair(k.lo, k.hi)) s = (s + 1) & (size - 1);
+      if (slots[s] < 0) {
+        slots[s] = int32_t(keyOf.size());
+        keyOf.emplace_back(k.lo, k.hi);
+        head.push_back(j);
+        tail.push_back(j);
+      } else {
+        next[size_t(tail[size_t(slots[s])])] = j;
+        tail[size_t(slots[s])] = j;
+      }
+    }
+    for (size_t g = 0; g < head.size(); ++g) {
+      if (head[g] == tail[g]) continue;
+      members.clear();
+      for (int32_t j = head[g]; j >= 0; j = next[size_t(j)])
+        members.push_back(chords[size_t(b.order[size_t(begin + j)])].candidate);
+      groups.addSorted(members.begin(), members.end(), [](int32_t c) { return c; });
     }
   }
 }

@@ -1,30 +1,15 @@
 #include "algo/solve/cut_index.h"
 
 #include "algo/core/error.h"
+#include "algo/core/hash_mix.h"
 
 namespace ql {
 
-namespace {
-
-// splitmix64's finalizer: every input bit reaches every output bit.
-uint64_t scramble(uint64_t x) {
-  x ^= x >> 30;
-  x *= 0xbf58476d1ce4e5b9ull;
-  x ^= x >> 27;
-  x *= 0x94d049bb133111ebull;
-  x ^= x >> 31;
-  return x;
-}
-
-uint64_t mix(uint64_t h, uint64_t x) { return scramble(h ^ (x + 0x9e3779b97f4a7c15ull)); }
-
-} // namespace
-
 uint32_t CutIndex::hashOf(const SelectionCut& cut) {
-  uint64_t h = mix(0, cut.S.size());
-  for (int id : cut.S) h = mix(h, uint64_t(uint32_t(id)));
-  h = mix(h, cut.C.size() + 0x100000000ull);
-  for (int id : cut.C) h = mix(h, uint64_t(uint32_t(id)));
+  uint64_t h = mixHash(0, cut.S.size());
+  for (int id : cut.S) h = mixHash(h, uint64_t(uint32_t(id)));
+  h = mixHash(h, cut.C.size() + 0x100000000ull);
+  for (int id : cut.C) h = mixHash(h, uint64_t(uint32_t(id)));
   return uint32_t(h >> 32);
 }
 
