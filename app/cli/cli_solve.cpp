@@ -128,8 +128,8 @@ void printSolveHelp() {
       "  --memory-limit MB  bnb: stop when the open nodes hold MB megabytes, counted by size, and report\n"
       "                     the incumbent and the gap (default 4096; 0: none)\n"
       "  --ties K           collect up to K equal-optimal layouts, the optimum included (default 16)\n"
-      "  --threads N        threads of the zig-zag search and of bnb's open nodes, 1..1024 (default: every\n"
-      "                     core); the result and the report do not depend on N\n"
+      "  --threads N        threads of the zig-zag search, the overlap pairs and bnb's open nodes, 1..1024\n"
+      "                     (default: every core); the result and the report do not depend on N\n"
       "  --batch-nodes B    bnb: open nodes taken and evaluated together per step, 1..4096 (default 16); the\n"
       "                     search depends on B (1: one node at a time), never on --threads\n"
       "  --force-in I,J     candidate ids that must be in the layout (ids: see candidates.json)\n"
@@ -158,8 +158,8 @@ void printTableHelp() {
       "T is the time in seconds from the loaded mesh to the proven layout (0 with --no-timings).\n"
       "--jobs J solves J meshes at once (default 1); the rows stay in input order, and with --node-limit the table\n"
       "is the same for every J.\n"
-      "--threads N: threads of each mesh's zig-zag search and branch-and-bound, 1..1024 (default: the cores divided\n"
-      "by J, at least 1); the table does not depend on N. --batch-nodes B as for solve.\n");
+      "--threads N: threads of each mesh's zig-zag search, overlap pairs and branch-and-bound, 1..1024 (default:\n"
+      "the cores divided by J, at least 1); the table does not depend on N. --batch-nodes B as for solve.\n");
 }
 
 int runSolve(const std::vector<std::string>& args) {

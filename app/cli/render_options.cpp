@@ -57,8 +57,8 @@ void printRenderHelp() {
               "  --zigzag-paths K      zigzag: the zig-zag paths searched from each port (default 4)\n"
               "  --time-limit S        stop the solver after S seconds and show its best layout (default 60; 0: none)\n"
               "  --node-limit N        stop the solver after N nodes\n"
-              "  --threads N           threads of the zig-zag search and of the branch-and-bound, 1..1024 (default:\n"
-              "                        every core); the picture does not depend on N\n"
+              "  --threads N           threads of the zig-zag search, the overlap pairs and the branch-and-bound,\n"
+              "                        1..1024 (default: every core); the picture does not depend on N\n"
               "  --batch-nodes B       open nodes the branch-and-bound evaluates together (default 16)\n"
               "  --backend B           offscreen backend: osmesa or auto (default auto)\n"
               "Exit codes: 0 written, 1 the solver or the renderer failed, 2 bad arguments or input.\n");

@@ -478,7 +478,7 @@ StageView ViewerApp::wantedView() const {
 void ViewerApp::openMesh(const std::string& source) {
   pendingSource_ = source;
   CandidateOptions candidates = request_.candidates;
-  candidates.threads = solverThreads_; // the zig-zag search's threads (the candidates do not depend on them)
+  candidates.threads = solverThreads_; // the zig-zag search's and the overlap pairs' threads (neither depends on them)
   requestedGeneration_ = worker_->requestLoad(source, meshMaker(source), candidates);
   solvePending_ = false;
   requestRedraw();

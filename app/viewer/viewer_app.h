@@ -30,8 +30,8 @@ struct ViewerOptions {
   bool hidden = false;          // --hidden: do not show the window (smoke tests)
   bool geometricLengths = false; // --length geometric: measure L_ext and L_wid on the surface (the UI's checkbox)
   CandidateFamily candidates = kToolDefaultFamily; // --candidates (the UI's two candidate checkboxes)
-  int solverThreads = 1;        // --threads N: threads of the branch-and-bound and the zig-zag search (the UI's
-                                // threads field)
+  int solverThreads = 1;        // --threads N: threads of the branch-and-bound, the zig-zag search and the overlap
+                                // pairs (the UI's threads field)
   double quitAfterSeconds = 0;  // --quit-after S: close after S seconds (timing runs)
   bool frameStats = false;      // --frame-stats: print the UI thread's frame times at exit
   std::string captureWindowOut; // --capture-window OUT.png: with --smoke-test, also save the window (UI too),

@@ -186,8 +186,8 @@ void ViewerApp::drawLeftPanel() {
   ImGui::SetNextItemWidth(8 * ImGui::GetFontSize());
   if (ImGui::InputInt("threads", &solverThreads_)) solverThreads_ = std::clamp(solverThreads_, 1, maxThreads);
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("threads of the branch-and-bound from the next solve on, and of the zig-zag search from the "
-                      "next load on (--threads); the layout is the same");
+    ImGui::SetTooltip("threads of the branch-and-bound from the next solve on, and of the zig-zag search and the "
+                      "overlap pairs from the next load on (--threads); the layout is the same");
   if (solvePending_) {
     const SolveProgress& p = worker_->progress();
     const int64_t inc = p.incumbent.load(), bound = p.bound.load();
