@@ -1,5 +1,6 @@
 // Shared helpers of the candidate-family tests (test_extended_candidates.cpp, test_zigzag_candidates.cpp).
 #pragma once
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <utility>
@@ -7,7 +8,9 @@
 
 #include "algo/mesh/default_mesh.h"
 #include "algo/mesh/generators.h"
+#include "algo/mesh/mesh_io.h"
 #include "algo/pipeline/pipeline.h"
+#include "test_helpers.h"
 
 namespace qltest {
 
@@ -21,6 +24,14 @@ inline std::vector<std::pair<std::string, ql::Mesh>> closedTestMeshes() {
   blob.twist = 3;
   out.emplace_back("spiral blob", ql::makeSpiralBlob(blob));
   out.emplace_back("torus with defects", ql::makeTorusWithDefects());
+  return out;
+}
+
+// closedTestMeshes(), and the real meshes named when the real meshes' folder is present.
+inline std::vector<std::pair<std::string, ql::Mesh>> closedTestMeshesAnd(std::initializer_list<const char*> real) {
+  std::vector<std::pair<std::string, ql::Mesh>> out = closedTestMeshes();
+  if (!meshDir().empty())
+    for (const char* name : real) out.emplace_back(name, ql::loadQuadMesh(meshDir() + "/" + name));
   return out;
 }
 

@@ -1,12 +1,15 @@
-// The cut index (a hash table over a caller's list) and the shared cut list of SolverOptions.
+// The cut index (a hash table over a caller's list), the shared cut list of SolverOptions and the check of the
+// cuts' candidate ids.
 #include <gtest/gtest.h>
 
 #include <random>
 #include <set>
 #include <utility>
 
+#include "algo/core/error.h"
 #include "algo/solve/cut_index.h"
 #include "algo/solve/cut_list.h"
+#include "algo/solve/problem.h"
 
 using namespace ql;
 
@@ -84,4 +87,15 @@ TEST(CutList, CopiesShareUntilOneChanges) {
   EXPECT_EQ(d.begin(), d.end());
   d.clear();
   EXPECT_EQ(d.size(), 0u);
+}
+
+TEST(CutIds, TheErrorNamesTheCutAtFault) {
+  const std::vector<SelectionCut> cuts{{{0, 1}, {}}, {{2}, {3, 7}}, {{9}, {}}};
+  EXPECT_NO_THROW(checkCutIds(cuts, 10, "initial cut"));
+  try {
+    checkCutIds(cuts, 5, "initial cut");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "initial cut 1: candidate 7 out of range [0, 5)");
+  }
 }

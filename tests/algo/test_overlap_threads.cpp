@@ -16,10 +16,8 @@
 using namespace ql;
 
 TEST(OverlapPairs, DoNotDependOnTheThreads) {
-  std::vector<std::pair<std::string, Mesh>> meshes = qltest::closedTestMeshes();
-  if (!qltest::meshDir().empty()) // the real meshes when present (the generated ones always)
-    for (const char* name : {"spot_qf_1k.obj", "penguin_catmullclark_L2.obj"})
-      meshes.emplace_back(name, loadQuadMesh(qltest::meshDir() + "/" + name));
+  // The generated meshes always, the real ones when present.
+  const std::vector<std::pair<std::string, Mesh>> meshes = qltest::closedTestMeshesAnd({"spot_qf_1k.obj", "penguin_catmullclark_L2.obj"});
   size_t pairs = 0;
   for (const auto& [name, mesh] : meshes) {
     SCOPED_TRACE(name);

@@ -40,10 +40,8 @@ void expectSameCandidates(const CandidateSet& a, const CandidateSet& b) {
 } // namespace
 
 TEST(ZigzagThreads, TheCandidatesDoNotDependOnTheThreads) {
-  std::vector<std::pair<std::string, Mesh>> meshes = qltest::closedTestMeshes();
-  if (!qltest::meshDir().empty()) // the real meshes when present (the generated ones always)
-    for (const char* name : {"spot_qf_1k.obj", "fandisk_bommes_quad.obj"})
-      meshes.emplace_back(name, loadQuadMesh(qltest::meshDir() + "/" + name));
+  // The generated meshes always, the real ones when present.
+  const std::vector<std::pair<std::string, Mesh>> meshes = qltest::closedTestMeshesAnd({"spot_qf_1k.obj", "fandisk_bommes_quad.obj"});
   int zigzags = 0;
   for (const auto& [name, mesh] : meshes) {
     SCOPED_TRACE(name);
