@@ -177,8 +177,9 @@ void collectDefects(const Built& b, RegionFinder& regions, const std::vector<cha
     LayoutDefect d;
     d.kind = LayoutDefect::BadPatch;
     d.patch = r.cycles.front();
-    d.cut.S = cutCandidates(b, r.cycles);
-    d.cut.C = index->collect(r.faces, d.cut.S);
+    const std::vector<int> members = cutCandidates(b, r.cycles);
+    d.cut.C = index->collect(r.faces, members);
+    d.cut.S = members;
     out.defects.push_back(std::move(d));
   };
   for (int c = 0; c < b.numPatchCycles; ++c) {

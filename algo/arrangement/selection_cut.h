@@ -3,12 +3,14 @@
 #pragma once
 #include <vector>
 
+#include "algo/core/small_ids.h"
+
 namespace ql {
 
 // sum_{i in S} delta_i - sum_{j in C} delta_j <= |S| - 1 : no valid selection holds all of S and none of C.
 struct SelectionCut {
-  std::vector<int> S; // candidate ids, ascending
-  std::vector<int> C; // candidate ids, ascending (empty for overlap pairs and bad disk faces)
+  SmallIds S; // candidate ids, ascending
+  SmallIds C; // candidate ids, ascending (empty for overlap pairs and bad disk faces)
   bool operator==(const SelectionCut& o) const { return S == o.S && C == o.C; }
 };
 

@@ -51,9 +51,14 @@ struct PhaseProblem {
   // A cut of the whole problem in the phase: none when an S member is held out (no selection of the phase holds all
   // of S); C loses its held members, which no selection of the phase holds.
   bool toPhase(const SelectionCut& cut, SelectionCut& out) const {
-    out.S = toPhase(cut.S, true);
-    if (out.S.size() != cut.S.size()) return false;
-    out.C = toPhase(cut.C, false);
+    out.S.clear();
+    out.C.clear();
+    for (int id : cut.S) {
+      if (phase[size_t(id)] < 0) return false;
+      out.S.push_back(phase[size_t(id)]);
+    }
+    for (int id : cut.C)
+      if (phase[size_t(id)] >= 0) out.C.push_back(phase[size_t(id)]);
     return true;
   }
 };
@@ -203,8 +208,7 @@ SolverResult solveWithoutHeld(const LayoutProblem& problem, const SelectionOracl
   auto less = [](const SelectionCut& x, const SelectionCut& y) { return x.S != y.S ? x.S < y.S : x.C < y.C; };
   std::sort(found.begin(), found.end(), less);
   found.erase(std::unique(found.begin(), found.end()), found.end());
-  r.cutPool = options.initialCuts;
-  r.cutPool.insert(r.cutPool.end(), found.begin(), found.end());
+  r.cutPool = std::move(found);
   return r;
 }
 
@@ -219,7 +223,14 @@ SolverResult solveWarmStarted(const LayoutProblem& problem, const SelectionOracl
   int64_t nodesLeft = options.nodeLimit;
   // The limits ran out before the last phase: an optimum of a restricted problem is not the whole problem's, and
   // no bound is known for the whole problem.
+  // A phase before the last ends the solve: its result's pool gets the given cuts in front of the oracle's.
+  auto withGivenCuts = [&]() {
+    std::vector<SelectionCut> pool = options.initialCuts.list();
+    pool.insert(pool.end(), std::make_move_iterator(total.cutPool.begin()), std::make_move_iterator(total.cutPool.end()));
+    total.cutPool = std::move(pool);
+  };
   auto endEarly = [&]() {
+    withGivenCuts();
     if (total.status == SolverStatus::Optimal) {
       total.status = SolverStatus::LimitReached;
       total.failure = "the limits ran out before the phase with every candidate: no bound is known for it";
@@ -261,7 +272,10 @@ SolverResult solveWarmStarted(const LayoutProblem& problem, const SelectionOracl
     addCounts(r, total);
     if (counted) nodesLeft = options.nodeLimit - r.nodes;
     total = std::move(r);
-    if (total.status == SolverStatus::Cancelled) return total;
+    if (total.status == SolverStatus::Cancelled) {
+      if (!last) withGivenCuts();
+      return total;
+    }
     if (!total.best.empty() && (incumbent.empty() || total.energy < selectionEnergy(problem, incumbent)))
       incumbent = total.best;
   }

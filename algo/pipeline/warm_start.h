@@ -12,8 +12,8 @@ constexpr int64_t kWarmStartNodes = 16384;
 // One plain solve of the smaller problem that has every candidate of `problem` except those of `held` that `options`
 // does not force in, renumbered in id order: with the zig-zag family's immersed and zig-zag candidates held, exactly
 // the paper's problem. The options and the result name the ids of `problem`; held candidates in the incumbent leave
-// the solve without one, and the result's cut pool holds the given cuts and then the oracle's as it gave them, in
-// ascending order (the solve itself saw them without their held members, which none of its selections holds).
+// the solve without one, and the result's cut pool holds the oracle's cuts as it gave them, in ascending order, and
+// not the given ones (the solve itself saw them without their held members, which none of its selections holds).
 SolverResult solveWithoutHeld(const LayoutProblem& problem, const SelectionOracle& oracle, const SolverOptions& options,
                               const std::vector<int>& held);
 

@@ -298,7 +298,7 @@ bool NodeWorker::evaluate(MatchingResult r, std::shared_ptr<const FixLink> fix, 
   return breakable;
 }
 
-void NodeWorker::planChildren(const Node& node, const std::vector<int>& S, const std::vector<int>& C, int poolIndex,
+void NodeWorker::planChildren(const Node& node, const SmallIds& S, const SmallIds& C, int poolIndex,
                               ChildPlan& out) const {
   out.freeS.clear();
   out.freeC.clear();

@@ -139,7 +139,7 @@ private:
   // Evaluates the next child of a generator into `child` (false when infeasible); advances gen.next.
   bool nextChild(Node& gen, Node& child);
   // Plans the children of a branching on (S, C); `poolIndex` names the cut when it is pooled (-1 otherwise).
-  void planChildren(const Node& node, const std::vector<int>& S, const std::vector<int>& C, int poolIndex,
+  void planChildren(const Node& node, const SmallIds& S, const SmallIds& C, int poolIndex,
                     ChildPlan& out) const;
   // The branching of a planned set of children (taken from `children`).
   std::shared_ptr<Branching> plan(const Node& node, ChildPlan& children);

@@ -267,7 +267,7 @@ void BranchAndBound::reportProgress(bool force) {
 }
 
 SolverResult BranchAndBound::run() {
-  for (const SelectionCut& cut : options_.initialCuts) pool_.add(cut);
+  pool_.addAll(options_.initialCuts.list());
 
   // Root fixings.
   std::vector<int> in = options_.forceIn, out = options_.forceOut;
@@ -398,7 +398,7 @@ void BranchAndBound::askOracleOnce(std::vector<EntryOutcome>& outcomes, const Tr
 }
 
 void BranchAndBound::finish(Stop stop) {
-  result_.cutPool = pool_.cuts();
+  result_.cutPool = pool_.release(); // the tree and its searches are done with it
   SolveEnd end;
   end.optimal = optimal_;
   end.optimum = optimum_;

@@ -13,9 +13,8 @@ uint32_t CutIndex::hashOf(const SelectionCut& cut) {
   return uint32_t(h >> 32);
 }
 
-int CutIndex::find(const SelectionCut& cut, const std::vector<SelectionCut>& cuts) const {
+int CutIndex::find(const SelectionCut& cut, uint32_t h, const std::vector<SelectionCut>& cuts) const {
   if (slots_.empty()) return -1;
-  const uint32_t h = hashOf(cut);
   const size_t mask = slots_.size() - 1;
   for (size_t i = h & mask;; i = (i + 1) & mask) {
     const uint64_t slot = slots_[i];
@@ -32,17 +31,25 @@ void CutIndex::place(uint64_t slot) {
   slots_[i] = slot;
 }
 
-void CutIndex::insert(int k, const std::vector<SelectionCut>& cuts) {
+void CutIndex::grow(size_t slots) {
+  std::vector<uint64_t> old;
+  old.swap(slots_);
+  slots_.assign(slots, 0);
+  for (uint64_t slot : old)
+    if (slot != 0) place(slot);
+}
+
+void CutIndex::reserve(size_t count) {
+  size_t slots = slots_.empty() ? 64 : slots_.size();
+  while (2 * count > slots) slots *= 2;
+  if (slots != slots_.size()) grow(slots);
+}
+
+void CutIndex::insert(int k, uint32_t hash, const std::vector<SelectionCut>& cuts) {
   QL_ASSERT(k == size_ && size_t(k) < cuts.size(), "cut index: cut " + std::to_string(k) + " is not the next one");
   ++size_;
-  if (2 * size_t(size_) > slots_.size()) {
-    std::vector<uint64_t> old;
-    old.swap(slots_);
-    slots_.assign(old.empty() ? 64 : 2 * old.size(), 0);
-    for (uint64_t slot : old)
-      if (slot != 0) place(slot);
-  }
-  place(uint64_t(hashOf(cuts[size_t(k)])) << 32 | uint64_t(uint32_t(k + 1)));
+  if (2 * size_t(size_) > slots_.size()) grow(slots_.empty() ? 64 : 2 * slots_.size());
+  place(uint64_t(hash) << 32 | uint64_t(uint32_t(k + 1)));
 }
 
 } // namespace ql

@@ -75,7 +75,7 @@ SolverResult solveGlpkNoGood(const LayoutProblem& problem, const SelectionOracle
   SolveControl control(options);
   const int n = int(problem.candidates.size());
   CutPool pool(n);
-  for (const SelectionCut& cut : options.initialCuts) pool.add(cut);
+  pool.addAll(options.initialCuts.list());
 
   std::vector<char> fix(n, 0); // 1 in, 2 out
   for (int id : options.forceIn) fix[id] = 1;

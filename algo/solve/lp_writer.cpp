@@ -37,9 +37,9 @@ void writeLp(std::ostream& out, const LayoutProblem& problem, const std::vector<
   SolverOptions check;
   check.forceIn = forceIn;
   check.forceOut = forceOut;
-  check.initialCuts = cuts;
   detail::validateInput(problem, check);
   const int n = int(problem.candidates.size());
+  checkCutIds(cuts, n, "initial cut"); // as validateInput would (the cuts are not copied into the options)
   // A zero-coefficient term stands in for an empty form (a port no candidate touches); with no candidates at
   // all it uses a placeholder variable fixed at 0.
   const std::string none = n > 0 ? var(0) : "unused";
@@ -69,8 +69,10 @@ void writeLp(std::ostream& out, const LayoutProblem& problem, const std::vector<
     }
     out << " = 1\n";
   }
+  SelectionCut cut; // each cut normalized in turn (the buffers are kept)
   for (size_t k = 0; k < cuts.size(); ++k) {
-    SelectionCut cut = cuts[k];
+    cut.S.assign(cuts[k].S.begin(), cuts[k].S.end());
+    cut.C.assign(cuts[k].C.begin(), cuts[k].C.end());
     detail::normalizeCut(cut);
     terms.clear();
     for (int s : cut.S) terms.emplace_back(1, var(s));

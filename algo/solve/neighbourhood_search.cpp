@@ -12,6 +12,34 @@
 namespace ql {
 namespace detail {
 
+std::vector<int> cutsOfSubproblem(const CutPool& pool, const std::vector<char>& state) {
+  std::vector<int> out, kept;
+  std::vector<char> member(state.size(), 0);
+  for (int id = 0; id < int(state.size()); ++id) {
+    if (state[id] == 2) {
+      out.insert(out.end(), pool.withInS(id).begin(), pool.withInS(id).end());
+      out.insert(out.end(), pool.withInC(id).begin(), pool.withInC(id).end());
+    } else if (state[id] == 1) {
+      kept.push_back(id);
+      member[id] = 1;
+    }
+  }
+  const std::vector<int> violated = pool.violated(kept, member);
+  out.insert(out.end(), violated.begin(), violated.end());
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  const std::vector<SelectionCut>& cuts = pool.cuts();
+  auto possible = [&](int k) {
+    for (int id : cuts[size_t(k)].S)
+      if (state[id] == 0) return false;
+    for (int id : cuts[size_t(k)].C)
+      if (state[id] == 1) return false;
+    return true;
+  };
+  out.erase(std::remove_if(out.begin(), out.end(), [&](int k) { return !possible(k); }), out.end());
+  return out;
+}
+
 NeighbourhoodSearch::NeighbourhoodSearch(const LayoutProblem& problem, const SolverOptions& options,
                                          const NeighbourhoodOptions& searchOptions)
     : problem_(problem), options_(options), searchOptions_(searchOptions), ofPort_(problem.numPorts),
@@ -65,7 +93,7 @@ std::vector<int> NeighbourhoodSearch::neighbourhood(int seed, int size, const st
 }
 
 NeighbourhoodResult NeighbourhoodSearch::run(const std::vector<int>& incumbent, const SelectionOracle& oracle,
-                                             const std::vector<SelectionCut>& pool, double timeLimitSeconds) {
+                                             const CutPool& pool, double timeLimitSeconds) {
   NeighbourhoodResult out;
   if (exhausted_) return out;
   const int P = problem_.numPorts;
@@ -83,8 +111,8 @@ NeighbourhoodResult NeighbourhoodSearch::run(const std::vector<int>& incumbent, 
     const MatchingEdge& e = problem_.candidates[id];
     if (!isFree[e.a] || !isFree[e.b]) sub.forceIn.push_back(id); // the partners are freed together: both or none
   }
-  // Only the cuts the sub-problem can still violate: every S member kept or free, no C member kept (on real meshes
-  // the pool holds up to ~10^5 cuts, almost all about candidates the fixings settle).
+  // Only the cuts the sub-problem can still violate (on real meshes the pool may hold millions of overlap pairs,
+  // almost all about candidates the fixings settle).
   std::vector<char> state(problem_.candidates.size(), 0); // 1 kept (fixed in), 2 free, 0 out
   for (int id = 0; id < int(problem_.candidates.size()); ++id) {
     const MatchingEdge& e = problem_.candidates[id];
@@ -92,12 +120,8 @@ NeighbourhoodResult NeighbourhoodSearch::run(const std::vector<int>& incumbent, 
   }
   for (int id : options_.forceOut) state[id] = 0;
   for (int id : sub.forceIn) state[id] = 1;
-  for (const SelectionCut& cut : pool) {
-    bool possible = true;
-    for (int id : cut.S) possible = possible && state[id] != 0;
-    for (int id : cut.C) possible = possible && state[id] != 1;
-    if (possible) sub.initialCuts.push_back(cut);
-  }
+  const std::vector<SelectionCut>& cuts = pool.cuts();
+  for (int k : cutsOfSubproblem(pool, state)) sub.initialCuts.push_back(cuts[size_t(k)]);
   sub.incumbent = incumbent;
   sub.improveEvery = 0; // no searches inside the search
   sub.batchNodes = 1;   // one node at a time: a sub-solve is small

@@ -28,19 +28,27 @@ struct NeighbourhoodResult {
   bool improved = false;            // `selection` is valid, respects the fixings and is cheaper than the incumbent
   std::vector<int> selection;       // when improved (ascending)
   int64_t energy = 0;               // when improved
-  std::vector<SelectionCut> cuts;   // every cut the sub-solve knew at its end (the given ones included)
+  std::vector<SelectionCut> cuts;   // the cuts the sub-solve found (not the ones it was given)
   int64_t validityChecks = 0, nodes = 0, relaxations = 0;
 };
+
+class CutPool;
+
+// The pooled cuts that a sub-problem can still violate, as indices into pool.cuts(), ascending: those with every S
+// member kept or free and no C member kept. `state` holds per candidate 1 (kept: fixed in), 2 (free) or 0 (out).
+// Such a cut has a free member, or the kept candidates alone violate it; so only the cuts of the free candidates
+// and those that the kept ones violate are looked at, not the whole pool.
+std::vector<int> cutsOfSubproblem(const CutPool& pool, const std::vector<char>& state);
 
 class NeighbourhoodSearch {
 public:
   NeighbourhoodSearch(const LayoutProblem& problem, const SolverOptions& options,
                       const NeighbourhoodOptions& searchOptions = {});
 
-  // Solves the next neighbourhood of `incumbent` (a valid selection that respects the fixings) with the cuts
+  // Solves the next neighbourhood of `incumbent` (a valid selection that respects the fixings) with the cuts of
   // `pool`, within `timeLimitSeconds` (< 0: none) and the options' cancel flag.
-  NeighbourhoodResult run(const std::vector<int>& incumbent, const SelectionOracle& oracle,
-                          const std::vector<SelectionCut>& pool, double timeLimitSeconds);
+  NeighbourhoodResult run(const std::vector<int>& incumbent, const SelectionOracle& oracle, const CutPool& pool,
+                          double timeLimitSeconds);
 
   bool exhausted() const { return exhausted_; }
   int size() const { return size_; } // the current neighbourhood size (ports around the seed)

@@ -28,14 +28,14 @@ void checkCandidateIds(const std::vector<int>& ids, int n, const std::string& wh
 }
 
 void checkCutIds(const std::vector<SelectionCut>& cuts, int n, const std::string& what) {
-  auto inRange = [n](const std::vector<int>& ids) {
+  auto inRange = [n](const SmallIds& ids) {
     return std::all_of(ids.begin(), ids.end(), [n](int id) { return id >= 0 && id < n; });
   };
   for (size_t k = 0; k < cuts.size(); ++k)
     if (!inRange(cuts[k].S) || !inRange(cuts[k].C)) {
       // The message is built only for the cut at fault.
-      checkCandidateIds(cuts[k].S, n, what + " " + std::to_string(k));
-      checkCandidateIds(cuts[k].C, n, what + " " + std::to_string(k));
+      checkCandidateIds(cuts[k].S.toVector(), n, what + " " + std::to_string(k));
+      checkCandidateIds(cuts[k].C.toVector(), n, what + " " + std::to_string(k));
     }
 }
 

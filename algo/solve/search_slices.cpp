@@ -50,7 +50,7 @@ void IncumbentSearches::abandon() {
 
 SliceReport IncumbentSearches::slice(std::vector<SelectionCut> newCuts, int64_t nodeBudget, int64_t checkBudget) {
   SliceReport report;
-  for (SelectionCut& cut : newCuts) pool_.add(std::move(cut));
+  pool_.addAll(std::move(newCuts));
   auto keepNewCuts = [&](size_t from) {
     for (size_t k = from; k < pool_.cuts().size(); ++k) report.cuts.push_back(pool_.cuts()[k]);
   };
@@ -70,7 +70,7 @@ SliceReport IncumbentSearches::slice(std::vector<SelectionCut> newCuts, int64_t 
   }
   while (!neighbourhoods_.exhausted() && nodeBudget > 0 && checkBudget > 0 && !stop()) {
     const double seconds = options_.timeLimitSeconds >= 0 ? control_.remainingMs() / 1000.0 : -1.0;
-    NeighbourhoodResult r = neighbourhoods_.run(incumbent_, oracle_, pool_.cuts(), seconds);
+    NeighbourhoodResult r = neighbourhoods_.run(incumbent_, oracle_, pool_, seconds);
     const size_t before = pool_.cuts().size();
     for (SelectionCut& cut : r.cuts) pool_.add(std::move(cut));
     keepNewCuts(before);

@@ -116,7 +116,7 @@ SolverResult solveByComponents(const ComponentBlocks& blocks, const SolverOption
   for (int id : options.forceOut)
     if (id >= 0 && id < numCandidates) userOut[blocks.ofCandidate[id]].push_back(id);
   auto cutComponent = [&](const SelectionCut& cut) {
-    const std::vector<int>& members = cut.S.empty() ? cut.C : cut.S;
+    const SmallIds& members = cut.S.empty() ? cut.C : cut.S;
     return members.empty() ? -1 : blocks.ofCandidate[members.front()];
   };
   std::vector<std::vector<SelectionCut>> cutsOf(n);
@@ -133,13 +133,24 @@ SolverResult solveByComponents(const ComponentBlocks& blocks, const SolverOption
     size_t first = 0;
     if (known)
       while (first < cuts.size() && first < known->size() && cuts[first] == (*known)[first]) ++first;
-    for (size_t i = first; i < cuts.size(); ++i)
-      if (const SelectionCut& cut = cuts[i]; pooled.find(cut, out.cutPool) < 0) {
-        out.cutPool.push_back(cut);
-        pooled.insert(int(out.cutPool.size()) - 1, out.cutPool);
-        const int k = cutComponent(cut);
-        if (k >= 0) cutsOf[k].push_back(cut);
+    pooled.reserve(out.cutPool.size() + (cuts.size() - first));
+    // A few cuts at a time: their slots are fetched together, then the cuts are looked up in order.
+    constexpr size_t kAhead = 16;
+    uint32_t hashes[kAhead];
+    for (size_t block = first; block < cuts.size(); block += kAhead) {
+      const size_t count = std::min(kAhead, cuts.size() - block);
+      for (size_t i = 0; i < count; ++i) {
+        hashes[i] = CutIndex::hashOf(cuts[block + i]);
+        pooled.prefetch(hashes[i]);
       }
+      for (size_t i = 0; i < count; ++i)
+        if (const SelectionCut& cut = cuts[block + i]; pooled.find(cut, hashes[i], out.cutPool) < 0) {
+          out.cutPool.push_back(cut);
+          pooled.insert(int(out.cutPool.size()) - 1, hashes[i], out.cutPool);
+          const int k = cutComponent(cut);
+          if (k >= 0) cutsOf[k].push_back(cut);
+        }
+    }
   };
   for (int k = 0; k < n; ++k) {
     std::vector<SelectionCut> initial;

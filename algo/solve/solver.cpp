@@ -90,7 +90,12 @@ bool respectsFixings(const std::vector<int>& selection, const SolverOptions& opt
 
 int CutPool::add(SelectionCut cut) {
   if (!normalizeCut(cut)) return -1;
-  if (index_.find(cut, cuts_) >= 0) return -1;
+  const uint32_t hash = CutIndex::hashOf(cut);
+  return addNormalized(std::move(cut), hash);
+}
+
+int CutPool::addNormalized(SelectionCut&& cut, uint32_t hash) {
+  if (index_.find(cut, hash, cuts_) >= 0) return -1;
   const int k = int(cuts_.size());
   if (cut.S.empty())
     emptyS_.push_back(k);
@@ -100,8 +105,48 @@ int CutPool::add(SelectionCut cut) {
   for (int id : cut.C) inC_[id].push_back(k);
   if (cut.S.size() + cut.C.size() <= 1) tiny_.push_back(k);
   cuts_.push_back(std::move(cut));
-  index_.insert(k, cuts_);
+  index_.insert(k, hash, cuts_);
   return k;
+}
+
+void CutPool::addAll(std::vector<SelectionCut> cuts) {
+  if (cuts.empty()) return;
+  // Room first, so that the table does not grow while slots are being fetched, and the lists do not grow by steps.
+  cuts_.reserve(cuts_.size() + cuts.size());
+  index_.reserve(cuts_.size() + cuts.size());
+  std::vector<int> countS(inS_.size(), 0), countC(inC_.size(), 0);
+  for (const SelectionCut& cut : cuts) {
+    for (int id : cut.S)
+      if (id >= 0 && id < int(countS.size())) ++countS[size_t(id)];
+    for (int id : cut.C)
+      if (id >= 0 && id < int(countC.size())) ++countC[size_t(id)];
+  }
+  for (size_t id = 0; id < countS.size(); ++id) {
+    if (countS[id] > 0) inS_[id].reserve(inS_[id].size() + size_t(countS[id]));
+    if (countC[id] > 0) inC_[id].reserve(inC_[id].size() + size_t(countC[id]));
+  }
+  // A few cuts at a time: their slots are fetched together, then the cuts are looked up and added in order.
+  constexpr size_t kAhead = 16;
+  uint32_t hashes[kAhead];
+  bool normal[kAhead];
+  for (size_t first = 0; first < cuts.size(); first += kAhead) {
+    const size_t count = std::min(kAhead, cuts.size() - first);
+    for (size_t i = 0; i < count; ++i) {
+      SelectionCut& cut = cuts[first + i];
+      normal[i] = normalizeCut(cut);
+      if (!normal[i]) continue;
+      hashes[i] = CutIndex::hashOf(cut);
+      index_.prefetch(hashes[i]);
+    }
+    for (size_t i = 0; i < count; ++i)
+      if (normal[i]) addNormalized(std::move(cuts[first + i]), hashes[i]);
+  }
+}
+
+std::vector<SelectionCut> CutPool::release() {
+  std::vector<SelectionCut> out = std::move(cuts_);
+  *this = CutPool(int(inS_.size()));
+  return out;
 }
 
 bool violates(const SelectionCut& cut, const std::vector<char>& member) {

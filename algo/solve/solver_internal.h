@@ -36,7 +36,11 @@ public:
   explicit CutPool(int numCandidates) : bySFirst_(numCandidates), inS_(numCandidates), inC_(numCandidates) {}
   // Adds a cut (normalized first); returns its index, or -1 when it is a duplicate or never violated.
   int add(SelectionCut cut);
+  // Adds the cuts in order, as `add` one at a time would, looking many up at once.
+  void addAll(std::vector<SelectionCut> cuts);
   const std::vector<SelectionCut>& cuts() const { return cuts_; }
+  // Moves the cuts out and leaves the pool empty (for the result of a solve that is over).
+  std::vector<SelectionCut> release();
   // Indices of the pooled cuts violated by a selection given as a membership flag per candidate, ascending.
   std::vector<int> violated(const std::vector<int>& selection, const std::vector<char>& member) const;
   // Indices of the pooled cuts that hold a candidate in S / in C, ascending.
@@ -46,6 +50,9 @@ public:
   const std::vector<int>& tiny() const { return tiny_; }
 
 private:
+  // `add` of a normalized cut with its hash (CutIndex::hashOf).
+  int addNormalized(SelectionCut&& cut, uint32_t hash);
+
   std::vector<SelectionCut> cuts_;
   CutIndex index_; // finds a cut in cuts_
   struct Probe {

@@ -500,7 +500,7 @@ TEST(Arrangement, PatchesWithThreeAndSixCornersAreBadDiskPatches) {
     EXPECT_EQ(d.kind, LayoutDefect::BadDiskPatch);
     EXPECT_TRUE(d.cut.C.empty());
     EXPECT_NE(lc.patches[d.patch].nodes.size(), 4u);
-    cuts.insert(d.cut.S);
+    cuts.insert(d.cut.S.toVector());
   }
   auto& id = e.id;
   std::set<std::vector<int>> expected = {sorted({A, B, id["Tl"]}),
@@ -554,7 +554,7 @@ TEST(Arrangement, AnnulusPatchIsNotADiskAndGetsACutWithItsFaces) {
   int badPatches = 0;
   for (const LayoutDefect& d : lc.defects) {
     if (d.kind == LayoutDefect::BadDiskPatch) {
-      diskCuts.insert(d.cut.S);
+      diskCuts.insert(d.cut.S.toVector());
       continue;
     }
     ASSERT_EQ(d.kind, LayoutDefect::BadPatch);

@@ -33,13 +33,13 @@ TEST(CutIndex, FindsWhatAnOrderedSetFinds) {
   for (int step = 0; step < 40000; ++step) {
     const SelectionCut cut = randomCut(rng);
     const int k = index.find(cut, cuts);
-    const bool known = reference.count({cut.S, cut.C}) > 0;
+    const bool known = reference.count({cut.S.toVector(), cut.C.toVector()}) > 0;
     ASSERT_EQ(k >= 0, known) << "step " << step;
     if (known) {
       EXPECT_EQ(cuts[size_t(k)], cut);
       continue;
     }
-    reference.insert({cut.S, cut.C});
+    reference.insert({cut.S.toVector(), cut.C.toVector()});
     cuts.push_back(cut);
     index.insert(int(cuts.size()) - 1, cuts);
   }

@@ -65,9 +65,10 @@ TEST(NeighbourhoodSearch, FindsALongExchangeThatTheCycleSearchCannot) {
   no.firstSize = 4;
   no.maxSize = 16;
   NeighbourhoodSearch lns(p, o, no);
+  const ql::detail::CutPool noCuts(int(p.candidates.size()));
   bool found = false;
   while (!lns.exhausted() && !found) {
-    auto r = lns.run(start, oracle, {}, -1);
+    auto r = lns.run(start, oracle, noCuts, -1);
     if (r.improved) {
       EXPECT_EQ(r.selection, alternative);
       EXPECT_EQ(r.energy, 35);
@@ -75,6 +76,46 @@ TEST(NeighbourhoodSearch, FindsALongExchangeThatTheCycleSearchCannot) {
     }
   }
   EXPECT_TRUE(found);
+}
+
+TEST(NeighbourhoodSearch, TheSubproblemGetsTheCutsThatAFullScanOfThePoolGives) {
+  // Random pools and random states (kept, free, out); cutsOfSubproblem looks only at the free candidates' cuts and
+  // at those the kept candidates violate. It must give every cut that the sub-problem can violate, in pool order.
+  std::mt19937 rng(97);
+  int nonEmpty = 0, withoutFreeMember = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = int(1 + rng() % 12);
+    ql::detail::CutPool pool(n);
+    const int cuts = int(rng() % 40);
+    for (int k = 0; k < cuts; ++k) {
+      ql::SelectionCut cut;
+      for (int i = int(rng() % 4); i > 0; --i) cut.S.push_back(int(rng() % n));
+      for (int i = int(rng() % 3); i > 0; --i) cut.C.push_back(int(rng() % n));
+      pool.add(cut);
+    }
+    std::vector<char> state(static_cast<size_t>(n));
+    for (char& s : state) s = char(rng() % 3);
+    std::vector<int> expected;
+    for (int k = 0; k < int(pool.cuts().size()); ++k) {
+      const ql::SelectionCut& cut = pool.cuts()[size_t(k)];
+      bool possible = true, hasFree = false;
+      for (int id : cut.S) {
+        possible = possible && state[id] != 0;
+        hasFree = hasFree || state[id] == 2;
+      }
+      for (int id : cut.C) {
+        possible = possible && state[id] != 1;
+        hasFree = hasFree || state[id] == 2;
+      }
+      if (!possible) continue;
+      expected.push_back(k);
+      withoutFreeMember += !hasFree;
+    }
+    nonEmpty += !expected.empty();
+    EXPECT_EQ(ql::detail::cutsOfSubproblem(pool, state), expected) << "trial " << trial;
+  }
+  EXPECT_GT(nonEmpty, 200);
+  EXPECT_GT(withoutFreeMember, 20); // cuts that only the kept candidates' violation finds
 }
 
 // A random problem with a validity rule and the heaviest valid selection as the start (empty when none is valid).
@@ -117,10 +158,10 @@ TEST(NeighbourhoodSearch, ReturnsOnlyCheaperValidSelectionsThatKeepTheFixings) {
     no.nodeLimit = 100000;
     NeighbourhoodSearch lns(p, o, no);
     Selection current = start;
-    std::vector<ql::SelectionCut> pool;
+    ql::detail::CutPool pool(int(p.candidates.size()));
     while (!lns.exhausted()) {
       auto r = lns.run(current, oracle, pool, -1);
-      pool.insert(pool.end(), r.cuts.begin(), r.cuts.end());
+      for (const ql::SelectionCut& cut : r.cuts) pool.add(cut);
       if (!r.improved) continue;
       ++improvements;
       ASSERT_TRUE(rule.valid(r.selection)) << "trial " << trial;

@@ -154,6 +154,28 @@ TEST(WarmStart, LimitsSpentBeforeTheLastPhaseProveNothing) {
   }
 }
 
+// Whichever phase ends the solve (the first one, cancelled or out of time, or the last), the cut pool of the
+// result starts with the given cuts, in the whole problem's ids.
+TEST(WarmStart, TheCutPoolStartsWithTheGivenCutsWhicheverPhaseEnds) {
+  const SelectionCut given{{4, 5}, {}}; // {4, 5} is the one selection that is no layout
+  std::atomic<bool> cancel{true};
+  for (int run = 0; run < 3; ++run) {
+    SCOPED_TRACE(run);
+    SolverOptions o;
+    o.incumbent = {0, 2};
+    o.initialCuts = {given};
+    if (run == 0) o.cancel = &cancel; // the first phase is cancelled
+    if (run == 1) o.timeLimitSeconds = 1e-9; // the first phase leaves nothing of the limit
+    if (run == 2) o.nodeLimit = 3000;        // both phases run
+    const SolverResult warm = solveWarmStarted(square(), noChords, o, phases({{1}}));
+    if (run == 0) EXPECT_EQ(warm.status, SolverStatus::Cancelled);
+    if (run == 1) EXPECT_NE(warm.status, SolverStatus::Optimal);
+    if (run == 2) EXPECT_EQ(warm.status, SolverStatus::Optimal);
+    ASSERT_FALSE(warm.cutPool.empty());
+    EXPECT_EQ(warm.cutPool.front(), given);
+  }
+}
+
 // Two alternatives in one phase: the phase keeps the cheaper layout and adds both counts; side by side (two
 // threads) and one after the other (one thread) give the same node-limited result.
 TEST(WarmStart, AlternativesKeepTheCheaperLayoutOnAnyThreads) {
