@@ -109,10 +109,21 @@ int CutPool::addNormalized(SelectionCut&& cut, uint32_t hash) {
   return k;
 }
 
+namespace {
+
+// Room for `count` entries in all, at least doubling the capacity when it grows (so that many small calls stay
+// linear in all).
+template <class T>
+void reserveFor(std::vector<T>& list, size_t count) {
+  if (count > list.capacity()) list.reserve(std::max(count, 2 * list.capacity()));
+}
+
+} // namespace
+
 void CutPool::addAll(std::vector<SelectionCut> cuts) {
   if (cuts.empty()) return;
   // Room first, so that the table does not grow while slots are being fetched, and the lists do not grow by steps.
-  cuts_.reserve(cuts_.size() + cuts.size());
+  reserveFor(cuts_, cuts_.size() + cuts.size());
   index_.reserve(cuts_.size() + cuts.size());
   std::vector<int> countS(inS_.size(), 0), countC(inC_.size(), 0);
   for (const SelectionCut& cut : cuts) {
@@ -122,8 +133,8 @@ void CutPool::addAll(std::vector<SelectionCut> cuts) {
       if (id >= 0 && id < int(countC.size())) ++countC[size_t(id)];
   }
   for (size_t id = 0; id < countS.size(); ++id) {
-    if (countS[id] > 0) inS_[id].reserve(inS_[id].size() + size_t(countS[id]));
-    if (countC[id] > 0) inC_[id].reserve(inC_[id].size() + size_t(countC[id]));
+    if (countS[id] > 0) reserveFor(inS_[id], inS_[id].size() + size_t(countS[id]));
+    if (countC[id] > 0) reserveFor(inC_[id], inC_[id].size() + size_t(countC[id]));
   }
   // A few cuts at a time: their slots are fetched together, then the cuts are looked up and added in order.
   constexpr size_t kAhead = 16;
