@@ -154,7 +154,8 @@ void printTableHelp() {
       "plus irregular vertices, ports, candidates, energy, whether the optimum was proven, and the quality\n"
       "columns: LB (the least patch count of any quad layout), MC (patches of the motorcycle T-layout), N2 / LB,\n"
       "and the shape of N2's patches: corner angles' mean and worst deviation from 90 degrees, mean and worst\n"
-      "ratio of opposite side lengths (docs/quality.md).\n"
+      "ratio of opposite side lengths (docs/quality.md); last, whether N2's layout passed the exact quad-layout\n"
+      "test (valid: yes or no).\n"
       "T is the time in seconds from the loaded mesh to the proven layout (0 with --no-timings).\n"
       "--jobs J solves J meshes at once (default 1); the rows stay in input order, and with --node-limit the table\n"
       "is the same for every J.\n"
@@ -219,7 +220,8 @@ std::string tableRow(const std::string& file, const SolveSettings& s) {
   const QuadTopology& t = pl.topology();
   char buf[1024];
   if (t.irregularVertices.empty()) {
-    std::snprintf(buf, sizeof buf, "| %s | 0 | 0 | 0 | %d | - | - | - | - | nothing to lay out | %d | %d | - | - | - | - | - |\n",
+    std::snprintf(buf, sizeof buf,
+                  "| %s | 0 | 0 | 0 | %d | - | - | - | - | nothing to lay out | %d | %d | - | - | - | - | - | - |\n",
                   name.c_str(), pl.initial().numPatches, layoutLowerBound(t), traceMotorcycles(t).numPatches());
     return buf;
   }
@@ -229,13 +231,13 @@ std::string tableRow(const std::string& file, const SolveSettings& s) {
   const int n2 = best ? int(best->patches.size()) : 0, lb = layoutLowerBound(t);
   const ShapeStats shape = best ? layoutShape(*best) : ShapeStats();
   std::snprintf(buf, sizeof buf,
-                "| %s | %d | %d | %d | %d | %d | %lld | %.2f | %s | %s | %d | %d | %.2f | %.1f | %.1f | %.2f | %.2f |\n",
+                "| %s | %d | %d | %d | %d | %d | %lld | %.2f | %s | %s | %d | %d | %.2f | %.1f | %.1f | %.2f | %.2f | %s |\n",
                 name.c_str(), int(t.irregularVertices.size()), int(t.ports.size()),
                 int(pl.candidates().candidates.size()), pl.initial().numPatches, n2, (long long)sol.solver.M, secs,
                 milliText(sol.solver.energy).c_str(),
                 sol.solver.status == SolverStatus::Optimal ? "yes" : toString(sol.solver.status), lb,
                 traceMotorcycles(t).numPatches(), double(n2) / lb, shape.angleMean, shape.angleWorst,
-                shape.ratioMean, shape.ratioWorst);
+                shape.ratioMean, shape.ratioWorst, !best ? "-" : best->valid ? "yes" : "no");
   return buf;
 }
 
@@ -252,8 +254,8 @@ int runTable(const std::vector<std::string>& args) {
   s.solver.maxTies = 1;
   const int files = int(a.positional.size());
   std::printf("| model | irregular | ports | candidates | N1 | N2 | M | T (s) | energy | optimal | LB | MC | N2 / LB "
-              "| angle mean | angle worst | ratio mean | ratio worst |\n");
-  std::printf("|:---|---:|---:|---:|---:|---:|---:|---:|---:|:---:|---:|---:|---:|---:|---:|---:|---:|\n");
+              "| angle mean | angle worst | ratio mean | ratio worst | valid |\n");
+  std::printf("|:---|---:|---:|---:|---:|---:|---:|---:|---:|:---:|---:|---:|---:|---:|---:|---:|---:|:---:|\n");
   std::fflush(stdout);
   if (jobs == 1) {
     for (const std::string& file : a.positional) {

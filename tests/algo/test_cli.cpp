@@ -290,11 +290,16 @@ TEST(Cli, TableHasThePaperColumnsAndOneRowPerMesh) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("| model |"), std::string::npos);
   for (const char* col : {"N1", "N2", "M", "T (s)", "irregular", "ports", "candidates", "energy", "optimal", "| LB |",
-                          "| MC |", "N2 / LB", "angle mean", "angle worst", "ratio mean", "ratio worst"})
+                          "| MC |", "N2 / LB", "angle mean", "angle worst", "ratio mean", "ratio worst", "| valid |"})
     EXPECT_NE(r.out.find(col), std::string::npos) << col;
   int rows = 0;
   std::istringstream in(r.out);
-  for (std::string line; std::getline(in, line);) rows += line.rfind("| default", 0) == 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("| default", 0) != 0) continue;
+    ++rows;
+    // The last column says whether the layout passed the exact test: the default mesh's layouts do.
+    EXPECT_EQ(line.substr(line.size() - 7), "| yes |") << line;
+  }
   EXPECT_EQ(rows, 2);
 }
 
@@ -612,7 +617,7 @@ TEST(Cli, ZigzagPathsSetsThePathsPerPort) {
   RunResult namedFamily = run("solve default --stages-only --no-timings --candidates zigzag --zigzag-paths 2", tmp);
   EXPECT_EQ(implicitFamily.exitCode, 0) << implicitFamily.err;
   EXPECT_EQ(implicitFamily.out, namedFamily.out);
-  for (const std::string& args : {"solve default --candidates paper --zigzag-paths 2",
+  for (const char* args : {"solve default --candidates paper --zigzag-paths 2",
                                   "solve default --candidates extended --zigzag-paths 2",
                                   "solve default --candidates zigzag --zigzag-paths 0",
                                   "table default --candidates zigzag --zigzag-paths x"}) {
