@@ -75,7 +75,7 @@ public:
     std::copy(first, last, data());
     size_ = uint32_t(n);
   }
-  // Removes [first, last) and returns the position after the last kept id before it.
+  // Removes [first, last) and returns the position of the first id after them.
   iterator erase(const_iterator first, const_iterator last) {
     int* at = begin() + (first - begin());
     const int* from = begin() + (last - begin());

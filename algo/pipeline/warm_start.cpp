@@ -221,14 +221,15 @@ SolverResult solveWarmStarted(const LayoutProblem& problem, const SelectionOracl
   std::vector<int> incumbent = options.incumbent;
   SolverResult total;
   int64_t nodesLeft = options.nodeLimit;
-  // The limits ran out before the last phase: an optimum of a restricted problem is not the whole problem's, and
-  // no bound is known for the whole problem.
   // A phase before the last ends the solve: its result's pool gets the given cuts in front of the oracle's.
   auto withGivenCuts = [&]() {
     std::vector<SelectionCut> pool = options.initialCuts.list();
-    pool.insert(pool.end(), std::make_move_iterator(total.cutPool.begin()), std::make_move_iterator(total.cutPool.end()));
+    pool.insert(pool.end(), std::make_move_iterator(total.cutPool.begin()),
+                std::make_move_iterator(total.cutPool.end()));
     total.cutPool = std::move(pool);
   };
+  // The limits ran out before the last phase: an optimum of a restricted problem is not the whole problem's, and
+  // no bound is known for the whole problem.
   auto endEarly = [&]() {
     withGivenCuts();
     if (total.status == SolverStatus::Optimal) {

@@ -1,6 +1,7 @@
 // Finds a cut among many by its members: an open-addressing hash table of indices into a list that its owner
 // keeps. The cuts are not copied, so a pool of millions of cuts (overlap pairs) costs a few bytes per cut here.
 #pragma once
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -12,21 +13,35 @@ namespace ql {
 class CutIndex {
 public:
   // The index k of a cut equal to `cut` (the same S and C) in `cuts`, the list indexed so far; -1 when none.
-  int find(const SelectionCut& cut, const std::vector<SelectionCut>& cuts) const { return find(cut, hashOf(cut), cuts); }
+  int find(const SelectionCut& cut, const std::vector<SelectionCut>& cuts) const {
+    return find(cut, hashOf(cut), cuts);
+  }
   // Indexes cuts[k], the list's newest entry (k = the number of cuts indexed so far).
   void insert(int k, const std::vector<SelectionCut>& cuts) { insert(k, hashOf(cuts[size_t(k)]), cuts); }
   int size() const { return size_; }
 
   // The same with the cut's hash given (hashOf), for callers that look up many cuts in a row: they reserve room,
-  // ask for the slots of the next few cuts to be fetched, then look them up.
+  // then look the cuts up in forEachHashed.
   static uint32_t hashOf(const SelectionCut& cut);
   int find(const SelectionCut& cut, uint32_t hash, const std::vector<SelectionCut>& cuts) const;
   void insert(int k, uint32_t hash, const std::vector<SelectionCut>& cuts);
   // Grows the table now so that `count` cuts in all fit without growing it again.
   void reserve(size_t count);
-  // Starts loading the first slot that a cut with this hash probes (a hint to the processor, no effect otherwise).
-  void prefetch(uint32_t hash) const {
-    if (!slots_.empty()) __builtin_prefetch(&slots_[hash & (slots_.size() - 1)]);
+  // Calls visit(k, hashOf(cutAt(k))) for k = 0 .. count - 1 in order, with the hashes of a few cuts computed and
+  // their first slots fetched ahead, so that the look-ups of many cuts in a row wait for memory together. The
+  // table must not grow meanwhile (reserve first).
+  template <class CutAt, class Visit>
+  void forEachHashed(size_t count, CutAt cutAt, Visit visit) const {
+    constexpr size_t kAhead = 16;
+    uint32_t hashes[kAhead];
+    for (size_t first = 0; first < count; first += kAhead) {
+      const size_t n = std::min(kAhead, count - first);
+      for (size_t i = 0; i < n; ++i) {
+        hashes[i] = hashOf(cutAt(first + i));
+        if (!slots_.empty()) __builtin_prefetch(&slots_[hashes[i] & (slots_.size() - 1)]);
+      }
+      for (size_t i = 0; i < n; ++i) visit(first + i, hashes[i]);
+    }
   }
 
 private:

@@ -134,23 +134,16 @@ SolverResult solveByComponents(const ComponentBlocks& blocks, const SolverOption
     if (known)
       while (first < cuts.size() && first < known->size() && cuts[first] == (*known)[first]) ++first;
     pooled.reserve(out.cutPool.size() + (cuts.size() - first));
-    // A few cuts at a time: their slots are fetched together, then the cuts are looked up in order.
-    constexpr size_t kAhead = 16;
-    uint32_t hashes[kAhead];
-    for (size_t block = first; block < cuts.size(); block += kAhead) {
-      const size_t count = std::min(kAhead, cuts.size() - block);
-      for (size_t i = 0; i < count; ++i) {
-        hashes[i] = CutIndex::hashOf(cuts[block + i]);
-        pooled.prefetch(hashes[i]);
-      }
-      for (size_t i = 0; i < count; ++i)
-        if (const SelectionCut& cut = cuts[block + i]; pooled.find(cut, hashes[i], out.cutPool) < 0) {
+    pooled.forEachHashed(
+        cuts.size() - first, [&](size_t i) -> const SelectionCut& { return cuts[first + i]; },
+        [&](size_t i, uint32_t hash) {
+          const SelectionCut& cut = cuts[first + i];
+          if (pooled.find(cut, hash, out.cutPool) >= 0) return;
           out.cutPool.push_back(cut);
-          pooled.insert(int(out.cutPool.size()) - 1, hashes[i], out.cutPool);
+          pooled.insert(int(out.cutPool.size()) - 1, hash, out.cutPool);
           const int k = cutComponent(cut);
           if (k >= 0) cutsOf[k].push_back(cut);
-        }
-    }
+        });
   };
   for (int k = 0; k < n; ++k) {
     std::vector<SelectionCut> initial;

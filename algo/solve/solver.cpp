@@ -121,37 +121,30 @@ void reserveFor(std::vector<T>& list, size_t count) {
 } // namespace
 
 void CutPool::addAll(std::vector<SelectionCut> cuts) {
+  // The cuts that can be violated, normalized, in order.
+  size_t kept = 0;
+  for (size_t i = 0; i < cuts.size(); ++i)
+    if (normalizeCut(cuts[i])) {
+      if (kept != i) cuts[kept] = std::move(cuts[i]);
+      ++kept;
+    }
+  cuts.resize(kept);
   if (cuts.empty()) return;
-  // Room first, so that the table does not grow while slots are being fetched, and the lists do not grow by steps.
+  // Room first, so that the table does not grow during the look-ups, and the lists do not grow by steps.
   reserveFor(cuts_, cuts_.size() + cuts.size());
   index_.reserve(cuts_.size() + cuts.size());
   std::vector<int> countS(inS_.size(), 0), countC(inC_.size(), 0);
   for (const SelectionCut& cut : cuts) {
-    for (int id : cut.S)
-      if (id >= 0 && id < int(countS.size())) ++countS[size_t(id)];
-    for (int id : cut.C)
-      if (id >= 0 && id < int(countC.size())) ++countC[size_t(id)];
+    for (int id : cut.S) ++countS[size_t(id)];
+    for (int id : cut.C) ++countC[size_t(id)];
   }
   for (size_t id = 0; id < countS.size(); ++id) {
     if (countS[id] > 0) reserveFor(inS_[id], inS_[id].size() + size_t(countS[id]));
     if (countC[id] > 0) reserveFor(inC_[id], inC_[id].size() + size_t(countC[id]));
   }
-  // A few cuts at a time: their slots are fetched together, then the cuts are looked up and added in order.
-  constexpr size_t kAhead = 16;
-  uint32_t hashes[kAhead];
-  bool normal[kAhead];
-  for (size_t first = 0; first < cuts.size(); first += kAhead) {
-    const size_t count = std::min(kAhead, cuts.size() - first);
-    for (size_t i = 0; i < count; ++i) {
-      SelectionCut& cut = cuts[first + i];
-      normal[i] = normalizeCut(cut);
-      if (!normal[i]) continue;
-      hashes[i] = CutIndex::hashOf(cut);
-      index_.prefetch(hashes[i]);
-    }
-    for (size_t i = 0; i < count; ++i)
-      if (normal[i]) addNormalized(std::move(cuts[first + i]), hashes[i]);
-  }
+  index_.forEachHashed(
+      cuts.size(), [&](size_t k) -> const SelectionCut& { return cuts[k]; },
+      [&](size_t k, uint32_t hash) { addNormalized(std::move(cuts[k]), hash); });
 }
 
 std::vector<SelectionCut> CutPool::release() {
