@@ -231,7 +231,8 @@ std::string tableRow(const std::string& file, const SolveSettings& s) {
   const int n2 = best ? int(best->patches.size()) : 0, lb = layoutLowerBound(t);
   const ShapeStats shape = best ? layoutShape(*best) : ShapeStats();
   std::snprintf(buf, sizeof buf,
-                "| %s | %d | %d | %d | %d | %d | %lld | %.2f | %s | %s | %d | %d | %.2f | %.1f | %.1f | %.2f | %.2f | %s |\n",
+                "| %s | %d | %d | %d | %d | %d | %lld | %.2f | %s | %s | %d | %d | %.2f | %.1f | %.1f | %.2f | %.2f "
+                "| %s |\n",
                 name.c_str(), int(t.irregularVertices.size()), int(t.ports.size()),
                 int(pl.candidates().candidates.size()), pl.initial().numPatches, n2, (long long)sol.solver.M, secs,
                 milliText(sol.solver.energy).c_str(),

@@ -210,7 +210,8 @@ struct SceneBuilder {
   void addSupport(const SolverStep& step) {
     addCandidateLines(lines(style.separatrixWidth), step.selection, glm::vec4(0.12f, 0.12f, 0.14f, 1));
     if (step.cuts.empty()) return;
-    addCandidateLines(lines(style.separatrixWidth * 2.0f), step.cuts.front().S.toVector(), glm::vec4(0.90f, 0.20f, 0.20f, 1));
+    addCandidateLines(lines(style.separatrixWidth * 2.0f), step.cuts.front().S.toVector(),
+                      glm::vec4(0.90f, 0.20f, 0.20f, 1));
     char buf[128];
     std::snprintf(buf, sizeof buf, "support of %d candidates, the rejecting cut's %d in red", int(step.selection.size()),
                   int(step.cuts.front().S.size()));

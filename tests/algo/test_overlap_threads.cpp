@@ -17,15 +17,13 @@ using namespace ql;
 
 TEST(OverlapPairs, DoNotDependOnTheThreads) {
   // The generated meshes always, the real ones when present.
-  const std::vector<std::pair<std::string, Mesh>> meshes = qltest::closedTestMeshesAnd({"spot_qf_1k.obj", "penguin_catmullclark_L2.obj"});
+  const auto meshes = qltest::closedTestMeshesAnd({"spot_qf_1k.obj", "penguin_catmullclark_L2.obj"});
   size_t pairs = 0;
   for (const auto& [name, mesh] : meshes) {
     SCOPED_TRACE(name);
     const QuadTopology t = buildQuadTopology(mesh);
     for (CandidateFamily family : {CandidateFamily::Paper, CandidateFamily::Zigzag}) {
-      CandidateOptions o;
-      o.family = family;
-      const CandidateSet set = findCandidates(t, o);
+      const CandidateSet set = findCandidates(t, qltest::familyOptions(family));
       const std::vector<std::pair<int, int>> one = findOverlapPairs(t, set);
       pairs += one.size();
       for (int threads : {2, 3, 64}) EXPECT_EQ(findOverlapPairs(t, set, threads), one) << threads << " threads";

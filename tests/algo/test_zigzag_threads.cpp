@@ -41,7 +41,7 @@ void expectSameCandidates(const CandidateSet& a, const CandidateSet& b) {
 
 TEST(ZigzagThreads, TheCandidatesDoNotDependOnTheThreads) {
   // The generated meshes always, the real ones when present.
-  const std::vector<std::pair<std::string, Mesh>> meshes = qltest::closedTestMeshesAnd({"spot_qf_1k.obj", "fandisk_bommes_quad.obj"});
+  const auto meshes = qltest::closedTestMeshesAnd({"spot_qf_1k.obj", "fandisk_bommes_quad.obj"});
   int zigzags = 0;
   for (const auto& [name, mesh] : meshes) {
     SCOPED_TRACE(name);
