@@ -1,5 +1,5 @@
-// The cut index (a hash table over a caller's list), the shared cut list of SolverOptions and the check of the
-// cuts' candidate ids.
+// The cut index (a hash table over a caller's list), the pool's bulk addition, the shared cut list of SolverOptions
+// and the check of the cuts' candidate ids.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -10,6 +10,7 @@
 #include "algo/solve/cut_index.h"
 #include "algo/solve/cut_list.h"
 #include "algo/solve/problem.h"
+#include "algo/solve/solver_internal.h"
 
 using namespace ql;
 
@@ -97,5 +98,35 @@ TEST(CutIds, TheErrorNamesTheCutAtFault) {
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "initial cut 1: candidate 7 out of range [0, 5)");
+  }
+}
+
+// addAll gives the pool that add gives one cut at a time: the same cuts in the same order (duplicates, unsorted
+// members and never violated cuts among them), the same lists per candidate and the same violated cuts.
+TEST(CutPool, AddAllIsAddOneAtATime) {
+  std::mt19937 rng(31);
+  const int n = 50;
+  for (int trial = 0; trial < 20; ++trial) {
+    detail::CutPool one(n), bulk(n);
+    for (int batch = 0; batch < 3; ++batch) {
+      std::vector<SelectionCut> cuts;
+      for (int k = int(rng() % 3000); k > 0; --k) cuts.push_back(randomCut(rng));
+      for (const SelectionCut& cut : cuts) one.add(cut);
+      bulk.addAll(cuts);
+      ASSERT_EQ(bulk.cuts(), one.cuts()) << "trial " << trial << " batch " << batch;
+    }
+    for (int id = 0; id < n; ++id) {
+      EXPECT_EQ(bulk.withInS(id), one.withInS(id));
+      EXPECT_EQ(bulk.withInC(id), one.withInC(id));
+    }
+    EXPECT_EQ(bulk.tiny(), one.tiny());
+    std::vector<int> selection;
+    std::vector<char> member(size_t(n), 0);
+    for (int id = 0; id < n; ++id)
+      if (rng() % 2) {
+        selection.push_back(id);
+        member[size_t(id)] = 1;
+      }
+    EXPECT_EQ(bulk.violated(selection, member), one.violated(selection, member));
   }
 }
