@@ -61,6 +61,10 @@ LayoutProblem LayoutPipeline::problem(int64_t alphaMilli) const {
 
 namespace {
 
+// The families beyond the paper's: how many times the neighbourhood search starts again with four times the nodes
+// per neighbourhood instead of ending (SolverOptions::searchEscalations; docs/extended_candidates.md).
+constexpr int kSearchEscalations = 1;
+
 // The solver's selections with the boundary gadget's edges dropped (open meshes).
 void dropGadgetEdges(const BoundaryPorts& bp, SolverResult& r) {
   if (!bp.active()) return;
@@ -76,6 +80,7 @@ void dropGadgetEdges(const BoundaryPorts& bp, SolverResult& r) {
 SolverResult LayoutPipeline::solveWhole(const LayoutProblem& problem, const SolverOptions& optionsIn,
                                         int component) const {
   SolverOptions options = optionsIn;
+  if (family_ != CandidateFamily::Paper) options.searchEscalations = kSearchEscalations;
   const int numCandidates = int(candidates_.candidates.size());
   if (boundaryPorts_.active()) {
     // Fixings and the incumbent name candidates; the solver sees the matchings of the extended graph.
@@ -118,6 +123,7 @@ SolverResult LayoutPipeline::solveWhole(const LayoutProblem& problem, const Solv
   if (family_ == CandidateFamily::Zigzag && options.method == SolverMethod::BranchAndBound) {
     WarmPhase first;
     first.held.resize(2);
+    first.searchEscalations = {0, kSearchEscalations}; // the paper's problem is solved as in the paper mode
     for (const Candidate& c : candidates_.candidates) {
       if (c.zigzag || c.immersed) first.held[0].push_back(c.id);
       if (c.zigzag) first.held[1].push_back(c.id);

@@ -85,6 +85,7 @@ SolverResult solveAlternatives(const LayoutProblem& problem, const SelectionOrac
     // The memory limit is shared either way, so that a stop at it does not depend on the threads either.
     if (o.memoryLimitMB > 0) e.memoryLimitMB = std::max<int64_t>(1, o.memoryLimitMB / n);
     if (together) e.threads = std::max(1, o.threads / n);
+    if (a < int(phase.searchEscalations.size())) e.searchEscalations = phase.searchEscalations[size_t(a)];
   }
   // The caller's callback hears from every alternative, one call at a time: their nodes added, the least of their
   // bounds and of their incumbents.

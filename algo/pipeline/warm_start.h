@@ -26,6 +26,7 @@ SolverResult solveWithoutHeld(const LayoutProblem& problem, const SelectionOracl
 // least of their bounds and of their incumbents.
 struct WarmPhase {
   std::vector<std::vector<int>> held;
+  std::vector<int> searchEscalations; // per alternative, its SolverOptions::searchEscalations (empty: the caller's)
 };
 
 // The share of what is left of the limits that a phase before the last gets, divided by the phases before the last

@@ -43,7 +43,7 @@ std::vector<int> cutsOfSubproblem(const CutPool& pool, const std::vector<char>& 
 NeighbourhoodSearch::NeighbourhoodSearch(const LayoutProblem& problem, const SolverOptions& options,
                                          const NeighbourhoodOptions& searchOptions)
     : problem_(problem), options_(options), searchOptions_(searchOptions), ofPort_(problem.numPorts),
-      size_(std::max(1, searchOptions.firstSize)) {
+      size_(std::max(1, searchOptions.firstSize)), nodeLimit_(searchOptions.nodeLimit) {
   for (int id = 0; id < int(problem.candidates.size()); ++id) {
     ofPort_[problem.candidates[id].a].push_back(id);
     ofPort_[problem.candidates[id].b].push_back(id);
@@ -102,7 +102,7 @@ NeighbourhoodResult NeighbourhoodSearch::run(const std::vector<int>& incumbent, 
   for (int p : freed) isFree[p] = 1;
   SolverOptions sub;
   sub.method = SolverMethod::BranchAndBound;
-  sub.nodeLimit = searchOptions_.nodeLimit;
+  sub.nodeLimit = nodeLimit_;
   sub.timeLimitSeconds = timeLimitSeconds;
   sub.maxTies = 1;
   sub.forceIn = options_.forceIn;
@@ -148,12 +148,19 @@ NeighbourhoodResult NeighbourhoodSearch::run(const std::vector<int>& incumbent, 
 
 void NeighbourhoodSearch::advance(bool improved, bool coveredAll) {
   // A round without improvement doubles the size; a round at the cap (or one neighbourhood holding every port)
-  // without improvement ends the search.
+  // without improvement ends the search, or starts it again with four times the nodes while escalations are left.
   improvedThisRound_ = improvedThisRound_ || improved;
   if (++nextSeed_ < problem_.numPorts && !coveredAll) return;
   nextSeed_ = 0;
   if (!improvedThisRound_) {
-    if (size_ >= searchOptions_.maxSize || coveredAll) exhausted_ = true;
+    if (size_ >= searchOptions_.maxSize || coveredAll) {
+      if (escalations_ < options_.searchEscalations && nodeLimit_ > 0) {
+        ++escalations_;
+        nodeLimit_ *= 4;
+      } else {
+        exhausted_ = true;
+      }
+    }
     size_ = std::min(2 * size_, std::max(searchOptions_.maxSize, 1));
   }
   improvedThisRound_ = false;

@@ -6,7 +6,8 @@
 // nearest by candidate energy, plus the ports the incumbent pairs them with), keeps the rest of the incumbent
 // fixed, and solves that smaller problem exactly with a node-limited branch-and-bound under the pooled cuts. Seeds
 // go round the ports in order; after a round without improvement the neighbourhoods double, up to a cap; after a
-// round at the cap the search is exhausted. Deterministic (no clock in any decision).
+// round at the cap the search is exhausted, or, while SolverOptions::searchEscalations allows, starts again at the
+// cap with four times the node limit per neighbourhood. Deterministic (no clock in any decision).
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -52,6 +53,7 @@ public:
 
   bool exhausted() const { return exhausted_; }
   int size() const { return size_; } // the current neighbourhood size (ports around the seed)
+  int64_t nodeLimit() const { return nodeLimit_; } // the current node limit of one neighbourhood's sub-solve
 
   // The ports freed around `seed` for `incumbent`: the `size` nearest by candidate energy, then their partners in
   // the incumbent (ascending).
@@ -69,6 +71,8 @@ private:
   int nextSeed_ = 0;
   bool improvedThisRound_ = false;
   bool exhausted_ = false;
+  int64_t nodeLimit_;
+  int escalations_ = 0; // rounds started again with a higher node limit
 };
 
 } // namespace detail

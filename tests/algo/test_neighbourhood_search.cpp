@@ -134,6 +134,62 @@ StartedProblem startedProblem(std::mt19937& rng) {
   return s;
 }
 
+// Ports 0..7: the start pairs (0,1), (2,3), (4,5), (6,7) (weight 10 each), the ring's other pairs (1,2), (3,4),
+// (5,6), (7,0) (weight 5 each) and every other pair (weight 1). Only the start and the ring's other matching are
+// valid, and many invalid matchings are cheaper than both: a sub-solve needs many nodes to reach the better one.
+struct HiddenExchange {
+  LayoutProblem p;
+  Selection start, better;
+};
+HiddenExchange hiddenExchange() {
+  HiddenExchange h;
+  h.p.numPorts = 8;
+  for (int a = 0; a < 8; ++a)
+    for (int b = a + 1; b < 8; ++b) {
+      const bool startPair = a % 2 == 0 && b == a + 1;
+      const bool ringPair = (a % 2 == 1 && b == a + 1) || (a == 0 && b == 7);
+      if (startPair) h.start.push_back(int(h.p.candidates.size()));
+      if (ringPair) h.better.push_back(int(h.p.candidates.size()));
+      h.p.candidates.push_back({a, b, startPair ? 10 : ringPair ? 5 : 1});
+    }
+  return h;
+}
+
+TEST(NeighbourhoodSearch, EscalationsRaiseTheNodeLimitUntilTheSearchFindsWhatALowOneCannot) {
+  const HiddenExchange h = hiddenExchange();
+  auto oracle = [&](const Selection& s) { return SelectionCheck{s == h.start || s == h.better, {}}; };
+  const ql::detail::CutPool noCuts(int(h.p.candidates.size()));
+  NeighbourhoodOptions no;
+  no.firstSize = 8; // every port: the neighbourhood is the whole problem
+  no.maxSize = 8;
+  no.nodeLimit = 4;
+  // Runs until exhausted; returns the improvement (empty: none) and the node limits seen.
+  auto runAll = [&](int escalations, std::vector<int64_t>& limits) {
+    SolverOptions o;
+    o.searchEscalations = escalations;
+    NeighbourhoodSearch lns(h.p, o, no);
+    for (int run = 0; run < 100 && !lns.exhausted(); ++run) {
+      limits.push_back(lns.nodeLimit());
+      auto r = lns.run(h.start, oracle, noCuts, -1);
+      if (r.improved) {
+        EXPECT_EQ(r.energy, 20);
+        return r.selection;
+      }
+    }
+    EXPECT_TRUE(lns.exhausted());
+    return Selection();
+  };
+  std::vector<int64_t> plain, escalated;
+  EXPECT_TRUE(runAll(0, plain).empty()) << "4 nodes do not reach past the cheaper invalid matchings";
+  EXPECT_EQ(plain, (std::vector<int64_t>{4}));
+  EXPECT_EQ(runAll(4, escalated), h.better);
+  ASSERT_GE(escalated.size(), 2u);
+  for (size_t i = 0; i < escalated.size(); ++i) EXPECT_EQ(escalated[i], int64_t(4) << (2 * i)) << "round " << i;
+  std::vector<int64_t> few;
+  EXPECT_TRUE(runAll(1, few).empty()) << "16 nodes are not enough either";
+  EXPECT_EQ(few, (std::vector<int64_t>{4, 16}));
+}
+
 TEST(NeighbourhoodSearch, ReturnsOnlyCheaperValidSelectionsThatKeepTheFixings) {
   std::mt19937 rng(4321);
   int improvements = 0, optimaReached = 0, problems = 0;

@@ -32,7 +32,7 @@ SelectionCheck noChords(const std::vector<int>& s) {
 // Phases of one alternative each, one per held list.
 std::vector<WarmPhase> phases(const std::vector<std::vector<int>>& held) {
   std::vector<WarmPhase> out;
-  for (const std::vector<int>& h : held) out.push_back(WarmPhase{{h}});
+  for (const std::vector<int>& h : held) out.push_back(WarmPhase{{h}, {}});
   return out;
 }
 
@@ -183,7 +183,7 @@ TEST(WarmStart, AlternativesKeepTheCheaperLayoutOnAnyThreads) {
   o.incumbent = {0, 2};
   o.nodeLimit = 4000;
   // Without 1 only {0, 2} (10000) is a layout; without 0 only {1, 3} (8000).
-  const std::vector<WarmPhase> early = {WarmPhase{{{1}, {0}}}};
+  const std::vector<WarmPhase> early = {WarmPhase{{{1}, {0}}, {}}};
   SolverOptions phaseOptions = o;
   phaseOptions.nodeLimit = int64_t(4000 * kEarlyShare) / 2;
   phaseOptions.maxTies = 1;
@@ -256,7 +256,7 @@ TEST(WarmStart, ProgressCountsEveryPhaseAndBothAlternatives) {
       }
       --inside;
     };
-    const SolverResult r = solveWarmStarted(square(), noChords, o, {WarmPhase{{{1}, {0}}}});
+    const SolverResult r = solveWarmStarted(square(), noChords, o, {WarmPhase{{{1}, {0}}, {}}});
     ASSERT_EQ(r.status, SolverStatus::Optimal);
     ASSERT_FALSE(calls.empty());
     EXPECT_EQ(overlapping.load(), 0) << "two calls at once";
