@@ -43,7 +43,7 @@ std::vector<int> cutsOfSubproblem(const CutPool& pool, const std::vector<char>& 
 NeighbourhoodSearch::NeighbourhoodSearch(const LayoutProblem& problem, const SolverOptions& options,
                                          const NeighbourhoodOptions& searchOptions)
     : problem_(problem), options_(options), searchOptions_(searchOptions), ofPort_(problem.numPorts),
-      size_(std::max(1, searchOptions.firstSize)), nodeLimit_(searchOptions.nodeLimit) {
+      size_(std::max(1, searchOptions.firstSize)) {
   for (int id = 0; id < int(problem.candidates.size()); ++id) {
     ofPort_[problem.candidates[id].a].push_back(id);
     ofPort_[problem.candidates[id].b].push_back(id);
@@ -102,7 +102,7 @@ NeighbourhoodResult NeighbourhoodSearch::run(const std::vector<int>& incumbent, 
   for (int p : freed) isFree[p] = 1;
   SolverOptions sub;
   sub.method = SolverMethod::BranchAndBound;
-  sub.nodeLimit = nodeLimit_;
+  sub.nodeLimit = nodeLimit();
   sub.timeLimitSeconds = timeLimitSeconds;
   sub.maxTies = 1;
   sub.forceIn = options_.forceIn;
@@ -154,9 +154,8 @@ void NeighbourhoodSearch::advance(bool improved, bool coveredAll) {
   nextSeed_ = 0;
   if (!improvedThisRound_) {
     if (size_ >= searchOptions_.maxSize || coveredAll) {
-      if (escalations_ < options_.searchEscalations && nodeLimit_ > 0) {
+      if (escalations_ < options_.searchEscalations && searchOptions_.nodeLimit > 0) {
         ++escalations_;
-        nodeLimit_ *= 4;
       } else {
         exhausted_ = true;
       }

@@ -53,7 +53,8 @@ public:
 
   bool exhausted() const { return exhausted_; }
   int size() const { return size_; } // the current neighbourhood size (ports around the seed)
-  int64_t nodeLimit() const { return nodeLimit_; } // the current node limit of one neighbourhood's sub-solve
+  // The current node limit of one neighbourhood's sub-solve: four times the first one per escalation.
+  int64_t nodeLimit() const { return searchOptions_.nodeLimit << (2 * escalations_); }
 
   // The ports freed around `seed` for `incumbent`: the `size` nearest by candidate energy, then their partners in
   // the incumbent (ascending).
@@ -71,7 +72,6 @@ private:
   int nextSeed_ = 0;
   bool improvedThisRound_ = false;
   bool exhausted_ = false;
-  int64_t nodeLimit_;
   int escalations_ = 0; // rounds started again with a higher node limit
 };
 

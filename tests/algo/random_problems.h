@@ -197,5 +197,27 @@ Reference reference(const ql::LayoutProblem& p, const std::vector<Selection>& ma
 // An oracle that accepts every selection.
 inline ql::SelectionCheck alwaysValid(const Selection&) { return {true, {}}; }
 
+// Ports 0..n-1 (n even) with every pair a candidate: the start pairs (0,1), (2,3), ... (weight 10 each), the
+// ring's other pairs (1,2), ..., (n-1,0) (weight 5 each) and every other pair (weight 1). Only the start and the
+// ring's other matching (`better`) are meant to be valid; many invalid matchings are cheaper than both, so a
+// search needs many nodes to get past them to the better one.
+struct HiddenExchange {
+  LayoutProblem p;
+  Selection start, better; // ascending
+};
+inline HiddenExchange hiddenExchange(int ports) {
+  HiddenExchange h;
+  h.p.numPorts = ports;
+  for (int a = 0; a < ports; ++a)
+    for (int b = a + 1; b < ports; ++b) {
+      const bool startPair = a % 2 == 0 && b == a + 1;
+      const bool ringPair = (a % 2 == 1 && b == a + 1) || (a == 0 && b == ports - 1);
+      if (startPair) h.start.push_back(int(h.p.candidates.size()));
+      if (ringPair) h.better.push_back(int(h.p.candidates.size()));
+      h.p.candidates.push_back({a, b, startPair ? 10 : ringPair ? 5 : 1});
+    }
+  return h;
+}
+
 } // namespace testing
 } // namespace ql

@@ -134,29 +134,8 @@ StartedProblem startedProblem(std::mt19937& rng) {
   return s;
 }
 
-// Ports 0..7: the start pairs (0,1), (2,3), (4,5), (6,7) (weight 10 each), the ring's other pairs (1,2), (3,4),
-// (5,6), (7,0) (weight 5 each) and every other pair (weight 1). Only the start and the ring's other matching are
-// valid, and many invalid matchings are cheaper than both: a sub-solve needs many nodes to reach the better one.
-struct HiddenExchange {
-  LayoutProblem p;
-  Selection start, better;
-};
-HiddenExchange hiddenExchange() {
-  HiddenExchange h;
-  h.p.numPorts = 8;
-  for (int a = 0; a < 8; ++a)
-    for (int b = a + 1; b < 8; ++b) {
-      const bool startPair = a % 2 == 0 && b == a + 1;
-      const bool ringPair = (a % 2 == 1 && b == a + 1) || (a == 0 && b == 7);
-      if (startPair) h.start.push_back(int(h.p.candidates.size()));
-      if (ringPair) h.better.push_back(int(h.p.candidates.size()));
-      h.p.candidates.push_back({a, b, startPair ? 10 : ringPair ? 5 : 1});
-    }
-  return h;
-}
-
 TEST(NeighbourhoodSearch, EscalationsRaiseTheNodeLimitUntilTheSearchFindsWhatALowOneCannot) {
-  const HiddenExchange h = hiddenExchange();
+  const HiddenExchange h = hiddenExchange(8);
   auto oracle = [&](const Selection& s) { return SelectionCheck{s == h.start || s == h.better, {}}; };
   const ql::detail::CutPool noCuts(int(h.p.candidates.size()));
   NeighbourhoodOptions no;

@@ -9,6 +9,7 @@
 #include "algo/core/error.h"
 #include "algo/pipeline/warm_start.h"
 #include "algo/solve/problem.h"
+#include "random_problems.h"
 
 using namespace ql;
 
@@ -270,4 +271,40 @@ TEST(WarmStart, ProgressCountsEveryPhaseAndBothAlternatives) {
       if (p.hasIncumbent && p.incumbent == 8000 && p.nodes <= firstPhaseNodes) ++early8000;
     EXPECT_GE(early8000, 2);
   }
+}
+
+TEST(WarmStart, EachAlternativeGetsItsOwnSearchEscalations) {
+  const ql::testing::HiddenExchange h = ql::testing::hiddenExchange(10);
+  const SelectionOracle oracle = [&](const std::vector<int>& s) {
+    return SelectionCheck{s == h.start || s == h.better, {}};
+  };
+  SolverOptions o;
+  o.incumbent = h.start;
+  o.nodeLimit = 1000;
+  o.maxTies = 1;
+  o.improveFirstAt = 1;
+  o.improveEvery = 1;
+  struct Counts {
+    int64_t relaxations, checks, nodes;
+    bool operator==(const Counts& x) const {
+      return relaxations == x.relaxations && checks == x.checks && nodes == x.nodes;
+    }
+  };
+  auto counts = [&](std::vector<int> each, int callers) {
+    SolverOptions c = o;
+    c.searchEscalations = callers;
+    const SolverResult r = solveWarmStarted(h.p, oracle, c, {WarmPhase{{{}, {}}, each}});
+    return Counts{r.relaxations, r.validityChecks, r.nodes};
+  };
+  // Both alternatives are the whole problem: what each does depends only on its own escalations, and the counts
+  // of the phase add theirs.
+  const Counts none = counts({0, 0}, 0), first = counts({2, 0}, 0), second = counts({0, 2}, 0);
+  const Counts both = counts({2, 2}, 0);
+  EXPECT_EQ(counts({}, 0), none) << "no list: the caller's value (0)";
+  EXPECT_GT(second.checks, none.checks) << "the escalated search checks more selections";
+  EXPECT_EQ(first, second);
+  EXPECT_EQ(both.checks - none.checks, 2 * (second.checks - none.checks));
+  // The caller's value goes to the alternatives without one of their own, and to the last phase.
+  EXPECT_EQ(counts({2, 2}, 2), counts({}, 2));
+  EXPECT_GT(counts({}, 2).checks, both.checks);
 }
