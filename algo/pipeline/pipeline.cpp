@@ -62,7 +62,8 @@ LayoutProblem LayoutPipeline::problem(int64_t alphaMilli) const {
 namespace {
 
 // The families beyond the paper's: how many times the neighbourhood search starts again with four times the nodes
-// per neighbourhood instead of ending (SolverOptions::searchEscalations; docs/extended_candidates.md).
+// per neighbourhood instead of ending, unless the caller says (SolverOptions::searchEscalations;
+// docs/extended_candidates.md).
 constexpr int kSearchEscalations = 1;
 
 // The solver's selections with the boundary gadget's edges dropped (open meshes).
@@ -79,8 +80,8 @@ void dropGadgetEdges(const BoundaryPorts& bp, SolverResult& r) {
 
 SolverResult LayoutPipeline::solveWhole(const LayoutProblem& problem, const SolverOptions& optionsIn,
                                         int component) const {
-  SolverOptions options = optionsIn;
-  if (family_ != CandidateFamily::Paper) options.searchEscalations = kSearchEscalations;
+  SolvePlan plan = solvePlan(optionsIn);
+  SolverOptions& options = plan.options;
   const int numCandidates = int(candidates_.candidates.size());
   if (boundaryPorts_.active()) {
     // Fixings and the incumbent name candidates; the solver sees the matchings of the extended graph.
@@ -117,22 +118,32 @@ SolverResult LayoutPipeline::solveWhole(const LayoutProblem& problem, const Solv
     }
     return out;
   };
+  SolverResult r = solveWarmStarted(problem, oracle, options, plan.early);
+  dropGadgetEdges(boundaryPorts_, r);
+  return r;
+}
+
+SolvePlan LayoutPipeline::solvePlan(const SolverOptions& options) const {
+  SolvePlan plan;
+  plan.options = options;
+  const bool given = options.searchEscalations >= 0;
+  const int byFamily = family_ == CandidateFamily::Paper ? 0 : kSearchEscalations;
+  const int escalations = given ? options.searchEscalations : byFamily;
+  plan.options.searchEscalations = escalations;
   // --candidates zigzag: a first phase with the paper's candidates and, beside it, one with the extended family's;
   // then the whole family from the cheaper of their layouts (warm_start.h).
-  std::vector<WarmPhase> early;
   if (family_ == CandidateFamily::Zigzag && options.method == SolverMethod::BranchAndBound) {
     WarmPhase first;
     first.held.resize(2);
-    first.searchEscalations = {0, kSearchEscalations}; // the paper's problem is solved as in the paper mode
+    // The paper's problem is solved as --candidates paper solves it.
+    first.searchEscalations = {given ? escalations : 0, escalations};
     for (const Candidate& c : candidates_.candidates) {
       if (c.zigzag || c.immersed) first.held[0].push_back(c.id);
       if (c.zigzag) first.held[1].push_back(c.id);
     }
-    early.push_back(std::move(first));
+    plan.early.push_back(std::move(first));
   }
-  SolverResult r = solveWarmStarted(problem, oracle, options, early);
-  dropGadgetEdges(boundaryPorts_, r);
-  return r;
+  return plan;
 }
 
 void LayoutPipeline::heldSelection(const LayoutProblem& whole, const std::vector<int>& incumbent,

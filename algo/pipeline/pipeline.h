@@ -10,6 +10,7 @@
 #include "algo/candidates/separatrices.h"
 #include "algo/mesh/mesh.h"
 #include "algo/mesh/quad_topology.h"
+#include "algo/pipeline/warm_start.h"
 #include "algo/solve/boundary_gadget.h"
 #include "algo/solve/solver.h"
 
@@ -24,6 +25,12 @@ struct LayoutRequest {
 
 struct StageTimings {
   double topology = 0, initial = 0, sta = 0, overlaps = 0; // ms, measured by the constructor
+};
+
+// How LayoutPipeline::solve runs the solver on the whole mesh.
+struct SolvePlan {
+  SolverOptions options;        // the caller's, with SolverOptions::searchEscalations resolved (never -1)
+  std::vector<WarmPhase> early; // the phases before the whole problem (solveWarmStarted); empty: one plain solve
 };
 
 // Result of one solve: the solver's answer and the arrangement of the best layout and of each tie.
@@ -66,6 +73,13 @@ public:
   // several components is solved one component at a time (solve_by_components.h).
   // Const and thread-compatible: several solves may run on one pipeline from different threads.
   LayoutSolution solve(int64_t alphaMilli, const SolverOptions& options) const;
+  // How solve() runs the solver with these options (docs/extended_candidates.md, "The solve in two phases"):
+  // - SolverOptions::searchEscalations, when -1, becomes 1 for the extended and zig-zag families and 0 for the
+  //   paper's; any other value is kept and used by every problem;
+  // - the zig-zag family with the branch-and-bound has one phase before the whole problem, of two alternatives:
+  //   the paper's problem (the immersed and zig-zag candidates held), with 0 escalations unless the caller gave a
+  //   value, and the extended family's problem (the zig-zag candidates held).
+  SolvePlan solvePlan(const SolverOptions& options) const;
   // Full arrangement (geometry and labels) of any selection, e.g. a solver step for display; with `withPieces` also
   // the pieces of the cut faces (LayoutCheck::pieces).
   LayoutCheck arrangement(const std::vector<int>& selection, bool withLabels = true, bool withPieces = false) const;

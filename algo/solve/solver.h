@@ -55,10 +55,11 @@ struct SolverOptions {
                                    // incumbent (the cycle-exchange search, then the neighbourhood search:
                                    // cycle_search.h, neighbourhood_search.h); 0: never
   int64_t improveFirstAt = 1024;   // bnb: popped nodes before the first slice of those searches
-  int searchEscalations = 0;       // bnb: when the neighbourhood search ends a round at its largest neighbourhood
+  int searchEscalations = -1;      // bnb: when the neighbourhood search ends a round at its largest neighbourhood
                                    // without improvement, it starts again with four times the nodes per
                                    // neighbourhood, up to this many times; 0: it ends there (the paper mode).
-                                   // LayoutPipeline sets it from the candidate family (pipeline.cpp)
+                                   // -1: the candidate family's choice, made by LayoutPipeline::solvePlan; the
+                                   // solver itself reads -1 as 0
   int threads = 1;                 // bnb: threads that evaluate the open nodes (>= 1); the result does not depend on it
   int batchNodes = 16;             // bnb: open nodes taken and evaluated together per step, against one snapshot of
                                    // the cut pool and the incumbent (>= 1; 1: one node at a time); the result

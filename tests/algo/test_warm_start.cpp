@@ -169,9 +169,13 @@ TEST(WarmStart, TheCutPoolStartsWithTheGivenCutsWhicheverPhaseEnds) {
     if (run == 1) o.timeLimitSeconds = 1e-9; // the first phase leaves nothing of the limit
     if (run == 2) o.nodeLimit = 3000;        // both phases run
     const SolverResult warm = solveWarmStarted(square(), noChords, o, phases({{1}}));
-    if (run == 0) EXPECT_EQ(warm.status, SolverStatus::Cancelled);
-    if (run == 1) EXPECT_NE(warm.status, SolverStatus::Optimal);
-    if (run == 2) EXPECT_EQ(warm.status, SolverStatus::Optimal);
+    if (run == 0) {
+      EXPECT_EQ(warm.status, SolverStatus::Cancelled);
+    } else if (run == 1) {
+      EXPECT_NE(warm.status, SolverStatus::Optimal);
+    } else {
+      EXPECT_EQ(warm.status, SolverStatus::Optimal);
+    }
     ASSERT_FALSE(warm.cutPool.empty());
     EXPECT_EQ(warm.cutPool.front(), given);
   }

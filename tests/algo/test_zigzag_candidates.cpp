@@ -302,8 +302,9 @@ TEST(ZigzagCandidates, OpenMeshesSolveToValidLayouts) {
   }
 }
 
-// The zig-zag solve's first phase (solveWithoutHeld with the immersed and zig-zag candidates held) is the paper's
-// solve: the same tree, node for node, and the same layout, on generated meshes and on real ones.
+// The zig-zag solve's first phase, as the pipeline plans it (its paper's problem: the immersed and zig-zag
+// candidates held, with that alternative's search escalations), is the paper's solve as the pipeline plans that:
+// the same tree, node for node, and the same layout, on generated meshes and on real ones.
 TEST(ZigzagCandidates, TheFirstPhaseIsThePapersSolve) {
   std::vector<std::pair<std::string, Mesh>> meshes = qltest::closedTestMeshes();
   if (!qltest::meshDir().empty())
@@ -318,6 +319,9 @@ TEST(ZigzagCandidates, TheFirstPhaseIsThePapersSolve) {
       SolverOptions so;
       so.nodeLimit = 3000;
       so.maxTies = 1;
+      // Slices often enough that the neighbourhood search ends its rounds, and escalates where it may.
+      so.improveFirstAt = 64;
+      so.improveEvery = 64;
       so.incumbent = p.initialSelection();
       for (const auto& [a, b] : p.overlapPairs()) so.initialCuts.push_back(SelectionCut{{a, b}, {}});
       return so;
@@ -332,11 +336,17 @@ TEST(ZigzagCandidates, TheFirstPhaseIsThePapersSolve) {
         return out;
       };
     };
-    std::vector<int> held;
-    for (const Candidate& c : zig.candidates().candidates)
-      if (c.immersed || c.zigzag) held.push_back(c.id);
-    const SolverResult a = solveLayout(paper.problem(1000), oracleOf(paper), solveOptions(paper));
-    const SolverResult b = solveWithoutHeld(zig.problem(1000), oracleOf(zig), solveOptions(zig), held);
+    const SolvePlan paperPlan = paper.solvePlan(solveOptions(paper));
+    const SolvePlan zigPlan = zig.solvePlan(solveOptions(zig));
+    ASSERT_TRUE(paperPlan.early.empty());
+    ASSERT_EQ(zigPlan.early.size(), 1u);
+    ASSERT_EQ(zigPlan.early[0].held.size(), 2u);
+    ASSERT_EQ(zigPlan.early[0].searchEscalations.size(), 2u);
+    SolverOptions firstAlternative = zigPlan.options;
+    firstAlternative.searchEscalations = zigPlan.early[0].searchEscalations[0];
+    const SolverResult a = solveLayout(paper.problem(1000), oracleOf(paper), paperPlan.options);
+    const SolverResult b =
+        solveWithoutHeld(zig.problem(1000), oracleOf(zig), firstAlternative, zigPlan.early[0].held[0]);
     EXPECT_EQ(b.status, a.status);
     EXPECT_EQ(b.energy, a.energy);
     EXPECT_EQ(b.nodes, a.nodes);
@@ -355,4 +365,65 @@ TEST(ZigzagCandidates, TheFirstPhaseIsThePapersSolve) {
     };
     EXPECT_EQ(keys(zig, b.best), keys(paper, a.best));
   }
+}
+
+// The plan of a solve: the neighbourhood search escalates beyond the paper's family unless the caller says
+// otherwise, and the zig-zag family's first phase holds the right candidates in each alternative.
+TEST(ZigzagCandidates, ThePlanOfASolveFollowsTheFamilyAndTheCaller) {
+  const auto mesh = std::make_shared<const Mesh>(qltest::closedTestMeshes().front().second);
+  for (CandidateFamily family : {CandidateFamily::Paper, CandidateFamily::Extended, CandidateFamily::Zigzag}) {
+    SCOPED_TRACE(int(family));
+    const LayoutPipeline p(mesh, qltest::familyOptions(family));
+    const bool paper = family == CandidateFamily::Paper, zigzag = family == CandidateFamily::Zigzag;
+    std::vector<int> immersedOrZigzag, zigzags;
+    for (const Candidate& c : p.candidates().candidates) {
+      if (c.immersed || c.zigzag) immersedOrZigzag.push_back(c.id);
+      if (c.zigzag) zigzags.push_back(c.id);
+    }
+    if (zigzag) {
+      EXPECT_FALSE(zigzags.empty()) << "the test mesh has zig-zag candidates";
+    }
+    for (int given : {-1, 0, 2}) {
+      SCOPED_TRACE(given);
+      SolverOptions o;
+      o.searchEscalations = given;
+      const SolvePlan plan = p.solvePlan(o);
+      const int expected = given >= 0 ? given : paper ? 0 : 1;
+      EXPECT_EQ(plan.options.searchEscalations, expected);
+      if (!zigzag) {
+        EXPECT_TRUE(plan.early.empty());
+        continue;
+      }
+      ASSERT_EQ(plan.early.size(), 1u);
+      const WarmPhase& first = plan.early[0];
+      EXPECT_EQ(first.held, (std::vector<std::vector<int>>{immersedOrZigzag, zigzags}));
+      EXPECT_EQ(first.searchEscalations, (std::vector<int>{given >= 0 ? given : 0, expected}))
+          << "the paper's problem keeps the paper mode's search unless the caller gives a value";
+    }
+    // The paper's loop with GLPK solves the whole problem at once.
+    SolverOptions glpk;
+    glpk.method = SolverMethod::GlpkNoGood;
+    EXPECT_TRUE(p.solvePlan(glpk).early.empty());
+  }
+}
+
+// A solve follows its plan: beyond the paper's family the search escalates by default, and a caller's value
+// replaces the family's choice.
+TEST(ZigzagCandidates, ASolveEscalatesAsItsPlanSays) {
+  QL_SKIP_WITHOUT_MESHES();
+  const auto mesh = std::make_shared<const Mesh>(loadQuadMesh(qltest::meshDir() + "/spot_qf_1k.obj"));
+  const LayoutPipeline p(mesh, qltest::familyOptions(CandidateFamily::Extended));
+  auto checks = [&](int escalations) {
+    SolverOptions so;
+    so.nodeLimit = 3000;
+    so.maxTies = 1;
+    so.improveFirstAt = 64;
+    so.improveEvery = 64;
+    so.searchEscalations = escalations;
+    const LayoutSolution s = p.solve(1000, so);
+    return std::make_pair(s.solver.validityChecks, s.solver.relaxations);
+  };
+  const auto byFamily = checks(-1);
+  EXPECT_EQ(byFamily, checks(1));
+  EXPECT_NE(byFamily, checks(0)) << "the escalated search does other work on this mesh";
 }
