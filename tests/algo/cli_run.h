@@ -42,15 +42,24 @@ struct TempDir {
   ~TempDir() { fs::remove_all(path); }
 };
 
-inline RunResult run(const std::string& args, const TempDir& tmp) {
+// Runs the tool with `args` (`env`: assignments the shell puts before the command).
+inline RunResult run(const std::string& args, const TempDir& tmp, const std::string& env = "") {
   RunResult r;
   const fs::path out = tmp.path / "stdout.txt", err = tmp.path / "stderr.txt";
-  std::string cmd = std::string(QL_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
+  std::string cmd =
+      env + std::string(QL_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
   int status = std::system(cmd.c_str());
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = readFile(out);
   r.err = readFile(err);
   return r;
+}
+
+// Runs a command that draws with OSMesa, with the leak checks of a sanitizer build turned off for it as test.sh
+// turns them off for the render tests: LeakSanitizer's tracer can crash on llvmpipe's threads. Without sanitizers
+// it is run().
+inline RunResult runRendering(const std::string& args, const TempDir& tmp) {
+  return run(args, tmp, "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\" ");
 }
 
 inline int countLines(const std::string& s) {

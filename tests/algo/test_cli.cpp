@@ -519,8 +519,9 @@ TEST(Cli, ExtendedCandidatesWorkWithEveryMode) {
 
   if (run("render --help", tmp).exitCode != 0) continue; // built without the renderer
   const fs::path png = tmp.path / "candidates.png";
-  RunResult shot = run("render default --stage candidates --candidates " + family + " --width 200 --height 150 --out " +
-                           png.string(), tmp);
+  RunResult shot = runRendering("render default --stage candidates --candidates " + family +
+                                     " --width 200 --height 150 --out " + png.string(),
+                                 tmp);
   EXPECT_EQ(shot.exitCode, 0) << shot.err;
   EXPECT_TRUE(fs::exists(png));
   }
