@@ -50,6 +50,9 @@ void validateInput(const LayoutProblem& problem, const SolverOptions& options) {
   if (!options.incumbent.empty() && !isPerfect(problem, options.incumbent))
     throw InputError("incumbent: not a perfect matching of the " + std::to_string(problem.numPorts) + " ports");
   if (options.maxTies < 1) throw InputError("maxTies: " + std::to_string(options.maxTies) + " is below 1");
+  if (options.searchEscalations < -1 || options.searchEscalations > kMaxSearchEscalations)
+    throw InputError("searchEscalations: " + std::to_string(options.searchEscalations) +
+                     " is not -1 (the family's choice) or in [0, " + std::to_string(kMaxSearchEscalations) + "]");
 }
 
 bool normalizeCut(SelectionCut& cut) {

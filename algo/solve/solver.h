@@ -39,6 +39,10 @@ struct SolverStep {
   std::vector<SelectionCut> cuts;  // the defects found (overlaps, bad patches)
 };
 
+// The most escalations SolverOptions::searchEscalations may ask for: 4^16 times the first node limit per
+// neighbourhood, far past any time limit, and still a count that an int64_t holds.
+constexpr int kMaxSearchEscalations = 16;
+
 struct SolverOptions {
   SolverMethod method = SolverMethod::BranchAndBound; // which solver
   int64_t nodeLimit = -1;          // stop after this many popped nodes / BIP solves (-1: none)
@@ -57,9 +61,9 @@ struct SolverOptions {
   int64_t improveFirstAt = 1024;   // bnb: popped nodes before the first slice of those searches
   int searchEscalations = -1;      // bnb: when the neighbourhood search ends a round at its largest neighbourhood
                                    // without improvement, it starts again with four times the nodes per
-                                   // neighbourhood, up to this many times; 0: it ends there (the paper mode).
-                                   // -1: the candidate family's choice, made by LayoutPipeline::solvePlan; the
-                                   // solver itself reads -1 as 0
+                                   // neighbourhood, up to this many times (<= kMaxSearchEscalations); 0: it ends
+                                   // there (the paper mode). -1: the candidate family's choice, made by
+                                   // LayoutPipeline::solvePlan; the solver itself reads -1 as 0
   int threads = 1;                 // bnb: threads that evaluate the open nodes (>= 1); the result does not depend on it
   int batchNodes = 16;             // bnb: open nodes taken and evaluated together per step, against one snapshot of
                                    // the cut pool and the incumbent (>= 1; 1: one node at a time); the result

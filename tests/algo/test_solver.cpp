@@ -292,6 +292,22 @@ TEST(Solver, UnknownCandidatesInOptionsThrowInputError) {
   o.initialCuts.clear();
   o.maxTies = 0;
   EXPECT_THROW(ql::solveLayout(p, alwaysValid, o), ql::InputError);
+  o.maxTies = 1;
+  for (int escalations : {-2, ql::kMaxSearchEscalations + 1}) {
+    o.searchEscalations = escalations;
+    try {
+      ql::solveLayout(p, alwaysValid, o);
+      ADD_FAILURE() << "searchEscalations " << escalations << " accepted";
+    } catch (const ql::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("searchEscalations: " + std::to_string(escalations)), std::string::npos)
+          << e.what();
+    }
+  }
+  for (int escalations : {-1, 0, ql::kMaxSearchEscalations}) {
+    o.searchEscalations = escalations;
+    EXPECT_EQ(ql::solveLayout(p, alwaysValid, o).status, ql::SolverStatus::Optimal) << escalations;
+  }
+  o.searchEscalations = -1;
   LayoutProblem bad = p;
   bad.candidates.push_back({2, 7, 1});
   EXPECT_THROW(ql::solveLayout(bad, alwaysValid, {}), ql::InputError);
