@@ -71,6 +71,10 @@ CandidateFamily parseCandidateFamily(const std::string& text);
 // the coarser layouts on the corpus (docs/extended_candidates.md, "Measured, and the default"). CandidateOptions
 // itself keeps the paper's family, so that the library reads ALGORITHM.md unless asked otherwise.
 constexpr CandidateFamily kToolDefaultFamily = CandidateFamily::Zigzag;
+// The tool's alpha, in thousandths, when --alpha is not given: the paper's 1 for the paper's and the extended
+// family, 2 for the zig-zag family, whose layouts on the corpus are coarser with it (docs/extended_candidates.md,
+// "Alpha"). The library's requests keep 1.
+constexpr int64_t toolDefaultAlphaMilli(CandidateFamily f) { return f == CandidateFamily::Zigzag ? 2000 : 1000; }
 
 struct CandidateOptions {
   int maxWid = -1;           // largest L_wid swept, by both rules (-1: unlimited)

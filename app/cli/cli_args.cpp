@@ -123,10 +123,10 @@ std::vector<int> parseIdList(const std::string& option, const std::string& text)
 LayoutRequest parseLayoutRequest(const ParsedArgs& a) {
   LayoutRequest r;
   r.candidates.family = kToolDefaultFamily;
-  if (a.has("alpha")) r.alphaMilli = parseAlphaMilli(a.get("alpha"));
   if (a.has("max-wid")) r.candidates.maxWid = int(parseInteger("max-wid", a.get("max-wid"), 0, 1000000000));
   if (a.has("length")) r.candidates.length = parseLengthMode(a.get("length"));
   if (a.has("candidates")) r.candidates.family = parseCandidateFamily(a.get("candidates"));
+  r.alphaMilli = a.has("alpha") ? parseAlphaMilli(a.get("alpha")) : toolDefaultAlphaMilli(r.candidates.family);
   if (a.has("zigzag-paths")) {
     if (r.candidates.family != CandidateFamily::Zigzag)
       throw UsageError("option --zigzag-paths needs the zig-zag family, not --candidates " +

@@ -39,7 +39,8 @@ double parseSeconds(const std::string& option, const std::string& text);
 // Parses "3,17,20" into ids; throws UsageError naming the option.
 std::vector<int> parseIdList(const std::string& option, const std::string& text);
 
-// The request of --alpha, --max-wid, --length and --candidates (solve, table, render); throws InputError or UsageError.
+// The request of --alpha, --max-wid, --length and --candidates (solve, table, render); without --alpha, the family's
+// alpha (toolDefaultAlphaMilli). Throws InputError or UsageError.
 LayoutRequest parseLayoutRequest(const ParsedArgs& args);
 
 // Seconds a solve may take unless --time-limit says otherwise (solve, table and render); then the incumbent and

@@ -80,6 +80,7 @@ ViewerApp::ViewerApp(const ViewerOptions& options) : options_(options) {
   settings_ = loadSettings();
   request_.candidates.length = options.geometricLengths ? LengthMode::Geometric : LengthMode::Edges;
   request_.candidates.family = options.candidates;
+  request_.alphaMilli = toolDefaultAlphaMilli(options.candidates);
   solverThreads_ = std::max(1, options.solverThreads);
   style_.wireframe = settings_.wireframe;
   style_.shading = settings_.flatShading ? Shading::Flat : Shading::Smooth;

@@ -161,6 +161,7 @@ void ViewerApp::scriptStep() {
   case 3: // the old text is selected: typing replaces it
     if (!ImGui::IsPopupOpen("Open mesh") || scriptFrames_ < 3) break;
     check(std::string(openPath_) == tiny, "the Open field shows the last path");
+    request_.alphaMilli = 1000; // gen:zigzag's 2^(N-1) equal-energy layouts are those of alpha 1 (README)
     type("gen:zigzag");
     key(GLFW_KEY_ENTER);
     next(4);

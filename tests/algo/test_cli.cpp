@@ -492,6 +492,36 @@ TEST(Cli, CandidateFamilyIsParsedAndReported) {
   EXPECT_EQ(table.exitCode, 0) << table.err;
 }
 
+// Without --alpha the zig-zag family is solved with alpha 2 and the paper's and the extended family with the paper's
+// 1; an explicit --alpha is kept for every family, and the default solve is the one --alpha 2 names.
+TEST(Cli, TheDefaultAlphaIsTheFamilys) {
+  TempDir tmp;
+  auto alphaOf = [](const std::string& json) {
+    const size_t at = json.find("\"alpha\": ");
+    return at == std::string::npos ? std::string("none") : json.substr(at + 9, json.find_first_of(",\n", at) - at - 9);
+  };
+  const RunResult byDefault = run("solve default --no-timings", tmp);
+  const RunResult zigzagTwo = run("solve default --no-timings --candidates zigzag --alpha 2", tmp);
+  const RunResult zigzagOne = run("solve default --no-timings --candidates zigzag --alpha 1", tmp);
+  const RunResult paper = run("solve default --no-timings --candidates paper", tmp);
+  const RunResult paperOne = run("solve default --no-timings --candidates paper --alpha 1", tmp);
+  const RunResult paperTwo = run("solve default --no-timings --candidates paper --alpha 2", tmp);
+  const RunResult ext = run("solve default --no-timings --candidates extended", tmp);
+  for (const RunResult* r : {&byDefault, &zigzagTwo, &zigzagOne, &paper, &paperOne, &paperTwo, &ext})
+    ASSERT_EQ(r->exitCode, 0) << r->err;
+  EXPECT_EQ(alphaOf(byDefault.out), "2");
+  EXPECT_EQ(byDefault.out, zigzagTwo.out);
+  EXPECT_EQ(alphaOf(zigzagOne.out), "1");
+  EXPECT_NE(layoutEnergy(zigzagOne.out), layoutEnergy(byDefault.out));
+  EXPECT_EQ(alphaOf(paper.out), "1");
+  EXPECT_EQ(paper.out, paperOne.out);
+  EXPECT_EQ(alphaOf(paperTwo.out), "2");
+  EXPECT_EQ(alphaOf(ext.out), "1");
+  // candidates.json states the alpha its energies were computed with.
+  ASSERT_EQ(run("solve default --no-timings --out " + (tmp.path / "z").string(), tmp).exitCode, 0);
+  EXPECT_EQ(alphaOf(readFile(tmp.path / "z" / "candidates.json")), "2");
+}
+
 // The extended and zig-zag families through the rest of the command line: GLPK's reference loop finds the branch-and-bound's
 // energy, fixings and ties work, several components are solved one by one, and render draws its candidates.
 TEST(Cli, ExtendedCandidatesWorkWithEveryMode) {
