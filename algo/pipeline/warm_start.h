@@ -30,8 +30,8 @@ struct WarmPhase {
 };
 
 // The share of what is left of the limits that a phase before the last gets, divided by the phases before the last
-// still to come (with one such phase, as for --candidates zigzag: 85% of the limits).
-constexpr double kEarlyShare = 0.85;
+// still to come (with one such phase, as for --candidates zigzag: 70% of the limits).
+constexpr double kEarlyShare = 0.7;
 
 // Solves `problem` in phases: the phases of `early`, then the whole problem. A phase before the last gets
 // kEarlyShare of what the phases before it left of the limits (the time limit and the node limit), divided by the
