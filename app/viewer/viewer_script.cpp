@@ -161,6 +161,8 @@ void ViewerApp::scriptStep() {
   case 3: // the old text is selected: typing replaces it
     if (!ImGui::IsPopupOpen("Open mesh") || scriptFrames_ < 3) break;
     check(std::string(openPath_) == tiny, "the Open field shows the last path");
+    check(request_.alphaMilli == toolDefaultAlphaMilli(request_.candidates.family),
+          "the viewer solves at its family's alpha: " + std::to_string(request_.alphaMilli) + " thousandths");
     request_.alphaMilli = 1000; // gen:zigzag's 2^(N-1) equal-energy layouts are those of alpha 1 (README)
     type("gen:zigzag");
     key(GLFW_KEY_ENTER);
